@@ -1,0 +1,9 @@
+# core/: pure C++20 + Eigen (+ Box2D for the LunarLander env). No DDS, YAML, FCL, file I/O or
+# threads. One static library per concept folder; dependencies point downwards only.
+set(core ${PROJECT_SOURCE_DIR}/core)
+bnl_folder_library(bnl_core_math ${core}/math DEPS Eigen3::Eigen)
+bnl_folder_library(bnl_core_learning ${core}/learning DEPS bnl_core_math)
+bnl_folder_library(bnl_core_envs ${core}/envs DEPS bnl_core_math)
+bnl_folder_library(bnl_core_control ${core}/control DEPS Eigen3::Eigen)
+bnl_folder_library(bnl_core_config ${core}/config DEPS bnl_core_control)
+bnl_folder_library(bnl_core_formation ${core}/formation DEPS bnl_core_config bnl_core_control bnl_core_math)
