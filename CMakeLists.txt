@@ -29,6 +29,10 @@ endif()
 # Warnings and sanitizers apply to our targets only (generated IDL code gets its own flags).
 add_library(bnl_warnings INTERFACE)
 target_compile_options(bnl_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${BNL_WERROR}>:-Werror>)
+# GCC 12 reports -Wmaybe-uninitialized inside its own AVX-512 intrinsics (_mm256_undefined_pd) for
+# every Eigen reduction under -march=native on this AVX-512 machine (a GCC 12 false positive).
+target_compile_options(bnl_warnings INTERFACE
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-maybe-uninitialized>)
 if(BNL_NATIVE)
   add_compile_options(-march=native)
 endif()
