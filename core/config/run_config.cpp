@@ -1,0 +1,58 @@
+#include "core/config/run_config.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace swarm::core::config {
+
+std::optional<PolicyKind> PolicyKindFromName(std::string_view name) {
+  if (name == "consensus") return PolicyKind::kConsensus;
+  if (name == "scripted") return PolicyKind::kScripted;
+  return std::nullopt;
+}
+
+std::string_view PolicyKindName(PolicyKind kind) {
+  switch (kind) {
+    case PolicyKind::kConsensus:
+      return "consensus";
+    case PolicyKind::kScripted:
+      return "scripted";
+  }
+  return "consensus";
+}
+
+std::optional<RuntimeMode> RuntimeModeFromName(std::string_view name) {
+  if (name == "lockstep") return RuntimeMode::kLockstep;
+  if (name == "realtime") return RuntimeMode::kRealtime;
+  return std::nullopt;
+}
+
+std::string_view RuntimeModeName(RuntimeMode mode) {
+  return mode == RuntimeMode::kRealtime ? "realtime" : "lockstep";
+}
+
+ConfigIssues Validate(const RunConfig& c) {
+  ConfigIssues issues = Validate(c.scenario, "scenario.");
+  auto require = [&issues](bool ok, const char* field, const std::string& message) {
+    if (!ok) issues.push_back({field, message});
+  };
+  require(c.run.episodes > 0, "run.episodes", "must be > 0");
+  const RuntimeConfig& r = c.runtime;
+  require(std::isfinite(r.tick_hz) && r.tick_hz > 0.0, "runtime.tick_hz", "must be > 0");
+  require(r.command_timeout_ms > 0, "runtime.command_timeout_ms", "must be > 0");
+  require(r.neighbour_timeout_ms > 0, "runtime.neighbour_timeout_ms", "must be > 0");
+  require(std::isfinite(r.discovery_timeout_s) && r.discovery_timeout_s > 0.0,
+          "runtime.discovery_timeout_s", "must be > 0");
+  if (r.domain_id) {
+    require(*r.domain_id >= 0 && *r.domain_id <= 230, "runtime.domain_id",
+            "must be auto or in 0..230");
+  }
+  const int participants = ParticipantCount(c.scenario);
+  require(participants <= kMaxParticipants, "scenario.formations",
+          std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
+              " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
+              std::to_string(kMaxParticipants) + " unicast discovery allows");
+  return issues;
+}
+
+}  // namespace swarm::core::config

@@ -1,0 +1,65 @@
+#pragma once
+/// Run configuration: a scenario plus what to run (episodes, seed, policy) and how the DDS runtime
+/// behaves. The YAML file has exactly three sections, `scenario`, `run` and `runtime`.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/config/config_issue.hpp"
+#include "core/config/scenario_config.hpp"
+
+namespace swarm::core::config {
+
+/// Policies a robot agent can run (robot_agent/policy.hpp). The next issue adds the learned one.
+enum class PolicyKind {
+  kConsensus,  ///< no correction: the Eq. 13 velocity alone
+  kScripted,   ///< hand-written avoidance rule
+};
+
+/// "consensus", "scripted"; nullopt otherwise.
+std::optional<PolicyKind> PolicyKindFromName(std::string_view name);
+std::string_view PolicyKindName(PolicyKind kind);
+
+struct RunSettings {
+  int episodes{1};        ///< > 0
+  std::uint64_t seed{1};  ///< master seed of every random stream (core/math/rng.hpp)
+  PolicyKind policy{PolicyKind::kConsensus};
+};
+
+enum class RuntimeMode {
+  kLockstep,  ///< tick barrier: the world waits for every command (or its timeout)
+  kRealtime,  ///< the world ticks on the wall clock at tick_hz
+};
+
+std::optional<RuntimeMode> RuntimeModeFromName(std::string_view name);
+std::string_view RuntimeModeName(RuntimeMode mode);
+
+/// DDS runtime settings (used by the nodes and the orchestrator; ignored by --transport inproc).
+struct RuntimeConfig {
+  RuntimeMode mode{RuntimeMode::kLockstep};
+  double tick_hz{50.0};               ///< realtime only, > 0
+  int command_timeout_ms{500};        ///< world waits this long for a command, then holds the last
+  int neighbour_timeout_ms{200};      ///< agent waits this long for its neighbours' agent_state
+  double discovery_timeout_s{120.0};  ///< give up if not everyone matched by then, > 0
+  std::optional<int> domain_id;       ///< nullopt = "auto" (claimed per run); else 0..230
+};
+
+/// Largest number of DDS participants per domain per host with unicast discovery (DDS.md).
+inline constexpr int kMaxParticipants = 119;
+
+/// Participants a run needs: world + one per formation robot + orchestrator + learner + 2 spare.
+inline int ParticipantCount(const ScenarioConfig& scenario) { return RobotCount(scenario) + 5; }
+
+struct RunConfig {
+  ScenarioConfig scenario;
+  RunSettings run;
+  RuntimeConfig runtime;
+};
+
+/// All problems of a run config, with paths "scenario.*", "run.*", "runtime.*"; includes the
+/// participant limit (reported on "scenario.formations").
+ConfigIssues Validate(const RunConfig& config);
+
+}  // namespace swarm::core::config

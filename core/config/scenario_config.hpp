@@ -1,0 +1,133 @@
+#pragma once
+/// Scenario configuration: everything the world and the agents need to know about a task.
+///
+/// Plain structs with in-class defaults (STYLE.md principle 2). The YAML keys are exactly the
+/// member names (orchestrator/config_loader.hpp), so units are in the names. Frames: the world
+/// frame has its origin at the arena centre, x to the right, y up; headings in rad from +x.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/config/config_issue.hpp"
+#include "core/control/consensus.hpp"
+#include "core/control/graph.hpp"
+#include "core/control/unicycle.hpp"
+
+namespace swarm::core::config {
+
+/// Axis-aligned rectangular arena centred at the origin.
+struct ArenaConfig {
+  double width_m{10.0};   ///< extent along x [m], > 0
+  double height_m{10.0};  ///< extent along y [m], > 0
+  bool walls{true};       ///< four wall boxes on the boundary; touching one is a collision
+};
+
+/// One formation robot.
+struct RobotConfig {
+  Eigen::Vector2d offset_m{Eigen::Vector2d::Zero()};  ///< p_id relative to the formation point
+  double radius_m{0.1};                               ///< safe radius r_i (paper VII-D: 0.1), > 0
+};
+
+/// A formation: robots that share a communication graph and move their formation point from
+/// `start_m` to `goal_m`. Robot i starts at start_m + offset_i (+ jitter) and its goal is
+/// goal_m + offset_i, so d_ij = offset_i - offset_j (Eq. 13).
+struct FormationConfig {
+  Eigen::Vector2d start_m{Eigen::Vector2d::Zero()};  ///< formation point at the start [m]
+  Eigen::Vector2d goal_m{Eigen::Vector2d::Zero()};   ///< formation point at the goal [m]
+  double start_heading_rad{0.0};                     ///< initial heading of every robot [rad]
+  double start_jitter_m{0.0};  ///< each start is displaced uniformly in a disc of this radius, >= 0
+  control::Topology topology{control::Topology::kComplete};
+  /// kCustom only: n x n weights, adjacency[i][j] = a_ij (> 0 iff robot i receives robot j),
+  /// local robot indices. Must be empty for named topologies.
+  std::vector<std::vector<double>> adjacency;
+  std::vector<RobotConfig> robots;  ///< at least one
+};
+
+/// Scripted obstacle motion patterns (paper Fig. 7 plus random crossings). Geometry is given in
+/// a frame whose +x axis is the main travel direction of the formations (the world frame).
+enum class ObstaclePattern {
+  kNone,            ///< no dynamic obstacles (count must be 0)
+  kOpposite,        ///< start at x = +spawn_distance, drive along -x (head-on, Fig. 7 top)
+  kSide,            ///< start at y = -spawn_distance, drive along +y (crossing, Fig. 7 middle)
+  kSpread,          ///< start near the origin, drive radially outwards (Fig. 7 bottom)
+  kRandomCrossing,  ///< start on the circle of radius spawn_distance, cross to about the far side
+};
+
+/// "none", "opposite", "side", "spread", "random_crossing"; nullopt otherwise.
+std::optional<ObstaclePattern> ObstaclePatternFromName(std::string_view name);
+std::string_view ObstaclePatternName(ObstaclePattern pattern);
+
+/// Dynamic obstacles: discs driving in a straight line at constant speed from their start to their
+/// goal (then standing still), generated per episode from the seed (core/formation/scenario.hpp).
+struct ObstaclesConfig {
+  ObstaclePattern pattern{ObstaclePattern::kNone};
+  int count{0};                  ///< m >= 0 (0 iff pattern none)
+  double radius_m{0.1};          ///< safe radius (paper VII-D: 0.1), > 0
+  double speed_mps{0.4};         ///< nominal speed, > 0
+  double spawn_distance_m{3.5};  ///< distance of starts (or goals, for spread) from the origin, > 0
+  double lateral_spread_m{
+      1.0};                   ///< opposite/side: starts spread over [-s, s] across the path, >= 0
+  double jitter_m{0.2};       ///< uniform random displacement of starts and goals, >= 0
+  double speed_jitter{0.2};   ///< speed drawn uniformly in speed * [1 - j, 1 + j], in [0, 1)
+  double start_delay_s{0.0};  ///< obstacles stand still for this long, >= 0
+};
+
+/// A static axis-aligned box obstacle (optional).
+struct StaticBoxConfig {
+  Eigen::Vector2d center_m{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d size_m{Eigen::Vector2d::Ones()};  ///< full extents, > 0
+};
+
+/// Eq. 16 reward values (paper VI-D).
+struct RewardConfig {
+  double goal{1.0};         ///< on the tick a robot arrives at its goal
+  double collision{-0.25};  ///< when ||p_i - p_j|| < r_i + r_j (DESIGN.md §6)
+  double step{-0.01};       ///< otherwise, while not yet arrived
+};
+
+/// Discrete action set of the learned policy: every (speed delta, heading delta) pair is one
+/// action a = [dv, dpsi] added to the consensus command (Eq. 14). Index = iv * |heading| + ipsi.
+struct ActionSetConfig {
+  std::vector<double> speed_deltas_mps{-0.25, 0.0, 0.25};
+  std::vector<double> heading_deltas_rad{
+      -0.2 * 3.14159265358979323846, -0.1 * 3.14159265358979323846, 0.0,
+      0.1 * 3.14159265358979323846, 0.2 * 3.14159265358979323846};
+};
+
+/// Parameters of the scripted avoidance policy (robot_agent/policy.hpp).
+struct ScriptedPolicyConfig {
+  double horizon_s{3.0};        ///< collisions further ahead than this are ignored [s], > 0
+  double margin_m{0.1};         ///< clearance wanted beyond r_i + r_j [m], >= 0
+  double safety_weight_m{0.5};  ///< cost w / t_c of a collision t_c seconds ahead [m], > 0
+};
+
+struct ScenarioConfig {
+  std::string name{"unnamed"};
+  double dt_s{0.2};    ///< tick length (paper VII-D: 0.2 s), > 0
+  int max_steps{500};  ///< ticks per episode before a timeout (paper VII-D: 500), > 0
+  ArenaConfig arena;
+  double goal_tolerance_m{0.05};   ///< a robot is at its goal when ||p - p_g|| <= this, > 0
+  double near_miss_margin_m{0.1};  ///< clearance below this (and >= 0) is a near miss, > 0
+  control::UnicycleLimits unicycle;
+  control::ConsensusGains consensus;
+  RewardConfig reward;
+  ActionSetConfig actions;
+  ScriptedPolicyConfig scripted;
+  std::vector<FormationConfig> formations;  ///< at least one
+  ObstaclesConfig obstacles;
+  std::vector<StaticBoxConfig> static_boxes;
+};
+
+/// Total number of formation robots over all formations.
+int RobotCount(const ScenarioConfig& scenario);
+
+/// All problems of a scenario; paths start with `prefix` (e.g. "scenario."). Checks ranges, sizes
+/// of custom adjacencies, that every formation graph has a spanning tree, and that pattern and
+/// count agree.
+ConfigIssues Validate(const ScenarioConfig& scenario, const std::string& prefix = "");
+
+}  // namespace swarm::core::config

@@ -1,0 +1,90 @@
+#include "robot_agent/policy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace swarm::robot_agent {
+
+namespace cf = core::formation;
+namespace cc = core::control;
+
+namespace {
+
+// Earliest t >= 0 with |rel + w t| <= reach, or +infinity (none, or only while separating).
+double TimeToCollision(const Eigen::Vector2d& rel, const Eigen::Vector2d& w, double reach) {
+  const double c = rel.squaredNorm() - reach * reach;
+  const double b = rel.dot(w);  // half of the quadratic's linear coefficient
+  if (c <= 0.0) return b < 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
+  const double a = w.squaredNorm();
+  const double disc = b * b - a * c;
+  if (a <= 0.0 || b >= 0.0 || disc < 0.0) return std::numeric_limits<double>::infinity();
+  return (-b - std::sqrt(disc)) / a;
+}
+
+}  // namespace
+
+PolicyDecision ConsensusPolicy::Decide(const PolicyInput& /*input*/, core::math::Rng& /*rng*/) {
+  return {};
+}
+
+PolicyDecision ScriptedPolicy::Decide(const PolicyInput& input, core::math::Rng& /*rng*/) {
+  const cf::BodyState& self = input.snapshot.bodies[input.robot_id];
+  const cc::UnicycleLimits& limits = input.scenario.unicycle;
+
+  // Smallest time to collision over all other bodies if the robot drives command u.
+  auto time_to_collision = [&](const cc::UnicycleCommand& u) {
+    const Eigen::Vector2d v = cc::HeadingVelocity(self.heading_rad + u.dpsi_rad, u.v_mps);
+    double t_c = std::numeric_limits<double>::infinity();
+    for (const cf::BodyState& b : input.snapshot.bodies) {
+      if (b.id == input.robot_id) continue;
+      const double reach = self.radius_m + b.radius_m + config.margin_m;
+      t_c = std::min(t_c, TimeToCollision(b.p_m - self.p_m, b.v_mps - v, reach));
+    }
+    return t_c <= config.horizon_s ? t_c : std::numeric_limits<double>::infinity();
+  };
+  if (!std::isfinite(time_to_collision(input.consensus))) return {};
+
+  Eigen::Vector2d v_pref = input.consensus_velocity_mps;
+  if (v_pref.norm() > limits.v_max_mps) v_pref *= limits.v_max_mps / v_pref.norm();
+  auto cost = [&](const cc::UnicycleCommand& u) {
+    const Eigen::Vector2d v = cc::HeadingVelocity(self.heading_rad + u.dpsi_rad, u.v_mps);
+    // A collision already under way (t_c = 0) costs as much as one a millisecond ahead.
+    const double t_c = std::max(time_to_collision(u), 1e-3);
+    return (v - v_pref).norm() + config.safety_weight_m / t_c;
+  };
+  cc::UnicycleCommand best = input.consensus;
+  double best_cost = cost(best);
+  constexpr int kSpeeds = 5;
+  constexpr int kTurns = 9;
+  for (int s = 0; s < kSpeeds; ++s) {
+    for (int h = 0; h < kTurns; ++h) {
+      const cc::UnicycleCommand u{limits.v_max_mps * s / (kSpeeds - 1),
+                                  limits.max_turn_rad * (2.0 * h / (kTurns - 1) - 1.0)};
+      const double c = cost(u);
+      if (c < best_cost) {
+        best_cost = c;
+        best = u;
+      }
+    }
+  }
+  PolicyDecision d;
+  d.correction = {best.v_mps - input.consensus.v_mps, best.dpsi_rad - input.consensus.dpsi_rad};
+  return d;
+}
+
+Policy MakePolicy(core::config::PolicyKind kind, const core::config::ScenarioConfig& scenario) {
+  switch (kind) {
+    case core::config::PolicyKind::kConsensus:
+      return ConsensusPolicy{};
+    case core::config::PolicyKind::kScripted:
+      return ScriptedPolicy{scenario.scripted};
+  }
+  return ConsensusPolicy{};
+}
+
+PolicyDecision Decide(Policy& policy, const PolicyInput& input, core::math::Rng& rng) {
+  return std::visit([&](auto& p) { return p.Decide(input, rng); }, policy);
+}
+
+}  // namespace swarm::robot_agent

@@ -1,0 +1,90 @@
+#include "robot_agent/robot_agent.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "core/control/consensus.hpp"
+#include "core/control/unicycle.hpp"
+
+namespace swarm::robot_agent {
+
+namespace cf = core::formation;
+namespace cc = core::control;
+
+cf::AgentState AgentStateFromSnapshot(const cf::WorldSnapshot& snapshot, int robot_id) {
+  if (robot_id < 0 || robot_id >= static_cast<int>(snapshot.bodies.size()) ||
+      snapshot.bodies[robot_id].kind != cf::BodyKind::kRobot) {
+    throw std::invalid_argument("AgentStateFromSnapshot: not a formation robot of the snapshot");
+  }
+  const cf::BodyState& b = snapshot.bodies[robot_id];
+  return {robot_id, snapshot.tick, b.p_m, b.v_mps};
+}
+
+RobotAgent::RobotAgent(const core::config::ScenarioConfig& scenario, int robot_id, Policy policy,
+                       std::uint64_t seed)
+    : scenario_(scenario),
+      layout_(cf::BuildLayout(scenario)),
+      robot_id_(robot_id),
+      policy_(std::move(policy)),
+      seed_(seed) {
+  if (robot_id < 0 || robot_id >= layout_.robot_count) {
+    throw std::invalid_argument("RobotAgent: robot id " + std::to_string(robot_id) +
+                                " is not a formation robot");
+  }
+  for (const cf::InNeighbour& n : layout_.robots[robot_id].in_neighbours) {
+    in_neighbour_ids_.push_back(n.robot_id);
+  }
+  ResetEpisode(0);
+}
+
+void RobotAgent::ResetEpisode(int episode) {
+  episode_ = episode;
+  rng_ = core::math::MakeRng(seed_, {kAgentStream, static_cast<std::uint64_t>(robot_id_),
+                                     static_cast<std::uint64_t>(episode)});
+}
+
+cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
+                            std::span<const cf::AgentState> neighbours) {
+  if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
+    throw std::invalid_argument("RobotAgent::Act: snapshot does not match the scenario");
+  }
+  if (snapshot.episode != episode_) ResetEpisode(snapshot.episode);
+  const cf::BodyState& self = snapshot.bodies[robot_id_];
+  const cf::RobotLayout& me = layout_.robots[robot_id_];
+
+  // Eq. 13 terms in the layout's (ascending id) order, whatever order the states arrived in, so
+  // the floating-point sum is the same in every transport.
+  std::vector<cc::NeighbourTerm> terms;
+  terms.reserve(me.in_neighbours.size());
+  for (const cf::InNeighbour& n : me.in_neighbours) {
+    const cf::AgentState* found = nullptr;
+    for (const cf::AgentState& s : neighbours) {
+      if (s.robot_id == n.robot_id && s.tick == snapshot.tick) found = &s;
+    }
+    if (found == nullptr) {
+      ++missing_neighbours_;
+      continue;
+    }
+    terms.push_back({found->p_m, found->v_mps, n.d_m, n.a});
+  }
+  const Eigen::Vector2d v_des =
+      cc::FormationVelocity(scenario_.consensus, self.p_m, me.goal_m, terms);
+  const cc::UnicycleCommand u =
+      cc::CartesianToUnicycle(scenario_.unicycle, self.heading_rad, v_des);
+
+  const PolicyInput input{snapshot, layout_, scenario_, robot_id_, v_des, u};
+  const PolicyDecision decision = Decide(policy_, input, rng_);
+  const cc::UnicycleCommand executed =
+      cc::CombineCommands(scenario_.unicycle, u, decision.correction);  // Eq. 14
+
+  cf::Command command;
+  command.robot_id = robot_id_;
+  command.tick = snapshot.tick;
+  command.speed_mps = executed.v_mps;
+  command.heading_change_rad = executed.dpsi_rad;
+  command.action_index = decision.action_index;
+  command.policy_version = decision.policy_version;
+  return command;
+}
+
+}  // namespace swarm::robot_agent

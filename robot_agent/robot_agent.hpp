@@ -1,0 +1,62 @@
+#pragma once
+/// Logic of one robot agent (no DDS): from world_state(k) and its graph in-neighbours'
+/// agent_state(k) it computes the Eq. 13 consensus velocity, converts it to u = [v, dpsi], adds
+/// the policy's correction (Eq. 14), clamps, and returns command(k).
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/config/scenario_config.hpp"
+#include "core/formation/layout.hpp"
+#include "core/formation/types.hpp"
+#include "core/math/rng.hpp"
+#include "robot_agent/policy.hpp"
+
+namespace swarm::robot_agent {
+
+/// Stream id of agent randomness in DeriveSeed(seed, {kAgentStream, robot_id, episode}).
+inline constexpr std::uint64_t kAgentStream = 0xA6E17;
+
+/// The agent_state robot `robot_id` publishes at snapshot k: its p and v from the snapshot.
+/// Throws std::invalid_argument if it is not a formation robot of the snapshot.
+core::formation::AgentState AgentStateFromSnapshot(const core::formation::WorldSnapshot& snapshot,
+                                                   int robot_id);
+
+class RobotAgent {
+ public:
+  /// Throws std::invalid_argument if the scenario does not validate or robot_id is not a formation
+  /// robot (0..n-1).
+  RobotAgent(const core::config::ScenarioConfig& scenario, int robot_id, Policy policy,
+             std::uint64_t seed);
+
+  int RobotId() const { return robot_id_; }
+  /// Global ids of the robots whose agent_state this agent reads (N_i), ascending.
+  const std::vector<int>& InNeighbours() const { return in_neighbour_ids_; }
+
+  /// Reseeds the policy's random stream for episode `episode`; call at every tick-0 snapshot
+  /// (Act does it by itself when it sees a new episode number).
+  void ResetEpisode(int episode);
+
+  /// command(k) from world_state(k) and the in-neighbours' agent_state(k), in any order. States of
+  /// non-neighbours or for another tick are ignored; a missing neighbour is left out of Eq. 13 and
+  /// counted (MissingNeighbours()). Throws std::invalid_argument if the snapshot lacks this robot.
+  core::formation::Command Act(const core::formation::WorldSnapshot& snapshot,
+                               std::span<const core::formation::AgentState> neighbours);
+
+  /// Neighbour states that were missing (or stale) over the agent's lifetime.
+  std::uint64_t MissingNeighbours() const { return missing_neighbours_; }
+
+ private:
+  core::config::ScenarioConfig scenario_;
+  core::formation::ScenarioLayout layout_;
+  int robot_id_;
+  std::vector<int> in_neighbour_ids_;
+  Policy policy_;
+  std::uint64_t seed_;
+  int episode_{-1};
+  core::math::Rng rng_;
+  std::uint64_t missing_neighbours_{0};
+};
+
+}  // namespace swarm::robot_agent

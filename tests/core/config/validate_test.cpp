@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/config/run_config.hpp"
+#include "core/config/scenario_config.hpp"
+
+namespace swarm::core::config {
+namespace {
+
+RunConfig Valid() {
+  RunConfig c;
+  FormationConfig f;
+  f.goal_m = {2.0, 0.0};
+  for (double y : {-0.3, 0.3}) f.robots.push_back({{0.0, y}, 0.1});
+  c.scenario.formations.push_back(f);
+  return c;
+}
+
+// The issues of `c` must include one for `field`.
+::testing::AssertionResult HasIssue(const RunConfig& c, const std::string& field) {
+  const ConfigIssues issues = Validate(c);
+  std::string all;
+  for (const ConfigIssue& i : issues) {
+    if (i.field == field) return ::testing::AssertionSuccess();
+    all += ToString(i) + "; ";
+  }
+  return ::testing::AssertionFailure() << "no issue for " << field << ", got: " << all;
+}
+
+TEST(ValidateTest, DefaultsWithOneFormationAreValid) { EXPECT_TRUE(Validate(Valid()).empty()); }
+
+TEST(ValidateTest, RejectsNonPositiveRadius) {
+  RunConfig c = Valid();
+  c.scenario.formations[0].robots[1].radius_m = 0.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].robots[1].radius_m"));
+  c.scenario.formations[0].robots[1].radius_m = -0.1;
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].robots[1].radius_m"));
+  c = Valid();
+  c.scenario.obstacles.radius_m = 0.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.obstacles.radius_m"));
+}
+
+TEST(ValidateTest, RejectsNonPositiveSpeed) {
+  RunConfig c = Valid();
+  c.scenario.unicycle.v_max_mps = 0.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.unicycle.v_max_mps"));
+  c = Valid();
+  c.scenario.obstacles.speed_mps = -1.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.obstacles.speed_mps"));
+}
+
+TEST(ValidateTest, RejectsNonPositiveTimeStep) {
+  RunConfig c = Valid();
+  c.scenario.dt_s = 0.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.dt_s"));
+  c.scenario.dt_s = std::nan("");
+  EXPECT_TRUE(HasIssue(c, "scenario.dt_s"));
+}
+
+TEST(ValidateTest, RejectsAGraphWithoutSpanningTree) {
+  RunConfig c = Valid();
+  c.scenario.formations[0].topology = control::Topology::kCustom;
+  c.scenario.formations[0].adjacency = {{0.0, 0.0}, {0.0, 0.0}};
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].adjacency"));
+  c.scenario.formations[0].adjacency = {{0.0, 0.0}, {1.0, 0.0}};
+  EXPECT_TRUE(Validate(c).empty());
+}
+
+TEST(ValidateTest, RejectsBadAdjacencyShapeAndEntries) {
+  RunConfig c = Valid();
+  c.scenario.formations[0].topology = control::Topology::kCustom;
+  c.scenario.formations[0].adjacency = {{0.0, 1.0}};
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].adjacency"));
+  c.scenario.formations[0].adjacency = {{0.0, -1.0}, {1.0, 0.0}};
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].adjacency[0][1]"));
+  c = Valid();
+  c.scenario.formations[0].adjacency = {{0.0, 1.0}, {1.0, 0.0}};  // named topology + matrix
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].adjacency"));
+}
+
+TEST(ValidateTest, RejectsPatternAndCountMismatch) {
+  RunConfig c = Valid();
+  c.scenario.obstacles.count = 3;  // pattern none
+  EXPECT_TRUE(HasIssue(c, "scenario.obstacles.count"));
+  c.scenario.obstacles.pattern = ObstaclePattern::kSide;
+  EXPECT_TRUE(Validate(c).empty());
+  c.scenario.obstacles.count = 0;
+  EXPECT_TRUE(HasIssue(c, "scenario.obstacles.count"));
+}
+
+TEST(ValidateTest, RejectsTooManyParticipants) {
+  RunConfig c = Valid();
+  FormationConfig big;
+  for (int i = 0; i < kMaxParticipants - 5 - 2 + 1; ++i)
+    big.robots.push_back({{i * 0.5, 5.0}, 0.1});
+  c.scenario.formations.push_back(big);
+  EXPECT_EQ(ParticipantCount(c.scenario), kMaxParticipants + 1);
+  EXPECT_TRUE(HasIssue(c, "scenario.formations"));
+  c.scenario.formations[1].robots.pop_back();
+  EXPECT_TRUE(Validate(c).empty());
+}
+
+TEST(ValidateTest, RejectsEmptyFormationsAndRobots) {
+  RunConfig c = Valid();
+  c.scenario.formations[0].robots.clear();
+  EXPECT_TRUE(HasIssue(c, "scenario.formations[0].robots"));
+  c.scenario.formations.clear();
+  EXPECT_TRUE(HasIssue(c, "scenario.formations"));
+}
+
+TEST(ValidateTest, RejectsBadRunAndRuntimeFields) {
+  RunConfig c = Valid();
+  c.run.episodes = 0;
+  c.runtime.tick_hz = 0.0;
+  c.runtime.command_timeout_ms = 0;
+  c.runtime.neighbour_timeout_ms = -5;
+  c.runtime.discovery_timeout_s = 0.0;
+  c.runtime.domain_id = 231;
+  for (const char* f :
+       {"run.episodes", "runtime.tick_hz", "runtime.command_timeout_ms",
+        "runtime.neighbour_timeout_ms", "runtime.discovery_timeout_s", "runtime.domain_id"}) {
+    EXPECT_TRUE(HasIssue(c, f));
+  }
+}
+
+TEST(ValidateTest, RejectsOutOfRangeGains) {
+  RunConfig c = Valid();
+  c.scenario.consensus.alpha = 1.5;
+  c.scenario.consensus.gamma = 0.0;
+  c.scenario.consensus.beta = -1.0;
+  EXPECT_TRUE(HasIssue(c, "scenario.consensus.alpha"));
+  EXPECT_TRUE(HasIssue(c, "scenario.consensus.gamma"));
+  EXPECT_TRUE(HasIssue(c, "scenario.consensus.beta"));
+}
+
+TEST(ValidateTest, NamesRoundTrip) {
+  for (PolicyKind k : {PolicyKind::kConsensus, PolicyKind::kScripted}) {
+    EXPECT_EQ(PolicyKindFromName(PolicyKindName(k)), k);
+  }
+  for (ObstaclePattern p :
+       {ObstaclePattern::kNone, ObstaclePattern::kOpposite, ObstaclePattern::kSide,
+        ObstaclePattern::kSpread, ObstaclePattern::kRandomCrossing}) {
+    EXPECT_EQ(ObstaclePatternFromName(ObstaclePatternName(p)), p);
+  }
+  EXPECT_FALSE(PolicyKindFromName("bnl").has_value());
+  EXPECT_FALSE(ObstaclePatternFromName("circle").has_value());
+  EXPECT_FALSE(RuntimeModeFromName("fast").has_value());
+}
+
+}  // namespace
+}  // namespace swarm::core::config
