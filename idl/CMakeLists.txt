@@ -1,3 +1,14 @@
-# idl: wire types (swarm.idl via idlc_generate) and the RAII layer over the Cyclone C API.
-# Owned by the DDS runtime work; until it lands this is an empty interface target.
-add_library(bnl_wire INTERFACE)
+# idl: wire types (swarm.idl via idlc_generate) and the RAII layer over the Cyclone C API
+# (participant, topic, reader, writer, waitset, QoS profiles), the per-run Cyclone config, the
+# domain-id claim and core <-> wire conversion. Only this folder and *_node.* files see dds/dds.h.
+idlc_generate(TARGET swarm_idl_types FILES ${CMAKE_CURRENT_SOURCE_DIR}/swarm.idl)
+
+file(GLOB wire_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(bnl_wire STATIC ${wire_sources} ${CMAKE_CURRENT_BINARY_DIR}/swarm.c)
+add_dependencies(bnl_wire swarm_idl_types_generate)
+target_include_directories(bnl_wire PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(bnl_wire PUBLIC CycloneDDS::ddsc bnl_core_formation nlohmann_json::nlohmann_json
+  PRIVATE bnl_warnings)
+# idlc output is C we do not control: keep our warning set away from it.
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/swarm.c PROPERTIES
+  GENERATED TRUE COMPILE_OPTIONS "-w")

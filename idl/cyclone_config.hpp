@@ -1,0 +1,32 @@
+#pragma once
+/// The per-run Cyclone DDS configuration (DDS.md): loopback 127.0.0.1 only, no multicast,
+/// unicast discovery through Peer 127.0.0.1, automatic participant index with
+/// MaxAutoParticipantIndex sized to the run, and for large runs the discovery / heartbeat /
+/// buffer settings DDS.md measured (SPDP 5 s, lease 30 s, heartbeat 2 s, delivery queue 4096,
+/// 4 MiB receive buffer, one receive thread).
+
+#include <string>
+
+namespace swarm::wire {
+
+/// Unicast discovery on one host stops at participant index 118 (DDS.md): at most 119
+/// participants per domain.
+inline constexpr int kMaxParticipantsPerDomain = 119;
+
+/// Runs with more participants than this get the large-swarm tuning. Below it the plain
+/// loopback rules discover faster (DDS.md: 0.3-0.4 s instead of 1.2 s at 20 participants).
+inline constexpr int kLargeRunParticipants = 20;
+
+struct CycloneConfigParams {
+  /// Participants expected in the run (world + agents + orchestrator + learner), >= 1 and
+  /// <= kMaxParticipantsPerDomain.
+  int participants{2};
+  /// Participant-index head room for restarted processes whose old index is still leased.
+  int index_margin{8};
+};
+
+/// The XML for CYCLONEDDS_URI (domain id "any": the domain id is passed to the participant).
+/// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain].
+std::string MakeCycloneConfig(const CycloneConfigParams& params);
+
+}  // namespace swarm::wire

@@ -1,0 +1,103 @@
+#include "idl/entities.hpp"
+
+#include <stdexcept>
+
+namespace swarm::wire {
+
+dds_return_t CheckDds(dds_return_t ret, const char* what) {
+  if (ret < 0) throw std::runtime_error(std::string(what) + ": " + dds_strretcode(ret));
+  return ret;
+}
+
+Qos::Qos() : qos_(dds_create_qos()) {
+  if (qos_ == nullptr) throw std::runtime_error("dds_create_qos: out of memory");
+}
+
+Qos::~Qos() {
+  if (qos_ != nullptr) dds_delete_qos(qos_);
+}
+
+Qos& Qos::operator=(Qos&& other) noexcept {
+  if (this != &other) {
+    if (qos_ != nullptr) dds_delete_qos(qos_);
+    qos_ = std::exchange(other.qos_, nullptr);
+  }
+  return *this;
+}
+
+Entity::~Entity() {
+  // A parent deleted first already took this entity with it; Cyclone then reports
+  // DDS_RETCODE_BAD_PARAMETER, which is expected and ignored.
+  if (handle_ > 0) dds_delete(handle_);
+}
+
+Entity& Entity::operator=(Entity&& other) noexcept {
+  if (this != &other) {
+    if (handle_ > 0) dds_delete(handle_);
+    handle_ = std::exchange(other.handle_, 0);
+  }
+  return *this;
+}
+
+namespace {
+
+Qos PartitionQos(const std::vector<std::string>& partitions) {
+  Qos qos;
+  if (!partitions.empty()) {
+    std::vector<const char*> names;
+    names.reserve(partitions.size());
+    for (const std::string& p : partitions) names.push_back(p.c_str());
+    dds_qset_partition(qos.get(), static_cast<uint32_t>(names.size()), names.data());
+  }
+  return qos;
+}
+
+}  // namespace
+
+Participant::Participant(dds_domainid_t domain_id, const std::string& config_xml)
+    : domain_(config_xml.empty() ? 0
+                                 : CheckDds(dds_create_domain(domain_id, config_xml.c_str()),
+                                            "dds_create_domain")),
+      participant_(CheckDds(dds_create_participant(domain_id, nullptr, nullptr),
+                            "dds_create_participant")) {}
+
+Publisher::Publisher(const Participant& participant, const std::vector<std::string>& partitions)
+    : Entity(
+          CheckDds(dds_create_publisher(participant.get(), PartitionQos(partitions).get(), nullptr),
+                   "dds_create_publisher")) {}
+
+Subscriber::Subscriber(const Participant& participant, const std::vector<std::string>& partitions)
+    : Entity(CheckDds(
+          dds_create_subscriber(participant.get(), PartitionQos(partitions).get(), nullptr),
+          "dds_create_subscriber")) {}
+
+std::uint32_t MatchedReaders(dds_entity_t writer) {
+  dds_publication_matched_status_t status;
+  CheckDds(dds_get_publication_matched_status(writer, &status), "dds_get_publication_matched");
+  return status.current_count;
+}
+
+std::uint32_t MatchedWriters(dds_entity_t reader) {
+  dds_subscription_matched_status_t status;
+  CheckDds(dds_get_subscription_matched_status(reader, &status), "dds_get_subscription_matched");
+  return status.current_count;
+}
+
+WaitSet::WaitSet(const Participant& participant)
+    : waitset_(CheckDds(dds_create_waitset(participant.get()), "dds_create_waitset")) {}
+
+void WaitSet::AttachReader(dds_entity_t reader) {
+  Entity condition(
+      CheckDds(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
+  CheckDds(dds_waitset_attach(waitset_.get(), condition.get(), condition.get()),
+           "dds_waitset_attach");
+  conditions_.push_back(std::move(condition));
+}
+
+bool WaitSet::Wait(std::chrono::nanoseconds timeout) const {
+  const dds_return_t n =
+      CheckDds(dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count()), "dds_waitset_wait");
+  return n > 0;
+}
+
+}  // namespace swarm::wire

@@ -1,0 +1,108 @@
+#include "idl/formation_convert.hpp"
+
+namespace swarm::wire {
+
+namespace cf = core::formation;
+
+void WorldStateMessage::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t phase) {
+  bodies_.resize(snapshot.bodies.size());
+  for (std::size_t i = 0; i < snapshot.bodies.size(); ++i) {
+    const cf::BodyState& b = snapshot.bodies[i];
+    bodies_[i] = swarm_wire_BodyState{static_cast<uint32_t>(b.id),
+                                      static_cast<uint8_t>(b.kind),
+                                      b.p_m.x(),
+                                      b.p_m.y(),
+                                      b.v_mps.x(),
+                                      b.v_mps.y(),
+                                      b.heading_rad,
+                                      b.radius_m};
+  }
+  robots_.resize(snapshot.robots.size());
+  for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
+    const cf::RobotStatus& r = snapshot.robots[i];
+    robots_[i] = swarm_wire_RobotOutcome{static_cast<uint32_t>(r.id), r.reward, r.done, r.collided,
+                                         r.at_goal};
+  }
+  msg_.run_id = snapshot.run_id;
+  msg_.episode = snapshot.episode;
+  msg_.tick = snapshot.tick;
+  msg_.phase = phase;
+  msg_.end = static_cast<uint8_t>(snapshot.end);
+  msg_.held_commands = snapshot.held_commands;
+  // The buffers stay owned here: _release = false tells Cyclone never to free them.
+  msg_.bodies = {static_cast<uint32_t>(bodies_.size()), static_cast<uint32_t>(bodies_.size()),
+                 bodies_.data(), false};
+  msg_.robots = {static_cast<uint32_t>(robots_.size()), static_cast<uint32_t>(robots_.size()),
+                 robots_.data(), false};
+}
+
+cf::WorldSnapshot FromWire(const swarm_wire_WorldState& msg) {
+  cf::WorldSnapshot s;
+  s.run_id = msg.run_id;
+  s.episode = msg.episode;
+  s.tick = msg.tick;
+  s.end = static_cast<cf::EpisodeEnd>(msg.end);
+  s.held_commands = msg.held_commands;
+  s.bodies.resize(msg.bodies._length);
+  for (uint32_t i = 0; i < msg.bodies._length; ++i) {
+    const swarm_wire_BodyState& b = msg.bodies._buffer[i];
+    cf::BodyState& out = s.bodies[i];
+    out.id = static_cast<int>(b.id);
+    out.kind = static_cast<cf::BodyKind>(b.kind);
+    out.p_m = Eigen::Vector2d(b.px, b.py);
+    out.v_mps = Eigen::Vector2d(b.vx, b.vy);
+    out.heading_rad = b.heading;
+    out.radius_m = b.radius;
+  }
+  s.robots.resize(msg.robots._length);
+  for (uint32_t i = 0; i < msg.robots._length; ++i) {
+    const swarm_wire_RobotOutcome& r = msg.robots._buffer[i];
+    s.robots[i] =
+        cf::RobotStatus{static_cast<int>(r.robot_id), r.reward, r.done, r.collided, r.at_goal};
+  }
+  return s;
+}
+
+swarm_wire_AgentState ToWire(const cf::AgentState& state, std::uint64_t run_id, int episode) {
+  return swarm_wire_AgentState{static_cast<uint32_t>(state.robot_id),
+                               run_id,
+                               episode,
+                               state.tick,
+                               state.p_m.x(),
+                               state.p_m.y(),
+                               state.v_mps.x(),
+                               state.v_mps.y()};
+}
+
+cf::AgentState FromWire(const swarm_wire_AgentState& msg) {
+  cf::AgentState s;
+  s.robot_id = static_cast<int>(msg.robot_id);
+  s.tick = msg.tick;
+  s.p_m = Eigen::Vector2d(msg.px, msg.py);
+  s.v_mps = Eigen::Vector2d(msg.vx, msg.vy);
+  return s;
+}
+
+swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int episode) {
+  return swarm_wire_Command{static_cast<uint32_t>(command.robot_id),
+                            run_id,
+                            episode,
+                            command.tick,
+                            command.speed_mps,
+                            command.heading_change_rad,
+                            command.action_index,
+                            command.policy_version};
+}
+
+cf::Command FromWire(const swarm_wire_Command& msg) {
+  cf::Command c;
+  c.robot_id = static_cast<int>(msg.robot_id);
+  c.tick = msg.tick;
+  c.speed_mps = msg.speed;
+  c.heading_change_rad = msg.heading_change;
+  c.action_index = msg.action_index;
+  c.policy_version = msg.policy_version;
+  return c;
+}
+
+}  // namespace swarm::wire

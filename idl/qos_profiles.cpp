@@ -1,0 +1,44 @@
+#include "idl/qos_profiles.hpp"
+
+namespace swarm::wire {
+
+namespace {
+
+// A writer blocks at most this long when its history is full of unacknowledged samples; long
+// enough to ride out a repair, short enough that a stuck peer is reported rather than hung on.
+constexpr dds_duration_t kMaxBlocking = DDS_MSECS(500);
+
+Qos Reliable(dds_history_kind_t history, int depth, dds_durability_kind_t durability) {
+  Qos qos;
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_RELIABLE, kMaxBlocking);
+  dds_qset_history(qos.get(), history, depth);
+  dds_qset_durability(qos.get(), durability);
+  // Samples of one writer are delivered in write order (the lockstep relies on it).
+  dds_qset_destination_order(qos.get(), DDS_DESTINATIONORDER_BY_RECEPTION_TIMESTAMP);
+  return qos;
+}
+
+}  // namespace
+
+Qos WorldStateQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 2, DDS_DURABILITY_VOLATILE); }
+
+Qos WorldStateMonitorQos() {
+  Qos qos;
+  dds_qset_reliability(qos.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_history(qos.get(), DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_durability(qos.get(), DDS_DURABILITY_VOLATILE);
+  dds_qset_destination_order(qos.get(), DDS_DESTINATIONORDER_BY_RECEPTION_TIMESTAMP);
+  return qos;
+}
+
+Qos AgentStateQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 2, DDS_DURABILITY_VOLATILE); }
+
+Qos CommandQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 2, DDS_DURABILITY_VOLATILE); }
+
+Qos ExperienceQos() { return Reliable(DDS_HISTORY_KEEP_ALL, 0, DDS_DURABILITY_VOLATILE); }
+
+Qos PolicyQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
+
+Qos RunControlQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
+
+}  // namespace swarm::wire

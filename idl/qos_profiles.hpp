@@ -1,0 +1,34 @@
+#pragma once
+/// QoS of every swarm topic (DESIGN.md section 3), spelled out in one place. Readers and writers
+/// of a topic use the same profile, so requested/offered QoS always match.
+
+#include "idl/entities.hpp"
+#include "swarm.h"  // idlc-generated wire types (build tree)
+
+namespace swarm::wire {
+
+/// Topic names (DESIGN.md section 3).
+inline constexpr const char* kWorldStateTopic = "swarm/world_state";
+inline constexpr const char* kAgentStateTopic = "swarm/agent_state";
+inline constexpr const char* kCommandTopic = "swarm/command";
+inline constexpr const char* kExperienceTopic = "swarm/experience";
+inline constexpr const char* kPolicyTopic = "swarm/policy";
+inline constexpr const char* kRunControlTopic = "swarm/run_control";
+
+/// swarm/world_state: reliable, volatile, keep-last 2 (one tick in flight plus the next).
+Qos WorldStateQos();
+/// The orchestrator's progress view of world_state: best-effort keep-last 1 (it must never
+/// slow the world down; a reliable writer matches a best-effort reader).
+Qos WorldStateMonitorQos();
+/// swarm/agent_state: reliable, volatile, keep-last 2 per robot instance.
+Qos AgentStateQos();
+/// swarm/command: reliable, volatile, keep-last 2 per robot instance.
+Qos CommandQos();
+/// swarm/experience: reliable, keep-all (the learner must see every transition).
+Qos ExperienceQos();
+/// swarm/policy: reliable, transient-local, keep-last 1 per model (late joiners get the latest).
+Qos PolicyQos();
+/// swarm/run_control: reliable, transient-local, keep-last 1 (a restarted agent reads it).
+Qos RunControlQos();
+
+}  // namespace swarm::wire

@@ -1,0 +1,38 @@
+#pragma once
+/// What the world process reports to the orchestrator at the end of a DDS run: the task metrics
+/// of its RunRecorder plus the runtime figures only the world can measure (tick rate, per-tick
+/// latency, discovery time). Written as JSON to <run>/logs/world_stats.json; the orchestrator
+/// folds it into metrics.json (DESIGN.md section 5).
+
+#include <filesystem>
+#include <span>
+#include <string>
+
+#include "core/formation/metrics.hpp"
+
+namespace swarm::wire {
+
+struct WorldRunStats {
+  core::formation::RunMetrics metrics;
+  double loop_seconds{0.0};         ///< wall time of the episode loop [s]
+  double ticks_per_second{0.0};     ///< metrics.ticks / loop_seconds
+  double discovery_seconds{0.0};    ///< launch of the run -> readiness barrier passed [s]
+  double tick_latency_p50_us{0.0};  ///< world_state(k) written -> last command(k) taken [us]
+  double tick_latency_p99_us{0.0};
+  double tick_latency_max_us{0.0};
+  std::uint64_t held_commands{0};  ///< commands that timed out and were held, whole run
+  /// Most remote endpoints matched at once by the world's world_state writer (readers) and
+  /// command reader (writers): agents (+ the orchestrator's monitor), never another run's.
+  std::uint32_t peak_world_state_readers{0};
+  std::uint32_t peak_command_writers{0};
+  std::string mode;  ///< "lockstep" | "realtime"
+};
+
+/// The q-quantile (q in [0, 1]) of `values` by nearest rank; 0 for no values. Copies the input.
+double Quantile(std::span<const double> values, double q);
+
+/// Writes / reads the JSON file. Throws std::runtime_error on I/O or parse failure.
+void WriteWorldRunStats(const WorldRunStats& stats, const std::filesystem::path& path);
+WorldRunStats ReadWorldRunStats(const std::filesystem::path& path);
+
+}  // namespace swarm::wire

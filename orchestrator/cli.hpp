@@ -1,0 +1,44 @@
+#pragma once
+/// The `swarm` command line (DESIGN.md section 5):
+///   swarm run CONFIG --out DIR [--transport dds|inproc] [--policy NAME] [--episodes N]
+///             [--seed N] [--progress auto|on|off]
+///   swarm validate CONFIG
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <variant>
+
+#include "core/config/run_config.hpp"
+
+namespace swarm::orchestrator {
+
+enum class Transport { kDds, kInproc };
+
+struct RunOptions {
+  std::filesystem::path config;
+  std::filesystem::path out_dir;
+  Transport transport{Transport::kDds};
+  std::optional<std::string> policy;  ///< overrides run.policy
+  std::optional<int> episodes;        ///< overrides run.episodes
+  std::optional<std::uint64_t> seed;  ///< overrides run.seed
+  std::string progress{"auto"};       ///< live progress line: auto (if a terminal), on, off
+};
+
+struct CliCommand {
+  enum class Verb { kRun, kValidate };
+  Verb verb{Verb::kRun};
+  RunOptions options;
+};
+
+/// Parses the command line. Returns the exit code instead when nothing is to be run (--help:
+/// 0, usage error: 2, with CLI11's message printed).
+std::variant<CliCommand, int> ParseCli(int argc, char** argv);
+
+/// Applies the command-line overrides to a loaded config and validates the result. Throws
+/// ConfigError (file "command line", field "--policy" / "--episodes" / the config path) when an
+/// override is invalid.
+void ApplyOverrides(const RunOptions& options, core::config::RunConfig* config);
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,44 @@
+#pragma once
+/// The run report: metrics.json (DESIGN.md section 5 fields plus runtime figures) and the
+/// trajectory plot of the run folder.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/formation/metrics.hpp"
+
+namespace swarm::orchestrator {
+
+/// Figures only a DDS run has (measured by the world process, idl/run_stats.hpp).
+struct DdsFigures {
+  int domain_id{0};
+  double discovery_seconds{0.0};    ///< launch -> every participant matched [s]
+  double tick_latency_p50_us{0.0};  ///< world_state(k) written -> last command(k) [us]
+  double tick_latency_p99_us{0.0};
+  double tick_latency_max_us{0.0};
+  std::uint64_t held_commands{0};             ///< commands that timed out and were held
+  std::string mode;                           ///< lockstep | realtime
+  std::uint32_t peak_world_state_readers{0};  ///< see idl/run_stats.hpp
+  std::uint32_t peak_command_writers{0};
+};
+
+struct RunReport {
+  core::formation::RunMetrics metrics;
+  double ticks_per_second{0.0};  ///< metrics.ticks / time spent in the episode loop
+  double wall_seconds{0.0};      ///< whole command, launch to report
+  std::string transport;         ///< dds | inproc
+  int processes{1};              ///< world + agents (dds) or 1 (inproc)
+  int restarts{0};               ///< crashed agents restarted by the supervisor
+  std::optional<DdsFigures> dds;
+};
+
+/// Writes metrics.json. Throws std::runtime_error if the file cannot be written.
+void WriteMetricsJson(const RunReport& report, const std::filesystem::path& path);
+
+/// Draws out_dir/plots/trajectories.png with tools/plot_trajectories.py when /usr/bin/python3
+/// and matplotlib are available (script looked up next to the build tree of `exe_dir`).
+/// Returns false (and leaves a note in out_dir/logs/plot.log) if it could not.
+bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir);
+
+}  // namespace swarm::orchestrator

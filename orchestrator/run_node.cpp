@@ -1,0 +1,176 @@
+#include "orchestrator/run_node.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <iostream>
+#include <thread>
+
+#include "core/formation/types.hpp"
+#include "idl/cyclone_config.hpp"
+#include "idl/domain_claim.hpp"
+#include "idl/entities.hpp"
+#include "idl/qos_profiles.hpp"
+#include "idl/run_stats.hpp"
+#include "orchestrator/launch_plan.hpp"
+#include "orchestrator/progress.hpp"
+
+namespace swarm::orchestrator {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::int64_t UnixNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// Unique per run on this host: pid and launch time (not a random stream: it never touches
+// results, it only tells samples of different runs apart).
+std::uint64_t MakeRunId(std::int64_t launch_ns) {
+  return (static_cast<std::uint64_t>(getpid()) << 40) ^ static_cast<std::uint64_t>(launch_ns);
+}
+
+struct OrchestratorEndpoints {
+  OrchestratorEndpoints(int domain_id, const std::string& xml)
+      : participant(domain_id, xml),
+        run_control_topic(participant, wire::kRunControlTopic, &swarm_wire_RunControl_desc,
+                          wire::RunControlQos()),
+        world_state_topic(participant, wire::kWorldStateTopic, &swarm_wire_WorldState_desc,
+                          wire::WorldStateQos()),
+        publisher(participant, {}),
+        subscriber(participant, {}),
+        run_control(publisher, run_control_topic, wire::RunControlQos()),
+        world_state(subscriber, world_state_topic, wire::WorldStateMonitorQos()) {}
+  wire::Participant participant;
+  wire::Topic<swarm_wire_RunControl> run_control_topic;
+  wire::Topic<swarm_wire_WorldState> world_state_topic;
+  wire::Publisher publisher;
+  wire::Subscriber subscriber;
+  wire::Writer<swarm_wire_RunControl> run_control;
+  wire::Reader<swarm_wire_WorldState> world_state;
+};
+
+void SendControl(const OrchestratorEndpoints& ep, std::uint64_t run_id, std::uint8_t command,
+                 const core::config::RunConfig& config) {
+  swarm_wire_RunControl m{};
+  m.run_id = run_id;
+  m.command = command;
+  m.episode_budget = config.run.episodes;
+  m.mode = config.runtime.mode == core::config::RuntimeMode::kRealtime ? swarm_wire_kModeRealtime
+                                                                       : swarm_wire_kModeLockstep;
+  ep.run_control.Write(m);
+}
+
+// Progress from the monitor view of world_state: ticks counted per (episode, tick) seen.
+struct ProgressState {
+  int episode{0};
+  int last_tick{0};
+  std::int64_t ticks_before_episode{0};
+  int collisions{0};
+  int last_counted_end_episode{-1};
+};
+
+void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s) {
+  ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
+    if (m.run_id != run_id) return;
+    if (m.episode != s->episode) {
+      s->ticks_before_episode += s->last_tick;
+      s->episode = m.episode;
+    }
+    s->last_tick = m.tick;
+    if (m.end == static_cast<std::uint8_t>(core::formation::EpisodeEnd::kCollision) &&
+        s->last_counted_end_episode != m.episode) {
+      ++s->collisions;
+      s->last_counted_end_episode = m.episode;
+    }
+  });
+}
+
+}  // namespace
+
+DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions& options,
+                         const std::filesystem::path& bin_dir, const SignalWatch& signals) {
+  const auto started = Clock::now();
+  const std::int64_t launch_ns = UnixNowNs();
+  const std::uint64_t run_id = MakeRunId(launch_ns);
+  wire::DomainClaim claim(config.runtime.domain_id.value_or(-1));
+  wire::CycloneConfigParams cyclone;
+  cyclone.participants = LaunchedParticipants(config);
+  const std::string xml = wire::MakeCycloneConfig(cyclone);
+
+  OrchestratorEndpoints ep(claim.domain_id(), xml);
+  // START is transient-local: processes that match later still receive it.
+  SendControl(ep, run_id, swarm_wire_kControlStart, config);
+
+  LaunchParams params;
+  params.bin_dir = bin_dir;
+  params.out_dir = options.out_dir;
+  params.config_yaml = options.out_dir / "config.yaml";
+  params.domain_id = claim.domain_id();
+  params.run_id = run_id;
+  params.launch_unix_ns = launch_ns;
+  params.cyclone_xml = xml;
+  Supervisor supervisor;
+  for (ProcessSpec& spec : MakeLaunchPlan(config, params)) supervisor.Spawn(std::move(spec));
+  constexpr int kWorld = 0;
+
+  DdsRunOutcome outcome;
+  ProgressLine progress(options.progress, config.run.episodes);
+  ProgressState state;
+  for (;;) {
+    if (const int sig = signals.Pending(); sig != 0) {
+      progress.Finish();
+      std::cerr << "swarm: signal " << sig << ", stopping every process\n";
+      SendControl(ep, run_id, swarm_wire_kControlStop, config);
+      supervisor.TerminateAll(std::chrono::milliseconds(2000));
+      outcome.exit_code = 130;
+      return outcome;
+    }
+    supervisor.Poll(/*allow_restart=*/true);
+    if (supervisor.State(kWorld) != ChildState::kRunning) break;
+    UpdateProgress(ep, run_id, &state);
+    progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  progress.Finish();
+
+  const int world_status = supervisor.ExitStatus(kWorld);
+  // Agents leave on the world's run-end sample; STOP catches any that missed it.
+  SendControl(ep, run_id, swarm_wire_kControlStop, config);
+  if (!supervisor.WaitAll(std::chrono::milliseconds(5000))) {
+    supervisor.TerminateAll(std::chrono::milliseconds(2000));
+  }
+  if (world_status != 0) {
+    std::cerr << "swarm: the world process failed (status " << world_status << "); see "
+              << (options.out_dir / "logs" / "world.log").string() << "\n";
+    outcome.exit_code = world_status == 3 ? 3 : 1;
+    return outcome;
+  }
+
+  const wire::WorldRunStats stats =
+      wire::ReadWorldRunStats(options.out_dir / "logs" / "world_stats.json");
+  RunReport& r = outcome.report;
+  r.metrics = stats.metrics;
+  r.ticks_per_second = stats.ticks_per_second;
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
+  r.transport = "dds";
+  r.processes = supervisor.NumChildren();
+  r.restarts = supervisor.Restarts();
+  DdsFigures dds;
+  dds.domain_id = claim.domain_id();
+  dds.discovery_seconds = stats.discovery_seconds;
+  dds.tick_latency_p50_us = stats.tick_latency_p50_us;
+  dds.tick_latency_p99_us = stats.tick_latency_p99_us;
+  dds.tick_latency_max_us = stats.tick_latency_max_us;
+  dds.held_commands = stats.held_commands;
+  dds.mode = stats.mode;
+  dds.peak_world_state_readers = stats.peak_world_state_readers;
+  dds.peak_command_writers = stats.peak_command_writers;
+  r.dds = dds;
+  return outcome;
+}
+
+}  // namespace swarm::orchestrator

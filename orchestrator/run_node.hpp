@@ -1,0 +1,28 @@
+#pragma once
+/// `swarm run --transport dds`: claims a domain id, generates the Cyclone config, launches and
+/// supervises the world and agent processes, publishes run_control, shows progress and collects
+/// the world's figures into a RunReport.
+///
+/// The orchestrator is itself a participant with two endpoints: a run_control writer
+/// (transient-local, so a restarted agent still sees it) and a best-effort world_state reader
+/// for the progress line (it never slows the world down).
+
+#include <filesystem>
+
+#include "core/config/run_config.hpp"
+#include "orchestrator/cli.hpp"
+#include "orchestrator/report.hpp"
+#include "orchestrator/supervisor.hpp"
+
+namespace swarm::orchestrator {
+
+struct DdsRunOutcome {
+  int exit_code{0};  ///< 0 ok; 1 the world failed; 3 discovery timeout; 130 interrupted
+  RunReport report;  ///< valid when exit_code == 0
+};
+
+/// Runs `config` (already resolved and written to out_dir/config.yaml) over DDS.
+DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions& options,
+                         const std::filesystem::path& bin_dir, const SignalWatch& signals);
+
+}  // namespace swarm::orchestrator

@@ -1,0 +1,41 @@
+#pragma once
+/// One robot agent over DDS (exe swarm-agent): answers every world_state(k) with its
+/// agent_state(k) to its graph out-neighbours, waits (bounded) for its in-neighbours'
+/// agent_state(k), and publishes command(k) computed by RobotAgent (Eq. 13-14).
+///
+/// Endpoints (at most 3 readers + 2 writers, DDS.md): readers swarm/world_state,
+/// swarm/run_control and swarm/agent_state (only with in-neighbours); writers swarm/command and
+/// swarm/agent_state (only with out-neighbours).
+///
+/// Neighbour exchange: one DDS partition per robot ("swarm.robot.<id>"). Each agent writes its
+/// agent_state in its own partition and reads the partitions of its in-neighbours N_i only. The
+/// restriction is applied at discovery time, so a writer sends only to the readers of its
+/// out-neighbours and an agent is never woken by a non-neighbour. A content filter would keep
+/// every agent_state flowing to every agent (Cyclone 0.10 filters in the receiving reader),
+/// i.e. N^2 samples per tick, and a keyed-topic-per-robot design would multiply the endpoints
+/// that discovery has to announce.
+
+#include <cstdint>
+#include <string>
+
+#include "core/config/run_config.hpp"
+
+namespace swarm::robot_agent {
+
+struct AgentNodeOptions {
+  int domain_id{0};
+  std::uint64_t run_id{0};
+  int robot_id{0};
+  /// A restarted agent joins a running world: it waits only for the world's endpoints, not for
+  /// every neighbour (some may be down too), and starts with the next world_state.
+  bool rejoin{false};
+};
+
+/// Partition of robot `robot_id`'s agent_state.
+std::string AgentStatePartition(int robot_id);
+
+/// Runs until the world announces the end of the run (exit code 0) or the orchestrator sends
+/// STOP (0). Returns 3 if the readiness barrier times out. Throws on DDS errors.
+int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& options);
+
+}  // namespace swarm::robot_agent

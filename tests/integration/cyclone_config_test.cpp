@@ -1,0 +1,51 @@
+// The generated Cyclone configuration keeps every run on loopback, unicast, and sized.
+#include "idl/cyclone_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "idl/domain_claim.hpp"
+#include "idl/entities.hpp"
+
+namespace swarm::wire {
+namespace {
+
+bool Has(const std::string& xml, const std::string& part) {
+  return xml.find(part) != std::string::npos;
+}
+
+TEST(CycloneConfig, LoopbackUnicastOnly) {
+  const std::string xml = MakeCycloneConfig({.participants = 6, .index_margin = 8});
+  EXPECT_TRUE(Has(xml, "<NetworkInterface address=\"127.0.0.1\"/>"));
+  EXPECT_TRUE(Has(xml, "<AllowMulticast>false</AllowMulticast>"));
+  EXPECT_TRUE(Has(xml, "<Peer address=\"127.0.0.1\"/>"));
+  EXPECT_TRUE(Has(xml, "<ParticipantIndex>auto</ParticipantIndex>"));
+  EXPECT_TRUE(Has(xml, "<MaxAutoParticipantIndex>14</MaxAutoParticipantIndex>"));
+  EXPECT_FALSE(Has(xml, "SPDPInterval"));  // small runs keep the fast defaults
+}
+
+TEST(CycloneConfig, LargeRunsGetTheSwarmTuningAndACappedIndex) {
+  const std::string xml = MakeCycloneConfig({.participants = 66, .index_margin = 8});
+  EXPECT_TRUE(Has(xml, "<MaxAutoParticipantIndex>74</MaxAutoParticipantIndex>"));
+  EXPECT_TRUE(Has(xml, "<SPDPInterval>5s</SPDPInterval>"));
+  EXPECT_TRUE(Has(xml, "<HeartbeatInterval>2s</HeartbeatInterval>"));
+  EXPECT_TRUE(Has(xml, "<DeliveryQueueMaxSamples>4096</DeliveryQueueMaxSamples>"));
+  const std::string full = MakeCycloneConfig({.participants = 119, .index_margin = 8});
+  EXPECT_TRUE(Has(full, "<MaxAutoParticipantIndex>118</MaxAutoParticipantIndex>"));
+  EXPECT_THROW(MakeCycloneConfig({.participants = 120}), std::invalid_argument);
+  EXPECT_THROW(MakeCycloneConfig({.participants = 0}), std::invalid_argument);
+}
+
+TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
+  // A domain created from the text must come up (Cyclone rejects unknown or malformed elements).
+  const DomainClaim claim(-1, 200);
+  for (int participants : {4, 66}) {
+    const Participant p(claim.domain_id(), MakeCycloneConfig({.participants = participants}));
+    EXPECT_GT(p.get(), 0);
+  }
+}
+
+}  // namespace
+}  // namespace swarm::wire

@@ -1,0 +1,46 @@
+#pragma once
+/// Test helper: runs a command with a time limit and captures its output.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+namespace swarm::integration {
+
+struct ProcessResult {
+  int exit_code{-1};   ///< exit status, or -signal, or -1000 on timeout (the process is killed)
+  std::string output;  ///< stdout and stderr interleaved
+};
+
+/// A started process whose output goes to a temporary file.
+class Process {
+ public:
+  explicit Process(const std::vector<std::string>& argv);
+  ~Process();  ///< kills (SIGKILL) and reaps it if still running
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  pid_t pid() const { return pid_; }
+  /// Waits at most `timeout`; kills the process on timeout.
+  ProcessResult Wait(std::chrono::milliseconds timeout);
+
+ private:
+  pid_t pid_{-1};
+  bool reaped_{false};
+  std::string output_path_;
+};
+
+/// Runs to completion (bounded by `timeout`).
+ProcessResult RunProcess(const std::vector<std::string>& argv, std::chrono::milliseconds timeout);
+
+/// Pids of the direct children of `parent` whose command line contains every one of `words`.
+std::vector<pid_t> ChildPids(pid_t parent, const std::vector<std::string>& words);
+
+/// Whole file as a string ("" if missing).
+std::string ReadFile(const std::string& path);
+
+/// A fresh empty directory under the system temp dir.
+std::string MakeTempDir(const std::string& tag);
+
+}  // namespace swarm::integration

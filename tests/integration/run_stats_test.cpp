@@ -1,0 +1,58 @@
+// The world -> orchestrator report file and its quantiles.
+#include "idl/run_stats.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <vector>
+
+#include "process_runner.hpp"
+
+namespace swarm::wire {
+namespace {
+
+TEST(RunStats, QuantileIsTheNearestRank) {
+  const std::vector<double> v = {5, 1, 4, 2, 3, 10, 9, 8, 7, 6};
+  EXPECT_EQ(Quantile(v, 0.5), 5.0);
+  EXPECT_EQ(Quantile(v, 0.99), 10.0);
+  EXPECT_EQ(Quantile(v, 0.0), 1.0);
+  EXPECT_EQ(Quantile(v, 1.0), 10.0);
+  EXPECT_EQ(Quantile(v, 0.11), 2.0);  // ceil(1.1) = 2nd smallest
+  EXPECT_EQ(Quantile({}, 0.5), 0.0);
+  EXPECT_THROW(Quantile(v, 1.5), std::invalid_argument);
+}
+
+TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
+  WorldRunStats s;
+  s.metrics.episodes = 3;
+  s.metrics.success_rate = 2.0 / 3.0;
+  s.metrics.ticks = 123456789012;
+  s.metrics.min_separation_m = std::numeric_limits<double>::infinity();
+  s.metrics.mean_formation_error_m = 0.1 + 0.2;
+  s.discovery_seconds = 1.25;
+  s.tick_latency_p99_us = 987.5;
+  s.held_commands = 7;
+  s.peak_command_writers = 64;
+  s.mode = "realtime";
+  const std::string dir = integration::MakeTempDir("stats");
+  const std::filesystem::path path = std::filesystem::path(dir) / "s.json";
+  WriteWorldRunStats(s, path);
+  const WorldRunStats r = ReadWorldRunStats(path);
+  EXPECT_EQ(r.metrics.episodes, 3);
+  EXPECT_EQ(r.metrics.success_rate, s.metrics.success_rate);  // exact: JSON keeps 17 digits
+  EXPECT_EQ(r.metrics.ticks, s.metrics.ticks);
+  EXPECT_TRUE(std::isinf(r.metrics.min_separation_m));
+  EXPECT_EQ(r.metrics.mean_formation_error_m, s.metrics.mean_formation_error_m);
+  EXPECT_EQ(r.discovery_seconds, 1.25);
+  EXPECT_EQ(r.tick_latency_p99_us, 987.5);
+  EXPECT_EQ(r.held_commands, 7u);
+  EXPECT_EQ(r.peak_command_writers, 64u);
+  EXPECT_EQ(r.mode, "realtime");
+  EXPECT_THROW(ReadWorldRunStats(path.string() + ".missing"), std::runtime_error);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarm::wire

@@ -1,0 +1,266 @@
+#include "world_sim/world_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "idl/entities.hpp"
+#include "idl/formation_convert.hpp"
+#include "idl/qos_profiles.hpp"
+#include "idl/run_stats.hpp"
+#include "world_sim/run_recorder.hpp"
+#include "world_sim/world.hpp"
+
+namespace swarm::world_sim {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace cf = core::formation;
+
+// The world's endpoints: one writer, two readers (see world_node.hpp).
+struct WorldEndpoints {
+  explicit WorldEndpoints(int domain_id)
+      : participant(domain_id),
+        world_state_topic(participant, wire::kWorldStateTopic, &swarm_wire_WorldState_desc,
+                          wire::WorldStateQos()),
+        command_topic(participant, wire::kCommandTopic, &swarm_wire_Command_desc,
+                      wire::CommandQos()),
+        run_control_topic(participant, wire::kRunControlTopic, &swarm_wire_RunControl_desc,
+                          wire::RunControlQos()),
+        publisher(participant, {}),
+        subscriber(participant, {}),
+        world_state(publisher, world_state_topic, wire::WorldStateQos()),
+        commands(subscriber, command_topic, wire::CommandQos()),
+        run_control(subscriber, run_control_topic, wire::RunControlQos()),
+        waitset(participant) {
+    waitset.AttachReader(commands.get());
+    waitset.AttachReader(run_control.get());
+  }
+  wire::Participant participant;
+  wire::Topic<swarm_wire_WorldState> world_state_topic;
+  wire::Topic<swarm_wire_Command> command_topic;
+  wire::Topic<swarm_wire_RunControl> run_control_topic;
+  wire::Publisher publisher;
+  wire::Subscriber subscriber;
+  wire::Writer<swarm_wire_WorldState> world_state;
+  wire::Reader<swarm_wire_Command> commands;
+  wire::Reader<swarm_wire_RunControl> run_control;
+  wire::WaitSet waitset;
+};
+
+// Commands of the tick in progress, plus the readiness announcements and run control.
+class Inbox {
+ public:
+  Inbox(int robots, std::uint64_t run_id)
+      : run_id_(run_id), ready_(robots, false), pending_(robots) {}
+
+  void Expect(int episode, int tick) {
+    episode_ = episode;
+    tick_ = tick;
+    for (auto& p : pending_) p.reset();
+    received_ = 0;
+  }
+
+  void Drain(const WorldEndpoints& ep) {
+    ep.commands.TakeAll([this](const swarm_wire_Command& m) {
+      if (m.run_id != run_id_ || m.robot_id >= ready_.size()) return;
+      if (m.tick < 0) {
+        ready_[m.robot_id] = true;
+        return;
+      }
+      // Anything not for the current tick is late (its tick already timed out): drop it.
+      if (m.episode != episode_ || m.tick != tick_ || pending_[m.robot_id]) return;
+      pending_[m.robot_id] = wire::FromWire(m);
+      ++received_;
+    });
+    ep.run_control.TakeAll([this](const swarm_wire_RunControl& m) {
+      if (m.run_id != run_id_) return;
+      if (m.command == swarm_wire_kControlStart) started_ = true;
+      if (m.command == swarm_wire_kControlStop) stopped_ = true;
+    });
+  }
+
+  bool AllReady() const { return NotReady().empty(); }
+  std::vector<int> NotReady() const {
+    std::vector<int> missing;
+    for (std::size_t i = 0; i < ready_.size(); ++i) {
+      if (!ready_[i]) missing.push_back(static_cast<int>(i));
+    }
+    return missing;
+  }
+  bool AllReceived() const { return received_ == static_cast<int>(pending_.size()); }
+  bool Started() const { return started_; }
+  bool Stopped() const { return stopped_; }
+
+  // Received commands in robot id order (World::Step accepts any order; id order keeps it
+  // identical to the in-process runner anyway).
+  std::vector<cf::Command> Commands() const {
+    std::vector<cf::Command> out;
+    out.reserve(received_);
+    for (const auto& p : pending_) {
+      if (p) out.push_back(*p);
+    }
+    return out;
+  }
+
+ private:
+  std::uint64_t run_id_;
+  std::vector<bool> ready_;
+  std::vector<std::optional<cf::Command>> pending_;
+  int episode_{-1};
+  int tick_{-1};
+  int received_{0};
+  bool started_{false};
+  bool stopped_{false};
+};
+
+double SecondsSinceLaunch(std::int64_t launch_unix_ns) {
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
+  return static_cast<double>(now_ns - launch_unix_ns) * 1e-9;
+}
+
+std::string JoinIds(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) {
+    if (!s.empty()) s += ',';
+    s += std::to_string(id);
+  }
+  return s;
+}
+
+// Readiness barrier (world_node.hpp). Returns false on timeout or stop.
+bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
+                    const core::config::RuntimeConfig& runtime) {
+  const auto deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                         std::chrono::duration<double>(runtime.discovery_timeout_s));
+  const auto n = static_cast<std::uint32_t>(robots);
+  for (;;) {
+    inbox.Drain(ep);
+    if (inbox.Stopped()) return false;
+    // Matched counts are polled: status changes do not wake a read-condition waitset. The
+    // world_state readers are the n agents plus the orchestrator's monitor.
+    if (inbox.Started() && inbox.AllReady() && ep.world_state.Matched() >= n + 1 &&
+        ep.commands.Matched() >= n) {
+      return true;
+    }
+    if (Clock::now() >= deadline) {
+      spdlog::error(
+          "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
+          "matched {}/{}, robots not ready: [{}], run_control START {}",
+          runtime.discovery_timeout_s, ep.world_state.Matched(), n + 1, ep.commands.Matched(), n,
+          JoinIds(inbox.NotReady()), inbox.Started() ? "received" : "missing");
+      return false;
+    }
+    ep.waitset.Wait(std::chrono::milliseconds(20));
+  }
+}
+
+}  // namespace
+
+int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& options) {
+  const std::int64_t launch_ns = options.launch_unix_ns != 0
+                                     ? options.launch_unix_ns
+                                     : std::chrono::duration_cast<std::chrono::nanoseconds>(
+                                           std::chrono::system_clock::now().time_since_epoch())
+                                           .count();
+  World world(config.scenario, config.run.seed, options.run_id);
+  const int robots = world.Layout().robot_count;
+  WorldEndpoints ep(options.domain_id);
+  Inbox inbox(robots, options.run_id);
+  spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
+               options.run_id, robots);
+  if (!AwaitReadiness(ep, inbox, robots, config.runtime)) {
+    return inbox.Stopped() ? 4 : 3;
+  }
+  wire::WorldRunStats stats;
+  stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
+  spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots,
+               stats.discovery_seconds);
+
+  const bool realtime = config.runtime.mode == core::config::RuntimeMode::kRealtime;
+  stats.mode = realtime ? "realtime" : "lockstep";
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(1.0 / config.runtime.tick_hz));
+  const auto command_timeout = std::chrono::milliseconds(config.runtime.command_timeout_ms);
+
+  const auto note_matches = [&ep, &stats] {
+    stats.peak_world_state_readers =
+        std::max(stats.peak_world_state_readers, ep.world_state.Matched());
+    stats.peak_command_writers = std::max(stats.peak_command_writers, ep.commands.Matched());
+  };
+  note_matches();
+  RunRecorder recorder(config.scenario);
+  wire::WorldStateMessage msg;
+  std::vector<double> latencies_us;
+  const auto loop_start = Clock::now();
+  auto next_tick = loop_start;
+  bool stopped = false;
+  for (int episode = 0; episode < config.run.episodes && !stopped; ++episode) {
+    world.ResetEpisode(episode);
+    recorder.Record(world.Snapshot());
+    while (!world.EpisodeDone()) {
+      const cf::WorldSnapshot& snapshot = world.Snapshot();
+      inbox.Expect(snapshot.episode, snapshot.tick);
+      msg.Fill(snapshot, swarm_wire_kPhaseTick);
+      const auto published = Clock::now();
+      ep.world_state.Write(msg.msg());
+      next_tick = realtime ? next_tick + period : published;
+      const auto deadline = realtime ? next_tick : published + command_timeout;
+      for (;;) {
+        inbox.Drain(ep);
+        if (inbox.AllReceived() || inbox.Stopped()) break;
+        const auto now = Clock::now();
+        if (now >= deadline) break;
+        ep.waitset.Wait(deadline - now);
+      }
+      latencies_us.push_back(
+          std::chrono::duration<double, std::micro>(Clock::now() - published).count());
+      if (inbox.Stopped()) {
+        stopped = true;
+        break;
+      }
+      const StepReport report = world.Step(inbox.Commands());
+      stats.held_commands += static_cast<std::uint64_t>(report.held_commands);
+      if (realtime) std::this_thread::sleep_until(next_tick);
+      recorder.Record(world.Snapshot());
+    }
+    note_matches();
+    // The final snapshot of an episode needs no commands; it goes out for the monitors.
+    msg.Fill(world.Snapshot(), swarm_wire_kPhaseTick);
+    ep.world_state.Write(msg.msg());
+  }
+  recorder.EndEpisode();
+  stats.loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+
+  msg.Fill(world.Snapshot(), swarm_wire_kPhaseRunEnd);
+  ep.world_state.Write(msg.msg());
+  ep.world_state.WaitForAcks(std::chrono::seconds(2));
+
+  stats.metrics = recorder.Metrics();
+  stats.ticks_per_second = stats.loop_seconds > 0.0
+                               ? static_cast<double>(stats.metrics.ticks) / stats.loop_seconds
+                               : 0.0;
+  stats.tick_latency_p50_us = wire::Quantile(latencies_us, 0.5);
+  stats.tick_latency_p99_us = wire::Quantile(latencies_us, 0.99);
+  stats.tick_latency_max_us = wire::Quantile(latencies_us, 1.0);
+  recorder.WriteTrajectoriesCsv(options.out_dir / "trajectories.csv");
+  recorder.WriteEpisodesCsv(options.out_dir / "episodes.csv");
+  std::filesystem::create_directories(options.out_dir / "logs");
+  wire::WriteWorldRunStats(stats, options.out_dir / "logs" / "world_stats.json");
+  spdlog::info(
+      "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
+      "p99 {:.0f} us, {} held commands",
+      stats.metrics.episodes, stats.metrics.ticks, stats.loop_seconds, stats.ticks_per_second,
+      stats.tick_latency_p50_us, stats.tick_latency_p99_us, stats.held_commands);
+  return stopped ? 4 : 0;
+}
+
+}  // namespace swarm::world_sim

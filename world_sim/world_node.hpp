@@ -1,0 +1,37 @@
+#pragma once
+/// The world process over DDS (exe swarm-world): owns the World, runs the tick protocol of
+/// DESIGN.md section 3 and writes trajectories.csv, episodes.csv and logs/world_stats.json.
+///
+/// Endpoints (kept few, DDS.md: discovery cost grows with endpoints): one writer
+/// (swarm/world_state) and two readers (swarm/command, swarm/run_control), default partition.
+///
+/// Readiness barrier: ticking starts only when the world_state writer has matched every agent's
+/// reader and the orchestrator's monitor, the command reader has matched every agent's writer,
+/// every agent has announced itself with a tick = -1 command (sent once its own endpoints are
+/// matched) and the orchestrator's START has arrived. If that does not happen within
+/// runtime.discovery_timeout_s the node fails with a message naming the missing robots.
+///
+/// Lockstep: after writing world_state(k) the world waits up to runtime.command_timeout_ms for
+/// command(k) of every robot; a missing one is held (World::Step) and counted, never waited on
+/// forever. Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
+/// arrived by the next tick time are used.
+
+#include <cstdint>
+#include <filesystem>
+
+#include "core/config/run_config.hpp"
+
+namespace swarm::world_sim {
+
+struct WorldNodeOptions {
+  int domain_id{0};                ///< DDS domain claimed by the orchestrator
+  std::uint64_t run_id{0};         ///< stamped into every sample; others' samples are dropped
+  std::filesystem::path out_dir;   ///< run folder (must exist)
+  std::int64_t launch_unix_ns{0};  ///< when the orchestrator started launching (0 = now)
+};
+
+/// Runs the whole run. Returns the process exit code: 0 done, 3 discovery timeout, 4 stopped by
+/// the orchestrator before the end. Throws on DDS or I/O errors.
+int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& options);
+
+}  // namespace swarm::world_sim
