@@ -6,36 +6,18 @@
 #include <stdexcept>
 #include <vector>
 
+#include "orchestrator/run_stats.hpp"
 #include "orchestrator/supervisor.hpp"
 
 namespace swarm::orchestrator {
 
-namespace {
-
-// JSON has no infinity (a single-body run has no separation): write null.
-nlohmann::json Finite(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
-
-}  // namespace
-
 void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
-  const core::formation::RunMetrics& m = r.metrics;
-  nlohmann::json j = {
-      {"episodes", m.episodes},
-      {"success_rate", m.success_rate},
-      {"collision_rate", m.collision_rate},
-      {"timeout_rate", m.timeout_rate},
-      {"mean_time_to_goal_s", m.mean_time_to_goal_s},
-      {"mean_formation_error_m", m.mean_formation_error_m},
-      {"min_separation_m", Finite(m.min_separation_m)},
-      {"ticks", m.ticks},
-      {"ticks_per_second", r.ticks_per_second},
-      {"transport", r.transport},
-      {"processes", r.processes},
-      {"restarts", r.restarts},
-      {"held_commands", m.held_commands},
-      {"mean_return", m.mean_return},
-      {"wall_seconds", r.wall_seconds},
-  };
+  nlohmann::json j = RunMetricsToJson(r.metrics);
+  j["ticks_per_second"] = r.ticks_per_second;
+  j["transport"] = r.transport;
+  j["processes"] = r.processes;
+  j["restarts"] = r.restarts;
+  j["wall_seconds"] = r.wall_seconds;
   if (r.dds) {
     j["dds"] = {
         {"domain_id", r.dds->domain_id},

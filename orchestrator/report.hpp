@@ -10,7 +10,7 @@
 
 namespace swarm::orchestrator {
 
-/// Figures only a DDS run has (measured by the world process, idl/run_stats.hpp).
+/// Figures only a DDS run has (measured by the world process, orchestrator/run_stats.hpp).
 struct DdsFigures {
   int domain_id{0};
   double discovery_seconds{0.0};    ///< launch -> every participant matched [s]
@@ -19,7 +19,7 @@ struct DdsFigures {
   double tick_latency_max_us{0.0};
   std::uint64_t held_commands{0};             ///< commands that timed out and were held
   std::string mode;                           ///< lockstep | realtime
-  std::uint32_t peak_world_state_readers{0};  ///< see idl/run_stats.hpp
+  std::uint32_t peak_world_state_readers{0};  ///< see orchestrator/run_stats.hpp
   std::uint32_t peak_command_writers{0};
 };
 

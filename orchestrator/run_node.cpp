@@ -11,7 +11,7 @@
 #include "idl/domain_claim.hpp"
 #include "idl/entities.hpp"
 #include "idl/qos_profiles.hpp"
-#include "idl/run_stats.hpp"
+#include "orchestrator/run_stats.hpp"
 #include "orchestrator/launch_plan.hpp"
 #include "orchestrator/progress.hpp"
 
@@ -150,8 +150,8 @@ DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions
     return outcome;
   }
 
-  const wire::WorldRunStats stats =
-      wire::ReadWorldRunStats(options.out_dir / "logs" / "world_stats.json");
+  const WorldRunStats stats =
+      ReadWorldRunStats(options.out_dir / "logs" / "world_stats.json");
   RunReport& r = outcome.report;
   r.metrics = stats.metrics;
   r.ticks_per_second = stats.ticks_per_second;

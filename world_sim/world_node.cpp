@@ -12,7 +12,7 @@
 #include "idl/entities.hpp"
 #include "idl/formation_convert.hpp"
 #include "idl/qos_profiles.hpp"
-#include "idl/run_stats.hpp"
+#include "orchestrator/run_stats.hpp"
 #include "world_sim/run_recorder.hpp"
 #include "world_sim/world.hpp"
 
@@ -180,7 +180,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   if (!AwaitReadiness(ep, inbox, robots, config.runtime)) {
     return inbox.Stopped() ? 4 : 3;
   }
-  wire::WorldRunStats stats;
+  orchestrator::WorldRunStats stats;
   stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
   spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots,
                stats.discovery_seconds);
@@ -248,13 +248,13 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   stats.ticks_per_second = stats.loop_seconds > 0.0
                                ? static_cast<double>(stats.metrics.ticks) / stats.loop_seconds
                                : 0.0;
-  stats.tick_latency_p50_us = wire::Quantile(latencies_us, 0.5);
-  stats.tick_latency_p99_us = wire::Quantile(latencies_us, 0.99);
-  stats.tick_latency_max_us = wire::Quantile(latencies_us, 1.0);
+  stats.tick_latency_p50_us = orchestrator::Quantile(latencies_us, 0.5);
+  stats.tick_latency_p99_us = orchestrator::Quantile(latencies_us, 0.99);
+  stats.tick_latency_max_us = orchestrator::Quantile(latencies_us, 1.0);
   recorder.WriteTrajectoriesCsv(options.out_dir / "trajectories.csv");
   recorder.WriteEpisodesCsv(options.out_dir / "episodes.csv");
   std::filesystem::create_directories(options.out_dir / "logs");
-  wire::WriteWorldRunStats(stats, options.out_dir / "logs" / "world_stats.json");
+  orchestrator::WriteWorldRunStats(stats, options.out_dir / "logs" / "world_stats.json");
   spdlog::info(
       "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
       "p99 {:.0f} us, {} held commands",

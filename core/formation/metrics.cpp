@@ -39,6 +39,7 @@ double MinSeparation(const WorldSnapshot& snapshot) {
 RunMetrics Aggregate(std::span<const EpisodeResult> episodes) {
   RunMetrics m;
   m.episodes = static_cast<int>(episodes.size());
+  m.mean_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
   if (episodes.empty()) return m;
   int success = 0;
   int collision = 0;
@@ -64,7 +65,8 @@ RunMetrics Aggregate(std::span<const EpisodeResult> episodes) {
   m.success_rate = success / n;
   m.collision_rate = collision / n;
   m.timeout_rate = timeout / n;
-  m.mean_time_to_goal_s = success > 0 ? time_to_goal / success : 0.0;
+  m.mean_time_to_goal_s =
+      success > 0 ? time_to_goal / success : std::numeric_limits<double>::quiet_NaN();
   m.mean_formation_error_m = formation_error / n;
   m.mean_return = ret / n;
   return m;

@@ -36,7 +36,7 @@ struct RunMetrics {
   double success_rate{0.0};
   double collision_rate{0.0};
   double timeout_rate{0.0};
-  double mean_time_to_goal_s{0.0};     ///< over successful episodes (0 if none)
+  double mean_time_to_goal_s{0.0};     ///< over successful episodes (NaN if none)
   double mean_formation_error_m{0.0};  ///< mean of the episodes' means
   double min_separation_m{0.0};        ///< min over episodes
   std::int64_t ticks{0};               ///< total steps over all episodes

@@ -5,12 +5,13 @@
 /// folds it into metrics.json (DESIGN.md section 5).
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 
 #include "core/formation/metrics.hpp"
 
-namespace swarm::wire {
+namespace swarm::orchestrator {
 
 struct WorldRunStats {
   core::formation::RunMetrics metrics;
@@ -31,8 +32,15 @@ struct WorldRunStats {
 /// The q-quantile (q in [0, 1]) of `values` by nearest rank; 0 for no values. Copies the input.
 double Quantile(std::span<const double> values, double q);
 
+/// The task metrics as the JSON object of DESIGN.md section 5 (shared by logs/world_stats.json and
+/// metrics.json). Values that are not finite (no successful episode: mean_time_to_goal_s; a single
+/// body: min_separation_m) are written as null and read back as NaN / +infinity.
+nlohmann::json RunMetricsToJson(const core::formation::RunMetrics& metrics);
+/// Inverse of RunMetricsToJson. Throws nlohmann::json::exception on a missing or mistyped field.
+core::formation::RunMetrics RunMetricsFromJson(const nlohmann::json& j);
+
 /// Writes / reads the JSON file. Throws std::runtime_error on I/O or parse failure.
 void WriteWorldRunStats(const WorldRunStats& stats, const std::filesystem::path& path);
 WorldRunStats ReadWorldRunStats(const std::filesystem::path& path);
 
-}  // namespace swarm::wire
+}  // namespace swarm::orchestrator

@@ -1,5 +1,5 @@
 // The world -> orchestrator report file and its quantiles.
-#include "idl/run_stats.hpp"
+#include "orchestrator/run_stats.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <limits>
 #include <vector>
 
-#include "process_runner.hpp"
+#include <unistd.h>
 
-namespace swarm::wire {
+namespace swarm::orchestrator {
 namespace {
 
 TEST(RunStats, QuantileIsTheNearestRank) {
@@ -30,20 +30,24 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   s.metrics.success_rate = 2.0 / 3.0;
   s.metrics.ticks = 123456789012;
   s.metrics.min_separation_m = std::numeric_limits<double>::infinity();
+  s.metrics.mean_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();  // no success
   s.metrics.mean_formation_error_m = 0.1 + 0.2;
   s.discovery_seconds = 1.25;
   s.tick_latency_p99_us = 987.5;
   s.held_commands = 7;
   s.peak_command_writers = 64;
   s.mode = "realtime";
-  const std::string dir = integration::MakeTempDir("stats");
-  const std::filesystem::path path = std::filesystem::path(dir) / "s.json";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("bnl_run_stats_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / "s.json";
   WriteWorldRunStats(s, path);
   const WorldRunStats r = ReadWorldRunStats(path);
   EXPECT_EQ(r.metrics.episodes, 3);
   EXPECT_EQ(r.metrics.success_rate, s.metrics.success_rate);  // exact: JSON keeps 17 digits
   EXPECT_EQ(r.metrics.ticks, s.metrics.ticks);
   EXPECT_TRUE(std::isinf(r.metrics.min_separation_m));
+  EXPECT_TRUE(std::isnan(r.metrics.mean_time_to_goal_s));
   EXPECT_EQ(r.metrics.mean_formation_error_m, s.metrics.mean_formation_error_m);
   EXPECT_EQ(r.discovery_seconds, 1.25);
   EXPECT_EQ(r.tick_latency_p99_us, 987.5);
@@ -55,4 +59,4 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
 }
 
 }  // namespace
-}  // namespace swarm::wire
+}  // namespace swarm::orchestrator

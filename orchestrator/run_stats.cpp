@@ -1,4 +1,4 @@
-#include "idl/run_stats.hpp"
+#include "orchestrator/run_stats.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace swarm::wire {
+namespace swarm::orchestrator {
 
 double Quantile(std::span<const double> values, double q) {
   if (values.empty()) return 0.0;
@@ -21,21 +21,53 @@ double Quantile(std::span<const double> values, double q) {
   return v[rank - 1];
 }
 
-void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& path) {
-  const core::formation::RunMetrics& m = s.metrics;
-  nlohmann::json j = {
+namespace {
+
+nlohmann::json NullIfNotFinite(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr);
+}
+
+double NumberOr(const nlohmann::json& j, double if_null) {
+  return j.is_null() ? if_null : j.get<double>();
+}
+
+}  // namespace
+
+nlohmann::json RunMetricsToJson(const core::formation::RunMetrics& m) {
+  return {
       {"episodes", m.episodes},
       {"success_rate", m.success_rate},
       {"collision_rate", m.collision_rate},
       {"timeout_rate", m.timeout_rate},
-      {"mean_time_to_goal_s", m.mean_time_to_goal_s},
+      {"mean_time_to_goal_s", NullIfNotFinite(m.mean_time_to_goal_s)},
       {"mean_formation_error_m", m.mean_formation_error_m},
-      // JSON has no infinity: a run with a single body reports null.
-      {"min_separation_m", std::isfinite(m.min_separation_m) ? nlohmann::json(m.min_separation_m)
-                                                             : nlohmann::json(nullptr)},
+      {"min_separation_m", NullIfNotFinite(m.min_separation_m)},
       {"ticks", m.ticks},
-      {"held_commands_episodes", m.held_commands},
+      {"held_commands", m.held_commands},
       {"mean_return", m.mean_return},
+  };
+}
+
+core::formation::RunMetrics RunMetricsFromJson(const nlohmann::json& j) {
+  core::formation::RunMetrics m;
+  m.episodes = j.at("episodes").get<int>();
+  m.success_rate = j.at("success_rate").get<double>();
+  m.collision_rate = j.at("collision_rate").get<double>();
+  m.timeout_rate = j.at("timeout_rate").get<double>();
+  m.mean_time_to_goal_s =
+      NumberOr(j.at("mean_time_to_goal_s"), std::numeric_limits<double>::quiet_NaN());
+  m.mean_formation_error_m = j.at("mean_formation_error_m").get<double>();
+  m.min_separation_m =
+      NumberOr(j.at("min_separation_m"), std::numeric_limits<double>::infinity());
+  m.ticks = j.at("ticks").get<std::int64_t>();
+  m.held_commands = j.at("held_commands").get<std::uint64_t>();
+  m.mean_return = j.at("mean_return").get<double>();
+  return m;
+}
+
+void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& path) {
+  nlohmann::json j = {
+      {"metrics", RunMetricsToJson(s.metrics)},
       {"loop_seconds", s.loop_seconds},
       {"ticks_per_second", s.ticks_per_second},
       {"discovery_seconds", s.discovery_seconds},
@@ -59,19 +91,7 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
   try {
     j = nlohmann::json::parse(in);
     WorldRunStats s;
-    core::formation::RunMetrics& m = s.metrics;
-    m.episodes = j.at("episodes").get<int>();
-    m.success_rate = j.at("success_rate").get<double>();
-    m.collision_rate = j.at("collision_rate").get<double>();
-    m.timeout_rate = j.at("timeout_rate").get<double>();
-    m.mean_time_to_goal_s = j.at("mean_time_to_goal_s").get<double>();
-    m.mean_formation_error_m = j.at("mean_formation_error_m").get<double>();
-    m.min_separation_m = j.at("min_separation_m").is_null()
-                             ? std::numeric_limits<double>::infinity()
-                             : j.at("min_separation_m").get<double>();
-    m.ticks = j.at("ticks").get<std::int64_t>();
-    m.held_commands = j.at("held_commands_episodes").get<std::uint64_t>();
-    m.mean_return = j.at("mean_return").get<double>();
+    s.metrics = RunMetricsFromJson(j.at("metrics"));
     s.loop_seconds = j.at("loop_seconds").get<double>();
     s.ticks_per_second = j.at("ticks_per_second").get<double>();
     s.discovery_seconds = j.at("discovery_seconds").get<double>();
@@ -88,4 +108,4 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
   }
 }
 
-}  // namespace swarm::wire
+}  // namespace swarm::orchestrator
