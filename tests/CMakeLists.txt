@@ -17,7 +17,7 @@ function(bnl_test_folder dir)
 endfunction()
 
 bnl_test_folder(core/math DEPS bnl_core_math)
-bnl_test_folder(core/learning DEPS bnl_core_learning)
+bnl_test_folder(core/learning DEPS bnl_core_learning bnl_core_envs)
 bnl_test_folder(core/envs DEPS bnl_core_envs)
 bnl_test_folder(core/control DEPS bnl_core_control)
 bnl_test_folder(core/config DEPS bnl_core_config)

@@ -1,0 +1,33 @@
+// bnl-bench: the paper's experiments from the command line. Subcommands: bandit (paper §VII-A);
+// mdp, control and rollout come with later issues.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+#include "bench/bnl_bench/bandit_command.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"bnl-bench: reproduce the BNL/IDS paper's experiments"};
+  app.require_subcommand(1);
+  swarm::bench::BanditOptions bandit;
+  CLI::App* bandit_cmd = swarm::bench::AddBanditCommand(app, &bandit);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  try {
+    if (bandit_cmd->parsed()) return swarm::bench::RunBanditCommand(bandit);
+  } catch (const swarm::bench::UsageError& e) {
+    std::cerr << "bnl-bench: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "bnl-bench: invalid input: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bnl-bench: " << e.what() << "\n";
+    return 1;
+  }
+  return 2;
+}
