@@ -8,5 +8,8 @@ target_compile_definitions(test_integration PRIVATE
   BNL_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BNL_BINARY_DIR="${CMAKE_BINARY_DIR}")
 # `ninja && ctest` must find fresh binaries.
 add_dependencies(test_integration swarm swarm-world swarm-agent)
+if(TARGET bnl-bench)
+  add_dependencies(test_integration bnl-bench)
+endif()
 gtest_discover_tests(test_integration DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS integration TIMEOUT 240)
