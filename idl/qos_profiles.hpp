@@ -31,4 +31,18 @@ Qos PolicyQos();
 /// swarm/run_control: reliable, transient-local, keep-last 1 (a restarted agent reads it).
 Qos RunControlQos();
 
+/// The topics every node creates, each with its name, wire type and QoS from this file.
+inline Topic<swarm_wire_WorldState> WorldStateTopic(const Participant& participant) {
+  return {participant, kWorldStateTopic, &swarm_wire_WorldState_desc, WorldStateQos()};
+}
+inline Topic<swarm_wire_AgentState> AgentStateTopic(const Participant& participant) {
+  return {participant, kAgentStateTopic, &swarm_wire_AgentState_desc, AgentStateQos()};
+}
+inline Topic<swarm_wire_Command> CommandTopic(const Participant& participant) {
+  return {participant, kCommandTopic, &swarm_wire_Command_desc, CommandQos()};
+}
+inline Topic<swarm_wire_RunControl> RunControlTopic(const Participant& participant) {
+  return {participant, kRunControlTopic, &swarm_wire_RunControl_desc, RunControlQos()};
+}
+
 }  // namespace swarm::wire

@@ -11,9 +11,9 @@
 #include "idl/domain_claim.hpp"
 #include "idl/entities.hpp"
 #include "idl/qos_profiles.hpp"
-#include "orchestrator/run_stats.hpp"
 #include "orchestrator/launch_plan.hpp"
 #include "orchestrator/progress.hpp"
+#include "orchestrator/run_stats.hpp"
 
 namespace swarm::orchestrator {
 
@@ -36,10 +36,8 @@ std::uint64_t MakeRunId(std::int64_t launch_ns) {
 struct OrchestratorEndpoints {
   OrchestratorEndpoints(int domain_id, const std::string& xml)
       : participant(domain_id, xml),
-        run_control_topic(participant, wire::kRunControlTopic, &swarm_wire_RunControl_desc,
-                          wire::RunControlQos()),
-        world_state_topic(participant, wire::kWorldStateTopic, &swarm_wire_WorldState_desc,
-                          wire::WorldStateQos()),
+        run_control_topic(wire::RunControlTopic(participant)),
+        world_state_topic(wire::WorldStateTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
         run_control(publisher, run_control_topic, wire::RunControlQos()),
@@ -150,8 +148,7 @@ DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions
     return outcome;
   }
 
-  const WorldRunStats stats =
-      ReadWorldRunStats(options.out_dir / "logs" / "world_stats.json");
+  const WorldRunStats stats = ReadWorldRunStats(options.out_dir / "logs" / "world_stats.json");
   RunReport& r = outcome.report;
   r.metrics = stats.metrics;
   r.ticks_per_second = stats.ticks_per_second;

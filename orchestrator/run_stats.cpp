@@ -57,8 +57,7 @@ core::formation::RunMetrics RunMetricsFromJson(const nlohmann::json& j) {
   m.mean_time_to_goal_s =
       NumberOr(j.at("mean_time_to_goal_s"), std::numeric_limits<double>::quiet_NaN());
   m.mean_formation_error_m = j.at("mean_formation_error_m").get<double>();
-  m.min_separation_m =
-      NumberOr(j.at("min_separation_m"), std::numeric_limits<double>::infinity());
+  m.min_separation_m = NumberOr(j.at("min_separation_m"), std::numeric_limits<double>::infinity());
   m.ticks = j.at("ticks").get<std::int64_t>();
   m.held_commands = j.at("held_commands").get<std::uint64_t>();
   m.mean_return = j.at("mean_return").get<double>();

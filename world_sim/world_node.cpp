@@ -27,12 +27,9 @@ namespace cf = core::formation;
 struct WorldEndpoints {
   explicit WorldEndpoints(int domain_id)
       : participant(domain_id),
-        world_state_topic(participant, wire::kWorldStateTopic, &swarm_wire_WorldState_desc,
-                          wire::WorldStateQos()),
-        command_topic(participant, wire::kCommandTopic, &swarm_wire_Command_desc,
-                      wire::CommandQos()),
-        run_control_topic(participant, wire::kRunControlTopic, &swarm_wire_RunControl_desc,
-                          wire::RunControlQos()),
+        world_state_topic(wire::WorldStateTopic(participant)),
+        command_topic(wire::CommandTopic(participant)),
+        run_control_topic(wire::RunControlTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
         world_state(publisher, world_state_topic, wire::WorldStateQos()),

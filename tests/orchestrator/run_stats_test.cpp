@@ -2,13 +2,12 @@
 #include "orchestrator/run_stats.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <limits>
 #include <vector>
-
-#include <unistd.h>
 
 namespace swarm::orchestrator {
 namespace {
@@ -37,8 +36,8 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   s.held_commands = 7;
   s.peak_command_writers = 64;
   s.mode = "realtime";
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("bnl_run_stats_test_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("bnl_run_stats_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::filesystem::path path = dir / "s.json";
   WriteWorldRunStats(s, path);
