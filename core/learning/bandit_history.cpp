@@ -31,9 +31,28 @@ void BanditHistory::Append(const Eigen::Ref<const Eigen::VectorXf>& x, int actio
     contexts_.conservativeResize(Eigen::NoChange, std::max<Eigen::Index>(64, 2 * contexts_.cols()));
   }
   contexts_.col(size_) = x;
+  if (sparse_binary_) AppendActive(x);
   actions_.push_back(action);
   rewards_.push_back(reward);
   ++size_;
+}
+
+void BanditHistory::AppendActive(const Eigen::Ref<const Eigen::VectorXf>& x) {
+  const Eigen::Index ones = (x.array() == 1.0f).count();
+  const bool binary = ones + (x.array() == 0.0f).count() == x.size();
+  if (!binary || (size_ > 0 && ones != active_.rows())) {
+    sparse_binary_ = false;
+    active_.resize(0, 0);
+    return;
+  }
+  if (size_ == 0) active_.resize(ones, contexts_.cols());
+  if (active_.cols() < contexts_.cols()) {
+    active_.conservativeResize(Eigen::NoChange, contexts_.cols());
+  }
+  Eigen::Index k = 0;
+  for (Eigen::Index r = 0; r < x.size(); ++r) {
+    if (x(r) == 1.0f) active_(k++, size_) = static_cast<std::int32_t>(r);
+  }
 }
 
 }  // namespace swarm::core::learning

@@ -78,7 +78,7 @@ void BnlModel::RefitPosteriors() {
     for (math::BayesLinReg& arm : arms_) arm.Reset();
     return;
   }
-  network_.Forward(history_.Contexts(), &all_ws_);
+  network_.ForwardHistory(history_, &all_ws_);
   const Eigen::MatrixXf& features = all_ws_.Features();
   for (std::size_t a = 0; a < arms_.size(); ++a) {
     int count = 0;

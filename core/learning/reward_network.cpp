@@ -65,23 +65,41 @@ TrainStats RewardNetwork::Train(const BanditHistory& history, std::span<const in
   if (history.ContextDim() != net_.InputDim() || history.NumActions() != net_.OutputDim()) {
     throw std::invalid_argument("RewardNetwork::Train: history does not match the network");
   }
+  const bool sparse = UseSparseInputPath(history);
+  const Eigen::Ref<const math::ActiveIndices> stored_active = history.ActiveInputs();
+  if (sparse && (active_.rows() != stored_active.rows() || active_.cols() != config_.batch_size)) {
+    active_.resize(stored_active.rows(), config_.batch_size);
+  }
   std::uniform_int_distribution<int> pick(0, n - 1);
   if (config_.restart_schedule) schedule_step_ = 0;
   for (int step = 0; step < config_.steps_per_retrain; ++step) {
-    // Gather the minibatch: context columns, and the reward only on the action taken.
+    // Gather the minibatch: contexts (dense columns or active indices), and the reward only on
+    // the action taken.
     mask_.setZero();
     target_.setZero();
     for (int j = 0; j < config_.batch_size; ++j) {
       const int k = pick(rng);
       const int i = pool.empty() ? k : pool[static_cast<std::size_t>(k)];
-      x_.col(j) = history.Context(i);
+      if (sparse) {
+        active_.col(j) = stored_active.col(i);
+      } else {
+        x_.col(j) = history.Context(i);
+      }
       const int a = history.Action(i);
       target_(a, j) = static_cast<float>(history.Reward(i));
       mask_(a, j) = 1.0f;
     }
-    net_.Forward(x_, &ws_);
+    if (sparse) {
+      net_.ForwardSparseBinary(active_, &ws_);
+    } else {
+      net_.Forward(x_, &ws_);
+    }
     stats.last_loss = math::MaskedMeanSquaredError<float>(ws_.Output(), target_, mask_, &dl_dy_);
-    net_.Backward(x_, dl_dy_, &ws_, &grad_);
+    if (sparse) {
+      net_.BackwardSparseBinary(active_, dl_dy_, &ws_, &grad_);
+    } else {
+      net_.Backward(x_, dl_dy_, &ws_, &grad_);
+    }
     const double norm = math::ClipByGlobalNorm<float>(grad_, config_.max_grad_norm);
     if (!std::isfinite(norm)) {
       ++stats.nonfinite_steps;  // skip the step: a non-finite update would poison the network
@@ -99,10 +117,24 @@ void RewardNetwork::OptimizerStep(double lr) {
   }
 }
 
+void RewardNetwork::ForwardHistory(const BanditHistory& history,
+                                   math::MlpWorkspace<float>* ws) const {
+  if (UseSparseInputPath(history)) {
+    net_.ForwardSparseBinary(history.ActiveInputs(), ws);
+  } else {
+    net_.Forward(history.Contexts(), ws);
+  }
+}
+
+bool UseSparseInputPath(const BanditHistory& history) {
+  return history.Size() > 0 && history.IsSparseBinary() &&
+         4 * history.NumActive() <= history.ContextDim();
+}
+
 int DeadFeatureUnits(const RewardNetwork& network, const BanditHistory& history) {
   if (history.Size() == 0) return 0;
   math::MlpWorkspace<float> ws;
-  network.Forward(history.Contexts(), &ws);
+  network.ForwardHistory(history, &ws);
   return math::CountDeadUnits<float>(ws.Features());
 }
 

@@ -70,13 +70,18 @@ class RewardNetwork {
   /// config.steps_per_retrain minibatch steps of masked MSE on the rewards of the actions taken.
   /// Samples are drawn uniformly with replacement from `pool` (indices into `history`; repeats
   /// weight a sample), or from all of history when pool is empty. Does nothing if there is no
-  /// data. Allocation-free after the first call.
+  /// data. Allocation-free after the first call. Uses the sparse first layer when
+  /// UseSparseInputPath(history).
   TrainStats Train(const BanditHistory& history, std::span<const int> pool, math::Rng& rng);
 
   /// Forward pass of a batch (input_dim x n, columns are contexts) into ws.
   void Forward(const Eigen::Ref<const Eigen::MatrixXf>& x, math::MlpWorkspace<float>* ws) const {
     net_.Forward(x, ws);
   }
+
+  /// Forward pass of every stored context of `history` (Size() >= 1) into ws, on the sparse
+  /// path when UseSparseInputPath(history). Column i of the result is context i.
+  void ForwardHistory(const BanditHistory& history, math::MlpWorkspace<float>* ws) const;
 
   const math::Mlp<float>& Net() const { return net_; }
   int FeatureDim() const { return net_.FeatureDim(); }
@@ -92,11 +97,19 @@ class RewardNetwork {
   // Minibatch buffers, sized once.
   math::MlpWorkspace<float> ws_;
   Eigen::MatrixXf x_;
+  math::ActiveIndices active_;  // the minibatch's active inputs on the sparse path
   Eigen::MatrixXf target_;
   Eigen::MatrixXf mask_;
   Eigen::MatrixXf dl_dy_;
   Eigen::VectorXf grad_;
 };
+
+/// Whether networks train and predict on `history` through the sparse binary first layer
+/// (core/math/sparse_binary.hpp): the contexts are binary with a fixed number of ones and at most
+/// a quarter of the inputs are active. The dense GEMM wins again near a third to a half active
+/// (measured on 117 inputs, 50 hidden units, batch 512); results agree either way to float
+/// rounding, only the summation order differs.
+bool UseSparseInputPath(const BanditHistory& history);
 
 /// Dead feature units of `network` (units of its last hidden layer that are zero on every
 /// context of `history`); 0 without data.

@@ -28,6 +28,11 @@ Eigen::Index ChunkColumns(Eigen::Index rows) {
   return std::max<Eigen::Index>(16, elements / std::max<Eigen::Index>(rows, 1));
 }
 
+// Layers with at most this many output units (e.g. one output per bandit action) multiply row
+// by row with matrix-vector products: on 117 -> 50 -> 2 with a batch of 512 the output layer's
+// forward and weight gradient took 4.8 and 7.8 us as GEMMs, 3.2 and 2.5 us row by row.
+constexpr Eigen::Index kFewRows = 4;
+
 // Gives `m` the shape rows x cols; Eigen reallocates only if the total size changes.
 template <typename M>
 void EnsureShape(M* m, Eigen::Index rows, Eigen::Index cols) {
@@ -187,9 +192,14 @@ void Mlp<Scalar>::FinishForward(Workspace* ws) const {
     if (l > 1) {
       const Matrix& a_prev = ws->activations[static_cast<std::size_t>(l - 2)];
       const ConstMatrixMap w = Weight(l);
-      for (Eigen::Index c = 0; c < a.cols(); c += ChunkColumns<Scalar>(a_prev.rows())) {
-        const Eigen::Index len = std::min(ChunkColumns<Scalar>(a_prev.rows()), a.cols() - c);
-        a.middleCols(c, len).noalias() = w * a_prev.middleCols(c, len);
+      if (a.rows() <= kFewRows) {
+        // One vector-matrix product per output row (see kFewRows).
+        for (Eigen::Index i = 0; i < a.rows(); ++i) a.row(i).noalias() = w.row(i) * a_prev;
+      } else {
+        for (Eigen::Index c = 0; c < a.cols(); c += ChunkColumns<Scalar>(a_prev.rows())) {
+          const Eigen::Index len = std::min(ChunkColumns<Scalar>(a_prev.rows()), a.cols() - c);
+          a.middleCols(c, len).noalias() = w * a_prev.middleCols(c, len);
+        }
       }
     }
     a.colwise() += Bias(l);
@@ -242,11 +252,18 @@ const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::BackwardToFirstLayer(
     // dL/dW_l = delta_l a_{l-1}', accumulated over batch chunks (see ChunkColumns).
     MatrixMap grad_w(grad->data() + offsets_[l - 1], rows, cols);
     const Matrix& a_prev = ws->activations[static_cast<std::size_t>(l - 2)];
-    grad_w.setZero();
-    const Eigen::Index chunk = ChunkColumns<Scalar>(std::max(rows, cols));
-    for (Eigen::Index c = 0; c < batch; c += chunk) {
-      const Eigen::Index len = std::min(chunk, batch - c);
-      grad_w.noalias() += delta.middleCols(c, len) * a_prev.middleCols(c, len).transpose();
+    if (rows <= kFewRows) {
+      // One matrix-vector product per row: a GEMM with so few rows is mostly packing overhead.
+      for (Eigen::Index i = 0; i < rows; ++i) {
+        grad_w.row(i).transpose().noalias() = a_prev * delta.row(i).transpose();
+      }
+    } else {
+      grad_w.setZero();
+      const Eigen::Index chunk = ChunkColumns<Scalar>(std::max(rows, cols));
+      for (Eigen::Index c = 0; c < batch; c += chunk) {
+        const Eigen::Index len = std::min(chunk, batch - c);
+        grad_w.noalias() += delta.middleCols(c, len) * a_prev.middleCols(c, len).transpose();
+      }
     }
     // delta_{l-1} = (W_l' delta_l) .* ReLU'(z_{l-1}); ReLU' is read off a_{l-1} > 0.
     Matrix& prev = ws->deltas[static_cast<std::size_t>(l - 2)];
@@ -255,7 +272,11 @@ const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::BackwardToFirstLayer(
       const Eigen::Index len = std::min(ChunkColumns<Scalar>(rows), batch - c);
       prev.middleCols(c, len).noalias() = w.transpose() * delta.middleCols(c, len);
     }
-    prev.array() *= (a_prev.array() > Scalar(0)).template cast<Scalar>();
+    // A plain loop: Eigen's bool-to-Scalar cast of the comparison does not vectorise and was
+    // ~10x slower (15 us on a 50 x 512 batch).
+    Scalar* p = prev.data();
+    const Scalar* a = a_prev.data();
+    for (Eigen::Index i = 0; i < prev.size(); ++i) p[i] = a[i] > Scalar(0) ? p[i] : Scalar(0);
   }
   return ws->deltas.front();
 }
@@ -280,6 +301,25 @@ void Mlp<Scalar>::Backward(const Eigen::Ref<const Matrix>& x, const Eigen::Ref<c
       dl_dx->middleCols(c, len).noalias() = w.transpose() * delta.middleCols(c, len);
     }
   }
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::ForwardSparseBinary(const Eigen::Ref<const ActiveIndices>& active,
+                                      Workspace* ws) const {
+  CheckActiveIndices(active, InputDim(), "Mlp::ForwardSparseBinary");
+  PrepareForward(active.cols(), ws);
+  SparseBinaryProduct<Scalar>(Weight(1), active, ws->activations.front());
+  FinishForward(ws);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::BackwardSparseBinary(const Eigen::Ref<const ActiveIndices>& active,
+                                       const Eigen::Ref<const Matrix>& dl_dy, Workspace* ws,
+                                       Vector* grad) const {
+  CheckActiveIndices(active, InputDim(), "Mlp::BackwardSparseBinary");
+  const Matrix& delta = BackwardToFirstLayer(active.cols(), InputDim(), dl_dy, ws, grad);
+  MatrixMap grad_w(grad->data() + offsets_[0], layer_sizes_[1], layer_sizes_[0]);
+  SparseBinaryOuterProduct<Scalar>(delta, active, &ws->sparse_transpose, grad_w);
 }
 
 template <typename Scalar>

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/math/rng.hpp"
+#include "core/math/sparse_binary.hpp"
 
 namespace swarm::core::math {
 
@@ -66,6 +67,8 @@ struct MlpWorkspace {
   std::vector<Matrix> activations;
   /// deltas[l-1] = dL/dz_l (n_l x B), filled by Backward.
   std::vector<Matrix> deltas;
+  /// Scratch of BackwardSparseBinary (the minibatch regrouped by input).
+  SparseBinaryTranspose sparse_transpose;
 
   /// Network output y (n_L x B) of the last Forward.
   const Matrix& Output() const { return activations.back(); }
@@ -143,6 +146,21 @@ class Mlp {
   /// dl_dy already carries the 1/B factor. Throws std::invalid_argument on a size mismatch.
   void Backward(const Eigen::Ref<const Matrix>& x, const Eigen::Ref<const Matrix>& dl_dy,
                 Workspace* ws, Vector* grad, Matrix* dl_dx = nullptr) const;
+
+  /// Forward pass on a sparse binary batch (core/math/sparse_binary.hpp): `active` is nnz x B,
+  /// column j the rows where input j is 1. Same activations as Forward on the dense 0/1 batch
+  /// up to float summation order; the first layer costs nnz n_1 additions per sample instead
+  /// of a dense n_0 n_1 GEMM column. Throws std::invalid_argument if B = 0 or an index is
+  /// outside [0, n_0).
+  void ForwardSparseBinary(const Eigen::Ref<const ActiveIndices>& active, Workspace* ws) const;
+
+  /// Backward pass for the batch of the last ForwardSparseBinary(active, ws): the parameter
+  /// gradient (as Backward, flat layout) into *grad; dL/dW_1 is scattered into the columns of
+  /// the active inputs. No input gradient (the inputs are discrete). Throws
+  /// std::invalid_argument on a size mismatch or an index outside [0, n_0).
+  void BackwardSparseBinary(const Eigen::Ref<const ActiveIndices>& active,
+                            const Eigen::Ref<const Matrix>& dl_dy, Workspace* ws,
+                            Vector* grad) const;
 
  private:
   void CheckLayer(int layer) const;
