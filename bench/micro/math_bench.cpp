@@ -172,11 +172,20 @@ void FirstLayerBatch(ActiveIndices* active, Eigen::MatrixXf* x) {
   }
 }
 
+// A matrix of uniform [-1, 1) entries from a seeded engine (no Eigen::Random: it uses rand()).
+Eigen::MatrixXf SeededUniform(int rows, int cols, std::uint64_t seed) {
+  Rng rng(seed);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  Eigen::MatrixXf m(rows, cols);
+  for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = u(rng);
+  return m;
+}
+
 void BM_FirstLayerForward(benchmark::State& state) {
   ActiveIndices active;
   Eigen::MatrixXf x;
   FirstLayerBatch(&active, &x);
-  const Eigen::MatrixXf w = Eigen::MatrixXf::Random(50, 117);
+  const Eigen::MatrixXf w = SeededUniform(50, 117, 21);
   Eigen::MatrixXf out(50, 512);
   for (auto _ : state) {
     if (state.range(0) == 1) {
@@ -194,7 +203,7 @@ void BM_FirstLayerWeightGradient(benchmark::State& state) {
   ActiveIndices active;
   Eigen::MatrixXf x;
   FirstLayerBatch(&active, &x);
-  const Eigen::MatrixXf delta = Eigen::MatrixXf::Random(50, 512);
+  const Eigen::MatrixXf delta = SeededUniform(50, 512, 22);
   Eigen::MatrixXf grad(50, 117);
   SparseBinaryTranspose scratch;
   for (auto _ : state) {
