@@ -22,7 +22,7 @@ class DomainClaim {
   DomainClaim(const DomainClaim&) = delete;
   DomainClaim& operator=(const DomainClaim&) = delete;
 
-  int domain_id() const { return domain_id_; }
+  int DomainId() const { return domain_id_; }
 
  private:
   int fd_{-1};

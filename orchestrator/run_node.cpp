@@ -99,7 +99,7 @@ DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions
   cyclone.participants = LaunchedParticipants(config);
   const std::string xml = wire::MakeCycloneConfig(cyclone);
 
-  OrchestratorEndpoints ep(claim.domain_id(), xml);
+  OrchestratorEndpoints ep(claim.DomainId(), xml);
   // START is transient-local: processes that match later still receive it.
   SendControl(ep, run_id, swarm_wire_kControlStart, config);
 
@@ -107,7 +107,7 @@ DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions
   params.bin_dir = bin_dir;
   params.out_dir = options.out_dir;
   params.config_yaml = options.out_dir / "config.yaml";
-  params.domain_id = claim.domain_id();
+  params.domain_id = claim.DomainId();
   params.run_id = run_id;
   params.launch_unix_ns = launch_ns;
   params.cyclone_xml = xml;
@@ -157,7 +157,7 @@ DdsRunOutcome RunOverDds(const core::config::RunConfig& config, const RunOptions
   r.processes = supervisor.NumChildren();
   r.restarts = supervisor.Restarts();
   DdsFigures dds;
-  dds.domain_id = claim.domain_id();
+  dds.domain_id = claim.DomainId();
   dds.discovery_seconds = stats.discovery_seconds;
   dds.tick_latency_p50_us = stats.tick_latency_p50_us;
   dds.tick_latency_p99_us = stats.tick_latency_p99_us;

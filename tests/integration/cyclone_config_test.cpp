@@ -42,7 +42,7 @@ TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
   // A domain created from the text must come up (Cyclone rejects unknown or malformed elements).
   const DomainClaim claim(-1, 200);
   for (int participants : {4, 66}) {
-    const Participant p(claim.domain_id(), MakeCycloneConfig({.participants = participants}));
+    const Participant p(claim.DomainId(), MakeCycloneConfig({.participants = participants}));
     EXPECT_GT(p.get(), 0);
   }
 }

@@ -239,10 +239,10 @@ TEST(SwarmDds, ConcurrentRunsDoNotSeeEachOther) {
 TEST(DomainClaim, ClaimedIdIsRefusedAndAutoSkipsIt) {
   const std::string dir = MakeTempDir("claim");
   wire::DomainClaim first(-1, 5, dir);
-  EXPECT_EQ(first.domain_id(), 5);
+  EXPECT_EQ(first.DomainId(), 5);
   EXPECT_THROW(wire::DomainClaim(5, 1, dir), std::runtime_error);
   wire::DomainClaim second(-1, 5, dir);
-  EXPECT_EQ(second.domain_id(), 6);
+  EXPECT_EQ(second.DomainId(), 6);
   EXPECT_THROW(wire::DomainClaim(231, 1, dir), std::invalid_argument);
   fs::remove_all(dir);
 }
