@@ -179,6 +179,10 @@ class TrainingLoop {
       WriteRunCheckpoints(options_.out_dir, config_, learner_);
       ++report_.checkpoints;
       last_checkpoint_episodes_ = episodes;
+      const LearnerStats& s = learner_.Stats();
+      spdlog::info("learner: checkpoint after {} episodes: {} transitions, {} train steps, "
+                   "version {}",
+                   episodes, s.transitions, s.train_steps, learner_.Model(0).version);
     }
   }
 

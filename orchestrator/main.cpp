@@ -18,6 +18,7 @@
 #include "learner/checkpoint.hpp"
 #include "orchestrator/cli.hpp"
 #include "orchestrator/inproc_runner.hpp"
+#include "orchestrator/progress.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_job.hpp"
 #include "orchestrator/run_node.hpp"
@@ -40,6 +41,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
   options.append = job.resume;
   if (job.resume_checkpoint) options.resume = &*job.resume_checkpoint;
   std::int64_t last_checkpoint = job.resume_checkpoint ? job.first_episode : 0;
+  std::uint64_t checkpoints = 0;
   if (swarm::core::config::IsLearned(job.config.run.policy) && !job.eval) {
     options.after_episode = [&](const swarm::learner::Learner& learner) {
       const std::int64_t done = learner.Stats().episodes_processed;
@@ -47,10 +49,21 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
           learner.NextEpisode() == job.config.run.episodes) {
         swarm::learner::WriteRunCheckpoints(job.out_dir, job.config, learner);
         last_checkpoint = done;
+        ++checkpoints;
       }
     };
   }
+  orch::ProgressLine progress(job.progress, job.config.run.episodes);
+  std::int64_t ticks = 0;
+  int collision_episodes = 0;
+  int episode = job.first_episode;
+  options.on_episode = [&](const swarm::core::formation::EpisodeResult& e) {
+    ticks += e.ticks;
+    if (e.collisions > 0) ++collision_episodes;
+    progress.Update(episode++, ticks, collision_episodes);
+  };
   const orch::InprocResult result = orch::RunInproc(job.config, job.out_dir, options);
+  progress.Finish();
   orch::RunReport r;
   r.metrics = result.metrics;
   r.ticks_per_second = result.wall_seconds > 0.0
@@ -62,6 +75,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
   if (result.learner) {
     swarm::learner::LearnerReport learner;
     learner.stats = *result.learner;
+    learner.checkpoints = checkpoints;
     learner.final_version = result.final_version;
     learner.models = swarm::core::formation::NumModels(job.config.learning, job.config.scenario);
     learner.resumed = job.resume;

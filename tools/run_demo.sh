@@ -1,39 +1,69 @@
 #!/usr/bin/env bash
-# The project's main job (README "Quick start"): installs the Debian packages, builds, and runs
-# the paper's Fig. 7 "opposite direction" formation scenario with the world and every robot agent
-# as separate processes over loopback Cyclone DDS, once with the plain consensus controller
-# (Eq. 13, no correction) and once with the scripted avoidance correction (Eq. 14). Prints both
-# runs' metrics side by side; each run folder (metrics.json, trajectories.csv, episodes.csv,
-# plots/trajectories.png, logs/) lands in runs/<scenario>_<policy>/.
-# Usage: tools/run_demo.sh [CONFIG] [extra `swarm run` options, e.g. --episodes 10 --seed 3]
+# The project's main job (README "Quick start"): installs the Debian packages, builds, and on the
+# paper's Fig. 7 "opposite direction" scenario, with the world, every robot agent and the
+# learner as separate processes over loopback Cyclone DDS:
+#   1. evaluates the shipped BNL-IDS policy (models/bnl_ids_formation.ckpt) and the consensus,
+#      scripted and ORCA baselines on the same held-out episodes;
+#   2. trains a BNL-IDS policy briefly from scratch (the three Fig. 7 patterns mixed), then
+#      evaluates it on the same episodes;
+#   3. prints one table of all of them and the paths of the plots.
+# About ten minutes on 2 cores. Every run folder (metrics.json, episodes.csv, trajectories.csv,
+# plots/, logs/, checkpoints/) lands in runs/demo/.
+# Usage: tools/run_demo.sh [--train-episodes N] [--eval-episodes N] [--scenario CONFIG]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-config=${1:-$root/configs/scenarios/formation_opposite.yaml}
-shift || true
-name=$(basename "$config" .yaml)
-
-BNL_TARGETS="swarm swarm-world swarm-agent" bash "$root/tools/build.sh"
-
-runs=()
-for policy in consensus scripted; do
-  out=$root/runs/${name}_${policy}
-  rm -rf "$out"
-  "$root/build/bin/swarm" run "$config" --out "$out" --transport dds --policy "$policy" "$@"
-  runs+=("$out")
+scenario=$root/configs/scenarios/formation_opposite.yaml
+train_episodes=600
+eval_episodes=50
+eval_seed=1001  # the shipped policy and the demo training never saw it
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --train-episodes) train_episodes="$2"; shift 2 ;;
+    --eval-episodes) eval_episodes="$2"; shift 2 ;;
+    --scenario) scenario="$2"; shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "run_demo.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
 done
 
-/usr/bin/python3 - "${runs[@]}" <<'PY'
-import json, sys
-keys = ["episodes", "success_rate", "collision_rate", "timeout_rate", "mean_time_to_goal_s",
-        "mean_formation_error_m", "min_separation_m", "ticks", "ticks_per_second", "processes"]
-runs = [(p.rsplit("_", 1)[-1], json.load(open(p + "/metrics.json"))) for p in sys.argv[1:]]
-print("\n%-24s" % "metric" + "".join("%14s" % name for name, _ in runs))
-for k in keys:
-    cells = []
-    for _, m in runs:
-        v = m.get(k)
-        cells.append("%14s" % ("-" if v is None else (("%.3f" % v) if isinstance(v, float) else v)))
-    print("%-24s" % k + "".join(cells))
-for p in sys.argv[1:]:
-    print("plot:", p + "/plots/trajectories.png")
+BNL_TARGETS="swarm swarm-world swarm-agent swarm-learner" bash "$root/tools/build.sh"
+swarm=$root/build/bin/swarm
+out=$root/runs/demo
+rm -rf "$out"
+mkdir -p "$out"
+common=(--transport dds --seed "$eval_seed" --episodes "$eval_episodes" --progress off)
+
+echo "== 1/3: the shipped policy and the baselines, $eval_episodes held-out episodes each"
+"$swarm" eval "$scenario" --checkpoint "$root/models/bnl_ids_formation.ckpt" \
+  --out "$out/shipped_bnl-ids" "${common[@]}"
+for policy in consensus scripted orca; do
+  "$swarm" run "$scenario" --policy "$policy" --out "$out/$policy" "${common[@]}"
+done
+
+echo "== 2/3: training BNL-IDS from scratch, $train_episodes episodes (world + 4 agents + learner)"
+"$swarm" run "$root/configs/experiments/formation_learn.yaml" --episodes "$train_episodes" \
+  --out "$out/train" --transport dds --progress auto
+"$swarm" eval "$scenario" --checkpoint "$out/train/checkpoints/policy.ckpt" \
+  --out "$out/trained_bnl-ids" "${common[@]}"
+mkdir -p "$out/formation/train"
+ln -sfn "$out/train" "$out/formation/train/bnl-ids_seed1"
+/usr/bin/python3 "$root/tools/plot_formation.py" "$out/formation" --window 25 > /dev/null || true
+
+echo "== 3/3: results on $(basename "$scenario" .yaml), seed $eval_seed"
+/usr/bin/python3 - "$out" <<'PY'
+import json, os, sys
+out = sys.argv[1]
+rows = ["consensus", "scripted", "orca", "shipped_bnl-ids", "trained_bnl-ids"]
+print("\n%-16s %9s %9s %9s %13s %14s %12s" % ("policy", "success", "collision", "timeout",
+      "time to goal", "formation err", "min clear."))
+for r in rows:
+    m = json.load(open(os.path.join(out, r, "metrics.json")))
+    ttg = m["mean_time_to_goal_s"]
+    print("%-16s %8.1f%% %8.1f%% %8.1f%% %12s %13.3fm %11.3fm" % (
+        r, 100 * m["success_rate"], 100 * m["collision_rate"], 100 * m["timeout_rate"],
+        "-" if ttg is None else "%.1fs" % ttg, m["mean_formation_error_m"], m["min_separation_m"]))
+print("\nplots:")
+for r in rows:
+    print("  %s/%s/plots/trajectories.png" % (out, r))
+print("  %s/formation/training_curves.png" % out)
 PY

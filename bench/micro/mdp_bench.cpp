@@ -1,8 +1,9 @@
-// Micro-benchmarks of the MDP agent at the formation task's sizes (obs 67 = 11 + 7 x 8, two
-// hidden layers of 64, 15 actions, 51 atoms; docs/benchmarks.md): one decision of the actor per
-// exploration rule (a forward pass of the C51 network plus the rule), one minibatch train step
-// of the learner (batch 64 and the paper's 512), and one publication (target sync and the
-// refit of all 15 posteriors on 10000 transitions).
+// Micro-benchmarks of the MDP agent at the formation task's sizes (obs 81 = 11 + 7 x 10, two
+// hidden layers of 64 (the paper) or 128 (the shipped policy), 20 actions, 51 atoms;
+// docs/benchmarks.md): one decision of the actor per exploration rule (a forward pass of the C51
+// network plus the rule), one minibatch train step of the learner (batch 64 and the paper's
+// 512), and one publication (target sync and the refit of all 20 posteriors on 10000
+// transitions). The benchmark argument `hidden` is the width of both hidden layers.
 
 #include <benchmark/benchmark.h>
 
@@ -16,12 +17,12 @@
 namespace swarm::core::learning {
 namespace {
 
-constexpr int kObs = 67;
-constexpr int kActions = 15;
+constexpr int kObs = 81;
+constexpr int kActions = 20;
 
-QLearnerConfig FormationConfig(int batch) {
+QLearnerConfig FormationConfig(int hidden, int batch) {
   QLearnerConfig c;
-  c.network.hidden_sizes = {64, 64};
+  c.network.hidden_sizes = {hidden, hidden};
   c.network.support = {51, -2.0, 2.0};
   c.batch_size = batch;
   c.replay_capacity = 20000;
@@ -30,9 +31,9 @@ QLearnerConfig FormationConfig(int batch) {
 }
 
 // A learner holding 12000 random transitions, trained a little and published once.
-QLearner FilledLearner(int batch) {
+QLearner FilledLearner(int hidden, int batch) {
   math::Rng init(1);
-  QLearner learner(kObs, kActions, FormationConfig(batch), init);
+  QLearner learner(kObs, kActions, FormationConfig(hidden, batch), init);
   math::Rng rng(2);
   std::normal_distribution<float> normal(0.0f, 1.0f);
   Transition t;
@@ -53,7 +54,7 @@ QLearner FilledLearner(int batch) {
 }
 
 void BM_MdpDecision(benchmark::State& state, MdpExploration rule) {
-  const QLearner learner = FilledLearner(64);
+  const QLearner learner = FilledLearner(static_cast<int>(state.range(0)), 64);
   QActor actor(rule);
   actor.Install(learner.Latest());
   math::Rng rng(3);
@@ -67,23 +68,31 @@ void BM_MdpDecision(benchmark::State& state, MdpExploration rule) {
     k = (k + 1) % 64;
   }
 }
-BENCHMARK_CAPTURE(BM_MdpDecision, ids, MdpExploration{MdpInformationDirected{}});
-BENCHMARK_CAPTURE(BM_MdpDecision, thompson_per_step, MdpExploration{MdpThompson{1}});
-BENCHMARK_CAPTURE(BM_MdpDecision, epsilon_greedy, MdpExploration{MdpEpsilonGreedy{}});
-BENCHMARK_CAPTURE(BM_MdpDecision, greedy, MdpExploration{MdpGreedy{}});
+BENCHMARK_CAPTURE(BM_MdpDecision, ids, MdpExploration{MdpInformationDirected{}})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
+BENCHMARK_CAPTURE(BM_MdpDecision, thompson_per_step, MdpExploration{MdpThompson{1}})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
+BENCHMARK_CAPTURE(BM_MdpDecision, epsilon_greedy, MdpExploration{MdpEpsilonGreedy{}})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
+BENCHMARK_CAPTURE(BM_MdpDecision, greedy, MdpExploration{MdpGreedy{}})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
 
 void BM_MdpTrainStep(benchmark::State& state) {
-  QLearner learner = FilledLearner(static_cast<int>(state.range(0)));
+  QLearner learner =
+      FilledLearner(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   math::Rng rng(4);
   for (auto _ : state) benchmark::DoNotOptimize(learner.Train(1, rng).steps);
 }
-BENCHMARK(BM_MdpTrainStep)->Arg(64)->Arg(512)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MdpTrainStep)
+    ->ArgNames({"hidden", "batch"})
+    ->ArgsProduct({{64, 128}, {64, 512}})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_MdpPublish(benchmark::State& state) {
-  QLearner learner = FilledLearner(64);
+  QLearner learner = FilledLearner(static_cast<int>(state.range(0)), 64);
   for (auto _ : state) benchmark::DoNotOptimize(learner.Publish().version);
 }
-BENCHMARK(BM_MdpPublish)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MdpPublish)->ArgName("hidden")->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace swarm::core::learning

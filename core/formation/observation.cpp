@@ -51,7 +51,7 @@ void BuildObservation(const ObservationConfig& config, const ScenarioLayout& lay
     if (k >= static_cast<int>(order.size())) {
       const float clearance = static_cast<float>(config.sensing_range_m - self.radius_m);
       obs->segment<kOtherStateSize>(at) << static_cast<float>(-config.sensing_range_m), 0.0f,
-          0.0f, 0.0f, 0.0f, clearance, 0.0f, clearance;
+          0.0f, 0.0f, 0.0f, clearance, 0.0f, clearance, 1.0f, 0.0f;
       continue;
     }
     const BodyState& b = snapshot.bodies[static_cast<std::size_t>(order[k].second)];
@@ -63,9 +63,11 @@ void BuildObservation(const ObservationConfig& config, const ScenarioLayout& lay
     const double w2 = w.squaredNorm();
     const double t_cpa = w2 > 0.0 ? std::clamp(-d.dot(w) / w2, 0.0, config.horizon_s) : 0.0;
     const double c_cpa = (d + t_cpa * w).norm() - reach;
+    const double h = b.heading_rad - self.heading_rad;
     obs->segment<kOtherStateSize>(at) << static_cast<float>(d.x()), static_cast<float>(d.y()),
         static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(b.radius_m),
-        static_cast<float>(clearance), static_cast<float>(t_cpa), static_cast<float>(c_cpa);
+        static_cast<float>(clearance), static_cast<float>(t_cpa), static_cast<float>(c_cpa),
+        static_cast<float>(std::cos(h)), static_cast<float>(std::sin(h));
   }
 }
 

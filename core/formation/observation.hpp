@@ -11,7 +11,7 @@
 ///     g_x, g_y          goal relative to the robot, robot frame [m]
 ///     u_v, u_dpsi       the consensus command u = [v, dpsi] (Eq. 13-14) that the policy's
 ///                       correction is added to [m/s], [rad per step]
-///   then one block (kOtherStateSize = 8) per other body, the k = max_bodies nearest by centre
+///   then one block (kOtherStateSize = 10) per other body, the k = max_bodies nearest by centre
 ///   distance (ties by id), nearest first:
 ///     d_x, d_y          its position relative to the robot, robot frame [m]
 ///     w_x, w_y          its velocity relative to the robot, robot frame [m/s]
@@ -20,15 +20,17 @@
 ///     t_cpa             time of closest approach if both keep their velocities,
 ///                       argmin_t ||d + w t|| clipped to [0, horizon_s] [s]
 ///     c_cpa             the clearance at t_cpa [m]
+///     cos h, sin h      its heading relative to the robot's, h = psi_j - psi (a standing body
+///                       faces where it will go: the scripted obstacles face along their path)
 ///   Missing bodies (fewer than k others) are padded with a still body of radius 0 at
 ///   distance sensing_range_m straight behind the robot.
 ///
 /// Paper §VI-A lists the own full state (p, v, r, p_g, v_max, psi) and every other body's
 /// (p, v, r) in the world frame; the robot frame, the clearance, the consensus command and the
-/// k nearest (instead of all n + m - 1 bodies in id order) and the closest-approach pair are this
-/// project's choices, so the same policy applies to any robot of any scenario, and the one
-/// quantity avoidance hinges on (how close a body will come, and when) is one input instead of
-/// a product the network must learn (docs/architecture.md).
+/// k nearest (instead of all n + m - 1 bodies in id order), the closest-approach pair and the
+/// relative heading are this project's choices, so the same policy applies to any robot of any
+/// scenario, and the one quantity avoidance hinges on (how close a body will come, and when) is
+/// one input instead of a product the network must learn (docs/architecture.md).
 
 #include <Eigen/Core>
 
@@ -39,7 +41,7 @@
 namespace swarm::core::formation {
 
 inline constexpr int kOwnStateSize = 11;
-inline constexpr int kOtherStateSize = 8;
+inline constexpr int kOtherStateSize = 10;
 
 /// How many neighbours the observation holds and how missing ones are padded.
 struct ObservationConfig {

@@ -1,5 +1,7 @@
 #include "process_runner.hpp"
 
+#include <gtest/gtest.h>
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -99,6 +101,12 @@ std::string ReadFile(const std::string& path) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  const std::string text = ReadFile(path);
+  EXPECT_FALSE(text.empty()) << path;
+  return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
 }
 
 std::string MakeTempDir(const std::string& tag) {

@@ -4,6 +4,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ std::vector<pid_t> ChildPids(pid_t parent, const std::vector<std::string>& words
 
 /// Whole file as a string ("" if missing).
 std::string ReadFile(const std::string& path);
+
+/// A JSON file parsed (a failed expectation and null if missing or empty).
+nlohmann::json ReadJson(const std::string& path);
 
 /// A fresh empty directory under the system temp dir.
 std::string MakeTempDir(const std::string& tag);

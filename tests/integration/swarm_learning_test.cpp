@@ -44,12 +44,6 @@ std::string LearningConfig(const std::string& dir, const std::string& policy = "
   return path;
 }
 
-nlohmann::json ReadJson(const std::string& path) {
-  const std::string text = ReadFile(path);
-  EXPECT_FALSE(text.empty()) << path;
-  return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
-}
-
 // Column `col` (0-based) of every data row of a CSV file, as text.
 std::vector<std::string> Column(const std::string& path, std::size_t col) {
   std::istringstream in(ReadFile(path));
@@ -177,6 +171,7 @@ TEST(SwarmLearning, ResumeContinuesARunAndEvalRunsTheFrozenPolicy) {
   ASSERT_EQ(Swarm({"run", config, "--out", out, "--episodes", "4", "--transport", "inproc"})
                 .exit_code,
             0);
+  EXPECT_EQ(ReadJson(out + "/metrics.json")["learner"]["checkpoints"], 2);  // after episodes 2, 4
   const ProcessResult resumed =
       Swarm({"run", "--resume", out, "--episodes", "6", "--transport", "inproc"});
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
@@ -210,6 +205,28 @@ TEST(SwarmLearning, ResumeContinuesARunAndEvalRunsTheFrozenPolicy) {
               ReadFile(dir + "/eval-inproc/trajectories.csv"));
   EXPECT_EQ(Column(dir + "/eval-dds/episodes.csv", 10),
             (std::vector<std::string>{"6", "6", "6"}));  // the version the checkpoint holds
+  fs::remove_all(dir);
+}
+
+// The shipped policy (models/README.md) still loads and still avoids the obstacles with this
+// code: 20 held-out episodes of each Fig. 7 pattern, in process (equal to DDS, tested above).
+// Measured: 20 / 20 / 16 of 20 succeed (opposite / side / spread; consensus alone succeeds in
+// 0 / 1.5 / 14 % of 200), so 15 of 20 leaves room for another CPU's float rounding and still
+// fails a broken model.
+TEST(SwarmLearning, ShippedPolicyAvoidsTheObstaclesOnEveryPattern) {
+  const std::string dir = MakeTempDir("learn-shipped");
+  const std::string ckpt = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";
+  for (const std::string pattern : {"opposite", "side", "spread"}) {
+    const std::string config =
+        std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_" + pattern + ".yaml";
+    const std::string out = dir + "/" + pattern;
+    const ProcessResult r = Swarm({"eval", config, "--checkpoint", ckpt, "--out", out,
+                                   "--episodes", "20", "--seed", "1001", "--transport", "inproc"});
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json m = ReadJson(out + "/metrics.json");
+    EXPECT_GE(m["success_rate"].get<double>(), 0.75) << pattern;
+    EXPECT_LE(m["collision_rate"].get<double>(), 0.25) << pattern;
+  }
   fs::remove_all(dir);
 }
 

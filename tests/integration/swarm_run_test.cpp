@@ -27,12 +27,6 @@ const std::string kSwarm = kBin + "swarm";
 const std::string kScenarios = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/";
 const std::string kSmall = kScenarios + "formation_no_obstacles.yaml";
 
-nlohmann::json ReadJson(const std::string& path) {
-  const std::string text = ReadFile(path);
-  EXPECT_FALSE(text.empty()) << path;
-  return text.empty() ? nlohmann::json() : nlohmann::json::parse(text);
-}
-
 // Column `name` of every data row of a CSV file.
 std::vector<double> CsvColumn(const std::string& path, const std::string& name) {
   std::istringstream in(ReadFile(path));

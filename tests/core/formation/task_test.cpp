@@ -85,7 +85,7 @@ TEST(ObservationTest, RobotFrameNearestFirstWithPadding) {
   Eigen::VectorXf obs;
   BuildObservation(config, l, 0.5, snap, 0, {0.3, -0.1}, &obs);
   ASSERT_EQ(obs.size(), kOwnStateSize + 3 * kOtherStateSize);
-  EXPECT_EQ(ObservationSize(config), 35);
+  EXPECT_EQ(ObservationSize(config), 41);
   const float tol = 1e-6f;
   const std::vector<float> own = {1.0f, 1.0f, 0.0f, 1.0f, 0.5f, 0.1f, 0.5f, 2.0f, 0.0f, 0.3f, -0.1f};
   for (int i = 0; i < kOwnStateSize; ++i) EXPECT_NEAR(obs[i], own[i], tol) << "own " << i;
@@ -94,14 +94,19 @@ TEST(ObservationTest, RobotFrameNearestFirstWithPadding) {
   // ||(0, 1) + (-0.5, -0.4) 0.4 / 0.41|| - 0.2 = 0.58086 m.
   const float t_cpa = 0.4f / 0.41f;
   const float c_cpa = std::sqrt(0.25f * t_cpa * t_cpa + (1.0f - 0.4f * t_cpa) * (1.0f - 0.4f * t_cpa)) - 0.2f;
-  const std::vector<float> robot1 = {-1.0f, 0.0f, -0.5f, 0.0f, 0.2f, 0.7f, 0.0f, 0.7f};
-  const std::vector<float> obstacle = {0.0f, 1.0f, -0.5f, -0.4f, 0.1f, 0.8f, t_cpa, c_cpa};
+  // Headings relative to robot 0's pi/2: robot 1 faces 0.01 rad, the obstacle 0.02 (SnapshotAt).
+  const float h1 = 0.01f - static_cast<float>(std::acos(-1.0) / 2);
+  const float h2 = 0.02f - static_cast<float>(std::acos(-1.0) / 2);
+  const std::vector<float> robot1 = {-1.0f, 0.0f,   -0.5f, 0.0f, 0.2f,
+                                     0.7f,  0.0f,   0.7f,  std::cos(h1), std::sin(h1)};
+  const std::vector<float> obstacle = {0.0f, 1.0f, -0.5f, -0.4f, 0.1f, 0.8f, t_cpa, c_cpa,
+                                       std::cos(h2), std::sin(h2)};
   for (int i = 0; i < kOtherStateSize; ++i) {
     EXPECT_NEAR(obs[kOwnStateSize + i], robot1[i], tol) << "robot 1, " << i;
     EXPECT_NEAR(obs[kOwnStateSize + kOtherStateSize + i], obstacle[i], tol) << "obstacle, " << i;
   }
   // The third slot is padding: a still body 8 m behind, clearance 8 - 0.1.
-  const std::vector<float> pad = {-8.0f, 0.0f, 0.0f, 0.0f, 0.0f, 7.9f, 0.0f, 7.9f};
+  const std::vector<float> pad = {-8.0f, 0.0f, 0.0f, 0.0f, 0.0f, 7.9f, 0.0f, 7.9f, 1.0f, 0.0f};
   for (int i = 0; i < kOtherStateSize; ++i) {
     EXPECT_NEAR(obs[kOwnStateSize + 2 * kOtherStateSize + i], pad[i], 1e-5f) << "pad " << i;
   }
