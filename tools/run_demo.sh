@@ -7,8 +7,8 @@
 #   2. trains a BNL-IDS policy briefly from scratch (the three Fig. 7 patterns mixed), then
 #      evaluates it on the same episodes;
 #   3. prints one table of all of them and the paths of the plots.
-# About ten minutes on 2 cores. Every run folder (metrics.json, episodes.csv, trajectories.csv,
-# plots/, logs/, checkpoints/) lands in runs/demo/.
+# About 5 minutes on 2 cores after the build. Every run folder (metrics.json, episodes.csv,
+# trajectories.csv, plots/, logs/, checkpoints/) lands in runs/demo/.
 # Usage: tools/run_demo.sh [--train-episodes N] [--eval-episodes N] [--scenario CONFIG]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -47,7 +47,7 @@ echo "== 2/3: training BNL-IDS from scratch, $train_episodes episodes (world + 4
   --out "$out/trained_bnl-ids" "${common[@]}"
 mkdir -p "$out/formation/train"
 ln -sfn "$out/train" "$out/formation/train/bnl-ids_seed1"
-/usr/bin/python3 "$root/tools/plot_formation.py" "$out/formation" --window 25 > /dev/null || true
+/usr/bin/python3 "$root/tools/plot_formation.py" "$out/formation" --window 25 > /dev/null
 
 echo "== 3/3: results on $(basename "$scenario" .yaml), seed $eval_seed"
 /usr/bin/python3 - "$out" <<'PY'

@@ -85,15 +85,15 @@ learning:
   sharing: shared            # one model for the 4 robots (the paper: one per robot; see results)
   hidden_sizes: [128, 128]   # paper VII-D: 64 (128 learns the side pattern; see results)
   atoms: 51                  # Bellemare et al. 2017
-  v_min: -2.0                # returns lie in about [-1.6, 1]
+  v_min: -2.0                # collisions (-2 plus the costs before them) clip at the bottom atom
   v_max: 2.0
   discount: 0.99
   n_step: 3
-  batch_size: 64             # paper VII-D: 512 (8x the compute per step; see results)
+  batch_size: 64             # paper VII-D: 512 (7x the time per train step; docs/benchmarks.md)
   replay_capacity: 100000
   lr_start: 0.001            # paper VII-D: 1e-3 -> 1e-5
   lr_end: 0.0001             # paper VII-D: 1e-5 (see results)
-  lr_decay_steps: 100000     # about a third of the optimiser steps of 3000 episodes
+  lr_decay_steps: 100000     # about 40 % of the optimiser steps of 3000 episodes (258 k)
   learning_starts: 1000
   train_steps_per_transition: 0.25
   publish_every_episodes: 5
