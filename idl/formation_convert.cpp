@@ -93,7 +93,8 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             command.speed_mps,
                             command.heading_change_rad,
                             command.action_index,
-                            command.policy_version};
+                            command.policy_version,
+                            command.missing_neighbours};
 }
 
 cf::Command FromWire(const swarm_wire_Command& msg) {
@@ -104,6 +105,7 @@ cf::Command FromWire(const swarm_wire_Command& msg) {
   c.heading_change_rad = msg.heading_change;
   c.action_index = msg.action_index;
   c.policy_version = msg.policy_version;
+  c.missing_neighbours = msg.missing_neighbours;
   return c;
 }
 

@@ -42,6 +42,7 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
         {"tick_latency_p99_us", r.dds->tick_latency_p99_us},
         {"tick_latency_max_us", r.dds->tick_latency_max_us},
         {"held_commands", r.dds->held_commands},
+        {"missed_neighbour_states", r.dds->missed_neighbour_states},
         {"mode", r.dds->mode},
         {"peak_world_state_readers", r.dds->peak_world_state_readers},
         {"peak_command_writers", r.dds->peak_command_writers},

@@ -19,8 +19,9 @@ struct DdsFigures {
   double tick_latency_p99_us{0.0};
   double tick_latency_max_us{0.0};
   std::uint64_t held_commands{0};             ///< commands that timed out and were held
+  std::uint64_t missed_neighbour_states{0};   ///< states left out of Eq. 13 (not in time)
   std::string mode;                           ///< lockstep | realtime
-  std::uint32_t peak_world_state_readers{0};  ///< see orchestrator/run_stats.hpp
+  std::uint32_t peak_world_state_readers{0};  ///< see idl/files/run_stats.hpp
   std::uint32_t peak_command_writers{0};
 };
 

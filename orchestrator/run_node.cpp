@@ -175,6 +175,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.tick_latency_p99_us = stats.tick_latency_p99_us;
   dds.tick_latency_max_us = stats.tick_latency_max_us;
   dds.held_commands = stats.held_commands;
+  dds.missed_neighbour_states = stats.missed_neighbour_states;
   dds.mode = stats.mode;
   dds.peak_world_state_readers = stats.peak_world_state_readers;
   dds.peak_command_writers = stats.peak_command_writers;

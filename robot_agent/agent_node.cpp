@@ -319,6 +319,14 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
 
   const auto neighbour_timeout = std::chrono::milliseconds(config.runtime.neighbour_timeout_ms);
   const bool async = config.learning.mode == core::config::LearningMode::kAsync;
+  // In sync mode a neighbour may still be waiting for the episode's model at tick 0; the world
+  // waits the model timeout for that tick, and so does the neighbour exchange (a 200 ms wait
+  // there let a model that reached the robots 200 ms apart drop a neighbour from Eq. 13).
+  const bool sync_model_wait = link && !async && !options.frozen;
+  const auto first_tick_timeout =
+      sync_model_wait ? std::chrono::duration_cast<std::chrono::milliseconds>(
+                            std::chrono::duration<double>(config.learning.sync_timeout_s))
+                      : neighbour_timeout;
   int last_episode = -1;
   int last_tick = -1;
   int ended_episode = -1;
@@ -357,7 +365,8 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
                                              options.run_id, snapshot.episode));
     }
     const std::vector<cf::AgentState> neighbours = GatherNeighbours(
-        ep, in_neighbours, options.run_id, snapshot.episode, snapshot.tick, neighbour_timeout);
+        ep, in_neighbours, options.run_id, snapshot.episode, snapshot.tick,
+        snapshot.tick == 0 ? first_tick_timeout : neighbour_timeout);
     const cf::Command command = agent.Act(snapshot, neighbours);
     ep.command.Write(wire::ToWire(command, options.run_id, snapshot.episode));
     ++commands;

@@ -75,6 +75,7 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
     throw std::invalid_argument("RobotAgent::Act: snapshot does not match the scenario");
   }
   if (snapshot.episode != episode_) ResetEpisode(snapshot.episode);
+  const std::uint64_t missing_before = missing_neighbours_;
   const ConsensusOutput c = Consensus(snapshot, neighbours, /*count_missing=*/true);
   const PolicyInput input{snapshot, layout_, scenario_, robot_id_, c.v_des_mps, c.u};
   const PolicyDecision decision = Decide(policy_, input, rng_);
@@ -88,6 +89,7 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   command.heading_change_rad = executed.dpsi_rad;
   command.action_index = decision.action_index;
   command.policy_version = decision.policy_version;
+  command.missing_neighbours = static_cast<std::uint32_t>(missing_neighbours_ - missing_before);
   return command;
 }
 

@@ -231,7 +231,9 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
         stopped = true;
         break;
       }
-      const StepReport report = world.Step(inbox.Commands());
+      const std::vector<cf::Command> commands = inbox.Commands();
+      for (const cf::Command& c : commands) stats.missed_neighbour_states += c.missing_neighbours;
+      const StepReport report = world.Step(commands);
       stats.held_commands += static_cast<std::uint64_t>(report.held_commands);
       if (realtime) std::this_thread::sleep_until(next_tick);
       recorder.Record(world.Snapshot());
@@ -264,9 +266,10 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   runfiles::WriteWorldRunStats(stats, options.out_dir / "logs" / "world_stats.json");
   spdlog::info(
       "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
-      "p99 {:.0f} us, {} held commands",
+      "p99 {:.0f} us, {} held commands, {} missed neighbour states",
       stats.metrics.episodes, stats.metrics.ticks, stats.loop_seconds, stats.ticks_per_second,
-      stats.tick_latency_p50_us, stats.tick_latency_p99_us, stats.held_commands);
+      stats.tick_latency_p50_us, stats.tick_latency_p99_us, stats.held_commands,
+      stats.missed_neighbour_states);
   return stopped ? 4 : 0;
 }
 

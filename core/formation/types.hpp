@@ -63,6 +63,9 @@ struct Command {
   double heading_change_rad{0.0};  ///< dpsi in [-max_turn, max_turn] for this step
   int action_index{-1};            ///< index in the discrete action set, -1 if none
   std::uint32_t policy_version{0};
+  /// In-neighbour states that had not arrived when this command was computed (left out of
+  /// Eq. 13); always 0 in process. The world sums them into metrics.json.
+  std::uint32_t missing_neighbours{0};
 };
 
 /// What a robot publishes to its graph neighbours at tick k (topic swarm/agent_state): its p and

@@ -74,6 +74,7 @@ void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& pat
       {"tick_latency_p99_us", s.tick_latency_p99_us},
       {"tick_latency_max_us", s.tick_latency_max_us},
       {"held_commands", s.held_commands},
+      {"missed_neighbour_states", s.missed_neighbour_states},
       {"mode", s.mode},
       {"peak_world_state_readers", s.peak_world_state_readers},
       {"peak_command_writers", s.peak_command_writers},
@@ -98,6 +99,7 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
     s.tick_latency_p99_us = j.at("tick_latency_p99_us").get<double>();
     s.tick_latency_max_us = j.at("tick_latency_max_us").get<double>();
     s.held_commands = j.at("held_commands").get<std::uint64_t>();
+    s.missed_neighbour_states = j.at("missed_neighbour_states").get<std::uint64_t>();
     s.mode = j.at("mode").get<std::string>();
     s.peak_world_state_readers = j.at("peak_world_state_readers").get<std::uint32_t>();
     s.peak_command_writers = j.at("peak_command_writers").get<std::uint32_t>();

@@ -22,6 +22,8 @@ struct WorldRunStats {
   double tick_latency_p99_us{0.0};
   double tick_latency_max_us{0.0};
   std::uint64_t held_commands{0};  ///< commands that timed out and were held, whole run
+  /// In-neighbour states the agents did not have in time (left out of Eq. 13), whole run.
+  std::uint64_t missed_neighbour_states{0};
   /// Most remote endpoints matched at once by the world's world_state writer (readers) and
   /// command reader (writers): agents (+ the orchestrator's monitor), never another run's.
   std::uint32_t peak_world_state_readers{0};

@@ -88,6 +88,9 @@ TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
   EXPECT_EQ(m["policy"], "bnl-ids");
   EXPECT_EQ(m["learner_restarts"], 0);
   EXPECT_EQ(m["dds"]["held_commands"], 0);
+  // Every neighbour state was in time, also at tick 0 when the robots wait for the episode's
+  // model (a missing one is left out of Eq. 13 and the runs part).
+  EXPECT_EQ(m["dds"]["missed_neighbour_states"], 0);
   // Experience reached the learner, it trained and versions advanced: episode e is played with
   // version e (one publication per episode), by every robot (the world records the smallest).
   EXPECT_GT(m["learner"]["transitions"].get<int>(), 100);

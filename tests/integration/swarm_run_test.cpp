@@ -68,6 +68,7 @@ TEST(SwarmDds, FourAgentsConvergeToFormation) {
   EXPECT_EQ(m["processes"], 5);  // world + 4 agents
   EXPECT_EQ(m["restarts"], 0);
   EXPECT_EQ(m["dds"]["held_commands"], 0);
+  EXPECT_EQ(m["dds"]["missed_neighbour_states"], 0);
   EXPECT_GT(m["ticks_per_second"].get<double>(), 0.0);
   const std::vector<double> final_error =
       CsvColumn(out + "/episodes.csv", "final_formation_error_m");
@@ -91,8 +92,11 @@ TEST(SwarmDds, TrajectoriesByteIdenticalToInproc) {
     const ProcessResult b = SwarmRun(scenario, inproc, inproc_args);
     ASSERT_EQ(a.exit_code, 0) << a.output;
     ASSERT_EQ(b.exit_code, 0) << b.output;
-    EXPECT_EQ(ReadJson(dds + "/metrics.json")["dds"]["held_commands"], 0)
+    const nlohmann::json m = ReadJson(dds + "/metrics.json");
+    EXPECT_EQ(m["dds"]["held_commands"], 0)
         << "a timed-out command breaks equivalence; the machine is overloaded";
+    EXPECT_EQ(m["dds"]["missed_neighbour_states"], 0)
+        << "a neighbour state that came too late breaks equivalence";
     const std::string ta = ReadFile(dds + "/trajectories.csv");
     const std::string tb = ReadFile(inproc + "/trajectories.csv");
     EXPECT_GT(ta.size(), 100u);
@@ -123,6 +127,30 @@ TEST(SwarmDds, KilledAgentIsRestartedAndRunFinishes) {
   EXPECT_GE(m["restarts"].get<int>(), 1);
   EXPECT_EQ(m["episodes"], 40);
   EXPECT_NE(ReadFile(out + "/logs/agent_1.log").find("rejoining"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
+  const std::string out = MakeTempDir("stall");
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "40"});
+  const auto deadline = std::chrono::steady_clock::now() + seconds(60);
+  while (ReadFile(out + "/logs/world.log").find("matched and ready") == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "world never became ready";
+    std::this_thread::sleep_for(milliseconds(50));
+  }
+  // The leader (robot 0) is every follower's in-neighbour: stall it for 1.5 s.
+  const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 0 "});
+  ASSERT_EQ(victims.size(), 1u);
+  ASSERT_EQ(kill(victims[0], SIGSTOP), 0);
+  std::this_thread::sleep_for(milliseconds(1500));
+  ASSERT_EQ(kill(victims[0], SIGCONT), 0);
+  const ProcessResult r = swarm.Wait(seconds(150));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  // The world held the leader's commands, and the followers left its state out of Eq. 13: both
+  // are in metrics.json, so the run is visibly not the in-process twin.
+  EXPECT_GT(m["dds"]["held_commands"].get<int>(), 0);
+  EXPECT_GT(m["dds"]["missed_neighbour_states"].get<int>(), 0);
   fs::remove_all(out);
 }
 

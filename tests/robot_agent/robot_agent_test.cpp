@@ -70,6 +70,7 @@ TEST(RobotAgentTest, ConsensusCommandIsEq13ThenEq14) {
   EXPECT_DOUBLE_EQ(c.heading_change_rad, u.dpsi_rad);
   EXPECT_EQ(c.action_index, -1);
   EXPECT_EQ(agent.MissingNeighbours(), 0u);
+  EXPECT_EQ(c.missing_neighbours, 0u);
 }
 
 TEST(RobotAgentTest, MissingStaleAndForeignStatesAreLeftOut) {
@@ -82,6 +83,7 @@ TEST(RobotAgentTest, MissingStaleAndForeignStatesAreLeftOut) {
   const cf::AgentState inputs[] = {stale, foreign};
   const cf::Command c = agent.Act(snap, inputs);
   EXPECT_EQ(agent.MissingNeighbours(), 1u);
+  EXPECT_EQ(c.missing_neighbours, 1u);  // the command says so, for the world's count
   // Without neighbours only the goal term is left.
   const cf::ScenarioLayout layout = cf::BuildLayout(s);
   const Eigen::Vector2d v =

@@ -34,6 +34,7 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   s.discovery_seconds = 1.25;
   s.tick_latency_p99_us = 987.5;
   s.held_commands = 7;
+  s.missed_neighbour_states = 11;
   s.peak_command_writers = 64;
   s.mode = "realtime";
   const std::filesystem::path dir =
@@ -51,6 +52,7 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   EXPECT_EQ(r.discovery_seconds, 1.25);
   EXPECT_EQ(r.tick_latency_p99_us, 987.5);
   EXPECT_EQ(r.held_commands, 7u);
+  EXPECT_EQ(r.missed_neighbour_states, 11u);
   EXPECT_EQ(r.peak_command_writers, 64u);
   EXPECT_EQ(r.mode, "realtime");
   EXPECT_THROW(ReadWorldRunStats(path.string() + ".missing"), std::runtime_error);

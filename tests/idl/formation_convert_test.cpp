@@ -1,0 +1,32 @@
+// Commands cross the wire field for field, including the counters the world sums.
+#include "idl/formation_convert.hpp"
+
+#include <gtest/gtest.h>
+
+namespace swarm::wire {
+namespace {
+
+TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
+  core::formation::Command c;
+  c.robot_id = 3;
+  c.tick = 41;
+  c.speed_mps = 0.1 + 0.2;
+  c.heading_change_rad = -0.0625;
+  c.action_index = 7;
+  c.policy_version = 12;
+  c.missing_neighbours = 2;
+  const swarm_wire_Command m = ToWire(c, 99, 5);
+  EXPECT_EQ(m.run_id, 99u);
+  EXPECT_EQ(m.episode, 5);
+  const core::formation::Command back = FromWire(m);
+  EXPECT_EQ(back.robot_id, 3);
+  EXPECT_EQ(back.tick, 41);
+  EXPECT_EQ(back.speed_mps, c.speed_mps);  // exact: doubles are not rounded on the way
+  EXPECT_EQ(back.heading_change_rad, -0.0625);
+  EXPECT_EQ(back.action_index, 7);
+  EXPECT_EQ(back.policy_version, 12u);
+  EXPECT_EQ(back.missing_neighbours, 2u);
+}
+
+}  // namespace
+}  // namespace swarm::wire
