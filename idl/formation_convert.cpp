@@ -21,7 +21,7 @@ void WorldStateMessage::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t pha
   for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
     const cf::RobotStatus& r = snapshot.robots[i];
     robots_[i] = swarm_wire_RobotOutcome{static_cast<uint32_t>(r.id), r.reward, r.done, r.collided,
-                                         r.at_goal};
+                                         r.at_goal, r.held};
   }
   msg_.run_id = snapshot.run_id;
   msg_.episode = snapshot.episode;
@@ -35,6 +35,12 @@ void WorldStateMessage::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t pha
                  bodies_.data(), false};
   msg_.robots = {static_cast<uint32_t>(robots_.size()), static_cast<uint32_t>(robots_.size()),
                  robots_.data(), false};
+}
+
+void WorldStateMessage::MarkHeld(int robot_id) {
+  if (robot_id >= 0 && static_cast<std::size_t>(robot_id) < robots_.size()) {
+    robots_[static_cast<std::size_t>(robot_id)].held = true;
+  }
 }
 
 cf::WorldSnapshot FromWire(const swarm_wire_WorldState& msg) {
@@ -59,8 +65,8 @@ cf::WorldSnapshot FromWire(const swarm_wire_WorldState& msg) {
   s.robots.resize(msg.robots._length);
   for (uint32_t i = 0; i < msg.robots._length; ++i) {
     const swarm_wire_RobotOutcome& r = msg.robots._buffer[i];
-    s.robots[i] =
-        cf::RobotStatus{static_cast<int>(r.robot_id), r.reward, r.done, r.collided, r.at_goal};
+    s.robots[i] = cf::RobotStatus{static_cast<int>(r.robot_id), r.reward, r.done, r.collided,
+                                  r.at_goal, r.held};
   }
   return s;
 }

@@ -18,6 +18,9 @@ class WorldStateMessage {
   /// Fills the message from `snapshot`, announcing `phase` (swarm_wire_kPhaseTick or
   /// swarm_wire_kPhaseRunEnd).
   void Fill(const core::formation::WorldSnapshot& snapshot, std::uint8_t phase);
+  /// After Fill: flags robot `robot_id` held (the world knows its agent is not answering, so
+  /// nobody waits for it at this tick); out-of-range ids are ignored.
+  void MarkHeld(int robot_id);
   const swarm_wire_WorldState& msg() const { return msg_; }
 
  private:

@@ -65,14 +65,25 @@ InprocResult RunInproc(const core::config::RunConfig& config,
           options.frozen_models[static_cast<std::size_t>(cf::ModelOf(config.learning, i))]);
     }
   }
-  world_sim::RunRecorder recorder(scenario, options.write_trajectories && out_dir.has_value());
+  world_sim::RecorderFiles files;
+  std::optional<world_sim::CsvAppender> episode_times;
+  if (out_dir) {
+    std::filesystem::create_directories(*out_dir / "logs");
+    if (options.write_trajectories) files.trajectories = *out_dir / "trajectories.csv";
+    if (options.write_episodes) files.episodes = *out_dir / "episodes.csv";
+    files.append = options.append;
+    episode_times.emplace(*out_dir / "logs" / "episode_times.csv", world_sim::kEpisodeTimesHeader,
+                          options.append);
+  }
+  world_sim::RunRecorder recorder(scenario, files);
 
   const auto start = std::chrono::steady_clock::now();
   std::vector<cf::AgentState> states(n);
   std::vector<cf::AgentState> inbox;
   std::vector<cf::Command> commands(n);
-  std::vector<double> episode_times;
-  for (int episode = options.first_episode; episode < config.run.episodes; ++episode) {
+  bool interrupted = false;
+  for (int episode = options.first_episode; episode < config.run.episodes && !interrupted;
+       ++episode) {
     if (learner) {
       for (robot_agent::RobotAgent& a : agents) {
         const core::learning::QPolicySnapshot& m = learner->Model(learner->ModelOf(a.RobotId()));
@@ -82,6 +93,10 @@ InprocResult RunInproc(const core::config::RunConfig& config,
     world.ResetEpisode(episode);
     recorder.Record(world.Snapshot());
     while (!world.EpisodeDone()) {
+      if (options.should_stop && options.should_stop()) {
+        interrupted = true;
+        break;
+      }
       const cf::WorldSnapshot& snapshot = world.Snapshot();
       // Every agent publishes agent_state(k) first, then reads only its in-neighbours' states,
       // exactly as over DDS; robots in ascending id order.
@@ -94,6 +109,8 @@ InprocResult RunInproc(const core::config::RunConfig& config,
       world.Step(commands);
       recorder.Record(world.Snapshot());
     }
+    // An interrupted episode is not recorded: only finished episodes reach the files.
+    if (interrupted) break;
     for (robot_agent::RobotAgent& a : agents) a.EndEpisode(world.Snapshot());
     if (learner) {
       for (int i = 0; i < n; ++i) HandOver(agents[i], episode, &outboxes[i], &*learner);
@@ -101,23 +118,14 @@ InprocResult RunInproc(const core::config::RunConfig& config,
       learner->ProcessCompleteEpisodes(&published);
       if (options.after_episode) options.after_episode(*learner);
     }
-    if (options.on_episode) options.on_episode(recorder.Episodes().back());
-    episode_times.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    if (options.on_episode) options.on_episode(recorder.LastEpisode());
+    if (episode_times) {
+      const std::chrono::duration<double> t = std::chrono::steady_clock::now() - start;
+      episode_times->Append(world_sim::EpisodeTimeRow(episode, t.count()) + '\n');
+    }
   }
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
-
-  if (out_dir) {
-    std::filesystem::create_directories(*out_dir);
-    if (options.write_trajectories) {
-      recorder.WriteTrajectoriesCsv(*out_dir / "trajectories.csv", options.append);
-    }
-    if (options.write_episodes) recorder.WriteEpisodesCsv(*out_dir / "episodes.csv", options.append);
-    std::filesystem::create_directories(*out_dir / "logs");
-    world_sim::WriteEpisodeTimes(*out_dir / "logs" / "episode_times.csv", options.first_episode,
-                                 episode_times, options.append);
-  }
-  InprocResult result{recorder.Metrics(), wall.count(), std::nullopt, 0};
+  InprocResult result{recorder.Metrics(), wall.count(), std::nullopt, 0, interrupted};
   if (learner) {
     result.learner = learner->Stats();
     result.final_version = learner->Model(0).version;

@@ -31,6 +31,9 @@ struct InprocOptions {
   std::function<void(const learner::Learner&)> after_episode;
   /// Called after each episode with its result (progress display).
   std::function<void(const core::formation::EpisodeResult&)> on_episode;
+  /// Polled before every tick; true ends the run at once (SIGINT/SIGTERM). The episode in
+  /// progress is dropped: the files hold the finished episodes only.
+  std::function<bool()> should_stop;
   /// A resumed run: play episodes first_episode.. and append to the result files; the learner
   /// starts from `resume` (a training checkpoint of this run).
   int first_episode{0};
@@ -45,10 +48,13 @@ struct InprocResult {
   std::optional<learner::LearnerStats> learner;
   /// Newest model version when the run ended (0 without learning).
   std::uint32_t final_version{0};
+  /// should_stop ended the run before its last episode.
+  bool interrupted{false};
 };
 
 /// Runs config.run.episodes episodes with config.run.seed and config.run.policy. If out_dir is
-/// given it must exist (or be creatable) and receives trajectories.csv and episodes.csv.
+/// given it must exist (or be creatable) and receives trajectories.csv, episodes.csv and
+/// logs/episode_times.csv, streamed episode by episode (world_sim/result_files.hpp).
 /// Throws std::invalid_argument for an invalid config or frozen models that do not fit,
 /// std::runtime_error for I/O failures.
 InprocResult RunInproc(const core::config::RunConfig& config,

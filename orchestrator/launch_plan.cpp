@@ -39,6 +39,9 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
     world.argv.insert(world.argv.end(),
                       {"--first-episode", std::to_string(p.first_episode), "--append"});
   }
+  // A crashed world is restarted: it continues at the first episode missing on disk.
+  world.restart_on_crash = true;
+  world.restart_args = {"--recover"};
   plan.push_back(world);
 
   const int robots = core::config::RobotCount(config.scenario);

@@ -28,9 +28,9 @@ struct LaunchParams {
   std::filesystem::path serve_checkpoint;
 };
 
-/// World first, then agents 0..n-1 (restarted with --rejoin when they crash), then the learner
-/// if the policy learns (restarted with --resume: it continues from its last checkpoint). The
-/// world is not restarted: its state is the run.
+/// World first (restarted with --recover when it crashes: it continues at the first episode
+/// missing from episodes.csv), then agents 0..n-1 (restarted with --rejoin), then the learner
+/// if the policy learns (restarted with --resume: it continues from its last checkpoint).
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
                                         const LaunchParams& params);
 

@@ -33,7 +33,7 @@ namespace rf = swarm::runfiles;
 
 fs::path ExeDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
-orch::RunReport RunInprocess(const orch::RunJob& job) {
+orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals) {
   const auto started = std::chrono::steady_clock::now();
   orch::InprocOptions options;
   options.frozen_models = job.frozen_models;
@@ -62,6 +62,13 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
     if (e.collisions > 0) ++collision_episodes;
     progress.Update(episode++, ticks, collision_episodes);
   };
+  // SIGINT/SIGTERM end the run between two ticks (the signalfd is read every 256 ticks).
+  std::uint64_t polls = 0;
+  int signal_received = 0;
+  options.should_stop = [&] {
+    if (signal_received == 0 && ++polls % 256 == 0) signal_received = signals.Pending();
+    return signal_received != 0;
+  };
   const orch::InprocResult result = orch::RunInproc(job.config, job.out_dir, options);
   progress.Finish();
   orch::RunReport r;
@@ -72,6 +79,8 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
   r.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   r.transport = "inproc";
+  r.interrupted = result.interrupted;
+  if (result.interrupted) std::cerr << "swarm: signal " << signal_received << ", run stopped\n";
   if (result.learner) {
     swarm::learner::LearnerReport learner;
     learner.stats = *result.learner;
@@ -94,17 +103,25 @@ int Run(const orch::RunJob& job, const orch::SignalWatch& signals) {
 
   orch::RunReport report;
   if (job.transport == orch::Transport::kInproc) {
-    report = RunInprocess(job);
+    report = RunInprocess(job, signals);
   } else {
     const orch::DdsRunOutcome outcome = orch::RunOverDds(job, ExeDir(), signals);
-    if (outcome.exit_code != 0) return outcome.exit_code;
+    if (outcome.exit_code != 0 && !outcome.report.interrupted) return outcome.exit_code;
     report = outcome.report;
   }
   // The metrics cover every episode on disk (a resumed run's earlier ones too).
+  // (None when a signal came before the first episode started.)
+  const fs::path episodes = job.out_dir / "episodes.csv";
   report.metrics = swarm::core::formation::Aggregate(
-      swarm::world_sim::ReadEpisodesCsv(job.out_dir / "episodes.csv"));
+      fs::exists(episodes) ? swarm::world_sim::ReadEpisodesCsv(episodes)
+                           : std::vector<swarm::core::formation::EpisodeResult>{});
   report.policy = swarm::core::config::PolicyKindName(job.config.run.policy);
   orch::WriteMetricsJson(report, job.out_dir / "metrics.json");
+  if (report.interrupted) {
+    std::cout << "swarm: interrupted after " << report.metrics.episodes
+              << " finished episodes; metrics.json covers them -> " << job.out_dir.string() << "\n";
+    return 130;
+  }
   orch::PlotTrajectories(ExeDir(), job.out_dir);
   std::cout << "swarm: " << report.metrics.episodes << " episodes, " << report.metrics.ticks
             << " ticks at " << static_cast<long>(report.ticks_per_second) << " ticks/s ("

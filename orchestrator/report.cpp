@@ -20,7 +20,9 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
   j["wall_seconds"] = r.wall_seconds;
   j["policy"] = r.policy;
   j["learner_restarts"] = r.learner_restarts;
-  j["agent_restarts"] = r.restarts - r.learner_restarts;
+  j["world_restarts"] = r.world_restarts;
+  j["agent_restarts"] = r.restarts - r.learner_restarts - r.world_restarts;
+  j["interrupted"] = r.interrupted;
   if (r.learner) {
     j["learner"] = {{"transitions", r.learner->stats.transitions},
                     {"train_steps", r.learner->stats.train_steps},
@@ -43,6 +45,9 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
         {"tick_latency_max_us", r.dds->tick_latency_max_us},
         {"held_commands", r.dds->held_commands},
         {"missed_neighbour_states", r.dds->missed_neighbour_states},
+        {"unresponsive_events", r.dds->unresponsive_events},
+        {"safe_hold_robots", r.dds->safe_hold_robots},
+        {"hung_agents_killed", r.dds->hung_agents_killed},
         {"mode", r.dds->mode},
         {"peak_world_state_readers", r.dds->peak_world_state_readers},
         {"peak_command_writers", r.dds->peak_command_writers},

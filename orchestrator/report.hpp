@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/formation/metrics.hpp"
 #include "learner/learner_report.hpp"
@@ -20,6 +21,11 @@ struct DdsFigures {
   double tick_latency_max_us{0.0};
   std::uint64_t held_commands{0};             ///< commands that timed out and were held
   std::uint64_t missed_neighbour_states{0};   ///< states left out of Eq. 13 (not in time)
+  /// Liveness (world_sim/world_node.hpp): times an agent stopped answering, the robots still in
+  /// safe hold at the end, and hung agents the orchestrator killed so they would be restarted.
+  std::uint64_t unresponsive_events{0};
+  std::vector<int> safe_hold_robots;
+  int hung_agents_killed{0};
   std::string mode;                           ///< lockstep | realtime
   std::uint32_t peak_world_state_readers{0};  ///< see idl/files/run_stats.hpp
   std::uint32_t peak_command_writers{0};
@@ -32,6 +38,9 @@ struct RunReport {
   std::string transport;         ///< dds | inproc
   int processes{1};              ///< world + agents (dds) or 1 (inproc)
   int restarts{0};               ///< crashed processes restarted by the supervisor
+  int world_restarts{0};         ///< of which the world (it continues at the next episode)
+  /// SIGINT/SIGTERM ended the run early; the metrics cover the finished episodes.
+  bool interrupted{false};
   std::string policy;            ///< the policy the robots ran
   /// Learning runs: the learner's counters (DDS: from logs/learner_stats.json) and how often
   /// the learner process was restarted.

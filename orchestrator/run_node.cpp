@@ -1,9 +1,12 @@
 #include "orchestrator/run_node.hpp"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <iostream>
+#include <optional>
+#include <vector>
 #include <thread>
 
 #include "core/formation/types.hpp"
@@ -63,18 +66,28 @@ void SendControl(const OrchestratorEndpoints& ep, std::uint64_t run_id, std::uin
   ep.run_control.Write(m);
 }
 
-// Progress from the monitor view of world_state: ticks counted per (episode, tick) seen.
+// Progress from the monitor view of world_state: ticks counted per (episode, tick) seen; and
+// since when each robot has been flagged held without a break (the hung-agent watch).
 struct ProgressState {
   int episode{0};
   int last_tick{0};
   std::int64_t ticks_before_episode{0};
   int collisions{0};
   int last_counted_end_episode{-1};
+  std::vector<std::optional<Clock::time_point>> held_since;
 };
 
 void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s) {
   ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
     if (m.run_id != run_id) return;
+    if (s->held_since.size() < m.robots._length) s->held_since.resize(m.robots._length);
+    for (std::uint32_t i = 0; i < m.robots._length; ++i) {
+      if (!m.robots._buffer[i].held) {
+        s->held_since[i].reset();
+      } else if (!s->held_since[i]) {
+        s->held_since[i] = Clock::now();
+      }
+    }
     if (m.episode != s->episode) {
       s->ticks_before_episode += s->last_tick;
       s->episode = m.episode;
@@ -86,6 +99,29 @@ void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, Progr
       s->last_counted_end_episode = m.episode;
     }
   });
+}
+
+// An agent process that runs but has not answered for this long is hung (SIGSTOP, a deadlock):
+// it is killed so that the supervisor restarts it. Long enough for a restart's discovery.
+constexpr auto kHungAgentAfter = std::chrono::milliseconds(1500);
+
+// Kills the agents the world flags held for longer than kHungAgentAfter while their process
+// runs (a dead one is the supervisor's business). Returns how many it killed.
+int KillHungAgents(Supervisor& supervisor, ProgressState* s) {
+  int killed = 0;
+  for (std::size_t robot = 0; robot < s->held_since.size(); ++robot) {
+    const int index = 1 + static_cast<int>(robot);  // the launch plan: world, agents 0..n-1, ...
+    if (!s->held_since[robot] || index >= supervisor.NumChildren()) continue;
+    if (Clock::now() - *s->held_since[robot] < kHungAgentAfter) continue;
+    if (supervisor.State(index) != ChildState::kRunning) continue;
+    std::cerr << "swarm: " << supervisor.Name(index) << " (pid " << supervisor.Pid(index)
+              << ") has not answered for " << kHungAgentAfter.count()
+              << " ms; killing it so that it is restarted\n";
+    kill(supervisor.Pid(index), SIGKILL);
+    s->held_since[robot].reset();
+    ++killed;
+  }
+  return killed;
 }
 
 }  // namespace
@@ -124,39 +160,49 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   ProgressLine progress(job.progress, config.run.episodes);
   const int learner = LearnerIndex(config);
   ProgressState state;
+  int hung_killed = 0;
+  bool interrupted = false;
   for (;;) {
     if (const int sig = signals.Pending(); sig != 0) {
+      // STOP first: the world ends the episode loop, writes its files and exits; only then, or
+      // after the grace period, SIGTERM and SIGKILL for whatever still runs.
       progress.Finish();
-      std::cerr << "swarm: signal " << sig << ", stopping every process\n";
+      std::cerr << "swarm: signal " << sig << ", stopping the run\n";
       SendControl(ep, run_id, swarm_wire_kControlStop, config);
-      supervisor.TerminateAll(std::chrono::milliseconds(2000));
-      outcome.exit_code = 130;
-      return outcome;
+      interrupted = true;
+      break;
     }
     supervisor.Poll(/*allow_restart=*/true);
     if (supervisor.State(kWorld) != ChildState::kRunning) break;
     UpdateProgress(ep, run_id, &state);
+    hung_killed += KillHungAgents(supervisor, &state);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   progress.Finish();
 
-  const int world_status = supervisor.ExitStatus(kWorld);
   // Agents leave on the world's run-end sample; STOP catches any that missed it, and tells the
   // learner to write its last checkpoint. The learner may still be training on the last episode.
   SendControl(ep, run_id, swarm_wire_kControlStop, config);
-  if (!supervisor.WaitAll(std::chrono::milliseconds(learner >= 0 ? 60000 : 5000))) {
-    supervisor.TerminateAll(std::chrono::milliseconds(2000));
-  }
-  if (world_status != 0) {
+  const auto grace = std::chrono::milliseconds(interrupted ? 5000 : learner >= 0 ? 60000 : 5000);
+  if (!supervisor.WaitAll(grace)) supervisor.TerminateAll(std::chrono::milliseconds(2000));
+  const int world_status = supervisor.ExitStatus(kWorld);
+  if (interrupted) outcome.exit_code = 130;
+  if (!interrupted && world_status != 0) {
     std::cerr << "swarm: the world process failed (status " << world_status << "); see "
               << (job.out_dir / "logs" / "world.log").string() << "\n";
     outcome.exit_code = world_status == 3 ? 3 : 1;
     return outcome;
   }
 
-  const runfiles::WorldRunStats stats = runfiles::ReadWorldRunStats(job.out_dir / "logs" / "world_stats.json");
+  const std::filesystem::path stats_path = job.out_dir / "logs" / "world_stats.json";
   RunReport& r = outcome.report;
+  r.interrupted = interrupted;
+  r.world_restarts = supervisor.RestartsOf(kWorld);
+  // An interrupt before the first episode ended leaves no stats: the report is the empty run.
+  const runfiles::WorldRunStats stats = std::filesystem::exists(stats_path)
+                                            ? runfiles::ReadWorldRunStats(stats_path)
+                                            : runfiles::WorldRunStats{};
   r.metrics = stats.metrics;
   r.ticks_per_second = stats.ticks_per_second;
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - started).count();
@@ -176,6 +222,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.tick_latency_max_us = stats.tick_latency_max_us;
   dds.held_commands = stats.held_commands;
   dds.missed_neighbour_states = stats.missed_neighbour_states;
+  dds.unresponsive_events = stats.unresponsive_events;
+  dds.safe_hold_robots = stats.unresponsive_at_end;
+  dds.hung_agents_killed = hung_killed;
   dds.mode = stats.mode;
   dds.peak_world_state_readers = stats.peak_world_state_readers;
   dds.peak_command_writers = stats.peak_command_writers;

@@ -20,7 +20,7 @@ namespace swarm::orchestrator {
 
 struct DdsRunOutcome {
   int exit_code{0};  ///< 0 ok; 1 the world failed; 3 discovery timeout; 130 interrupted
-  RunReport report;  ///< valid when exit_code == 0
+  RunReport report;  ///< valid when exit_code is 0 or 130 (then marked interrupted)
 };
 
 /// Runs the job (its config already written to out_dir/config.yaml) over DDS.

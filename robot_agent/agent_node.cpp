@@ -330,15 +330,25 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
   int last_episode = -1;
   int last_tick = -1;
   int ended_episode = -1;
+  dds_instance_handle_t world_writer = 0;
   std::uint64_t commands = 0;
   std::vector<cf::WorldSnapshot> snapshots;
+  std::vector<int> awaited;
   for (;;) {
     ep.control_waitset.Wait(std::chrono::seconds(1));
     if (wire::StopReceived(ep.run_control, options.run_id)) break;
     snapshots.clear();
     bool run_end = false;
-    ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
+    ep.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
+                                       const dds_sample_info_t& info) {
       if (m.run_id != options.run_id) return;
+      // A restarted world (another writer) replays its first episode from tick 0: answer it
+      // even if this agent answered that very tick to the world that died.
+      if (info.publication_handle != world_writer) {
+        world_writer = info.publication_handle;
+        last_episode = -1;
+        last_tick = -1;
+      }
       if (m.phase == swarm_wire_kPhaseRunEnd) run_end = true;
       snapshots.push_back(wire::FromWire(m));
     });
@@ -364,8 +374,14 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
       ep.agent_state_out->Write(wire::ToWire(AgentStateFromSnapshot(snapshot, options.robot_id),
                                              options.run_id, snapshot.episode));
     }
+    // A neighbour the world flags held is not answering: nobody waits for its state.
+    awaited.clear();
+    for (int j : in_neighbours) {
+      const auto u = static_cast<std::size_t>(j);
+      if (u >= snapshot.robots.size() || !snapshot.robots[u].held) awaited.push_back(j);
+    }
     const std::vector<cf::AgentState> neighbours = GatherNeighbours(
-        ep, in_neighbours, options.run_id, snapshot.episode, snapshot.tick,
+        ep, awaited, options.run_id, snapshot.episode, snapshot.tick,
         snapshot.tick == 0 ? first_tick_timeout : neighbour_timeout);
     const cf::Command command = agent.Act(snapshot, neighbours);
     ep.command.Write(wire::ToWire(command, options.run_id, snapshot.episode));

@@ -74,7 +74,8 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
     throw std::invalid_argument("RobotAgent::Act: snapshot does not match the scenario");
   }
-  if (snapshot.episode != episode_) ResetEpisode(snapshot.episode);
+  // Tick 0 starts the episode's random stream afresh, also when a restarted world replays it.
+  if (snapshot.episode != episode_ || snapshot.tick == 0) ResetEpisode(snapshot.episode);
   const std::uint64_t missing_before = missing_neighbours_;
   const ConsensusOutput c = Consensus(snapshot, neighbours, /*count_missing=*/true);
   const PolicyInput input{snapshot, layout_, scenario_, robot_id_, c.v_des_mps, c.u};

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   app.add_option("--first-episode", options.first_episode, "first episode to run (resume)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--append", options.append, "append to trajectories.csv and episodes.csv (resume)");
+  app.add_flag("--recover", options.recover,
+               "restarted after a crash: continue at the first episode missing on disk");
   CLI11_PARSE(app, argc, argv);
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);

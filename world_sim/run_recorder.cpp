@@ -24,17 +24,6 @@ void AppendNumber(std::string* out, double x) {
   out->append(buf, r.ptr);
 }
 
-// The header line (with its newline) is written only when the file is started, not appended to.
-void WriteFile(const std::filesystem::path& path, const std::string& header,
-               const std::string& rows, bool append) {
-  std::ofstream file(path, std::ios::binary | (append ? std::ios::app : std::ios::trunc));
-  const std::string text = append ? rows : header + '\n' + rows;
-  if (!file) throw std::runtime_error("cannot open " + path.string() + " for writing");
-  file.write(text.data(), static_cast<std::streamsize>(text.size()));
-  file.close();
-  if (!file) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 std::string TrajectoryRow(const cf::WorldSnapshot& snapshot, const cf::BodyState& body) {
@@ -63,15 +52,27 @@ const char* EpisodeEndName(cf::EpisodeEnd end) {
   return "none";
 }
 
-void WriteEpisodeTimes(const std::filesystem::path& path, int first_episode,
-                       const std::vector<double>& wall_seconds, bool append) {
-  std::string rows;
-  for (std::size_t i = 0; i < wall_seconds.size(); ++i) {
-    rows += std::to_string(first_episode + static_cast<int>(i)) + ',';
-    AppendNumber(&rows, wall_seconds[i]);
-    rows += '\n';
+std::string EpisodeRow(const cf::EpisodeResult& e) {
+  char head[64];
+  std::snprintf(head, sizeof head, "%d,%s,%d", e.episode, EpisodeEndName(e.end), e.ticks);
+  std::string row = head;
+  for (double x : {e.time_to_goal_s, e.mean_formation_error_m, e.final_formation_error_m,
+                   e.min_separation_m}) {
+    row += ',';
+    AppendNumber(&row, x);
   }
-  WriteFile(path, kEpisodeTimesHeader, rows, append);
+  char counts[64];
+  std::snprintf(counts, sizeof counts, ",%d,%u,", e.collisions, e.held_commands);
+  row += counts;
+  AppendNumber(&row, e.mean_return);
+  row += ',' + std::to_string(e.policy_version);
+  return row;
+}
+
+std::string EpisodeTimeRow(int episode, double wall_seconds) {
+  std::string row = std::to_string(episode) + ',';
+  AppendNumber(&row, wall_seconds);
+  return row;
 }
 
 std::vector<cf::EpisodeResult> ReadEpisodesCsv(const std::filesystem::path& path) {
@@ -111,9 +112,11 @@ std::vector<cf::EpisodeResult> ReadEpisodesCsv(const std::filesystem::path& path
   return out;
 }
 
-RunRecorder::RunRecorder(const core::config::ScenarioConfig& scenario, bool record_trajectories)
-    : record_trajectories_(record_trajectories),
-      accumulator_(cf::BuildLayout(scenario), scenario.dt_s) {}
+RunRecorder::RunRecorder(const core::config::ScenarioConfig& scenario, const RecorderFiles& files)
+    : accumulator_(cf::BuildLayout(scenario), scenario.dt_s) {
+  if (files.trajectories) trajectories_.emplace(*files.trajectories, kTrajectoriesHeader, files.append);
+  if (files.episodes) episodes_.emplace(*files.episodes, kEpisodesHeader, files.append);
+}
 
 void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
   if (snapshot.tick == 0) {
@@ -125,48 +128,28 @@ void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
   }
   last_tick_ = snapshot.tick;
   accumulator_.Add(snapshot);
-  if (record_trajectories_) {
+  if (trajectories_) {
     for (const cf::BodyState& b : snapshot.bodies) {
-      trajectory_text_ += TrajectoryRow(snapshot, b);
-      trajectory_text_ += '\n';
+      trajectory_rows_ += TrajectoryRow(snapshot, b);
+      trajectory_rows_ += '\n';
     }
   }
-  if (snapshot.end != cf::EpisodeEnd::kNone) {
-    episodes_.push_back(accumulator_.Result());
-    episode_open_ = false;
-  }
+  if (snapshot.end != cf::EpisodeEnd::kNone) Close();
 }
 
 void RunRecorder::EndEpisode() {
-  if (!episode_open_) return;
-  episodes_.push_back(accumulator_.Result());
+  if (episode_open_) Close();
+}
+
+// Trajectory rows first, then the episode row: the episode row commits the episode
+// (result_files.hpp).
+void RunRecorder::Close() {
+  last_ = accumulator_.Result();
+  metrics_.Add(last_);
   episode_open_ = false;
-}
-
-cf::RunMetrics RunRecorder::Metrics() const { return cf::Aggregate(episodes_); }
-
-void RunRecorder::WriteTrajectoriesCsv(const std::filesystem::path& path, bool append) const {
-  WriteFile(path, kTrajectoriesHeader, trajectory_text_, append);
-}
-
-void RunRecorder::WriteEpisodesCsv(const std::filesystem::path& path, bool append) const {
-  std::string text;
-  for (const cf::EpisodeResult& e : episodes_) {
-    char head[64];
-    std::snprintf(head, sizeof head, "%d,%s,%d", e.episode, EpisodeEndName(e.end), e.ticks);
-    text += head;
-    for (double x : {e.time_to_goal_s, e.mean_formation_error_m, e.final_formation_error_m,
-                     e.min_separation_m}) {
-      text += ',';
-      AppendNumber(&text, x);
-    }
-    char counts[64];
-    std::snprintf(counts, sizeof counts, ",%d,%u,", e.collisions, e.held_commands);
-    text += counts;
-    AppendNumber(&text, e.mean_return);
-    text += ',' + std::to_string(e.policy_version) + '\n';
-  }
-  WriteFile(path, kEpisodesHeader, text, append);
+  if (trajectories_) trajectories_->Append(trajectory_rows_);
+  trajectory_rows_.clear();
+  if (episodes_) episodes_->Append(EpisodeRow(last_) + '\n');
 }
 
 }  // namespace swarm::world_sim

@@ -1,15 +1,18 @@
 #pragma once
-/// Collects a run's snapshots into trajectory rows and per-episode results and writes the run
-/// folder files trajectories.csv and episodes.csv (DESIGN.md §5). Works from snapshots only, so
-/// the in-process runner and the DDS world/orchestrator produce byte-identical files.
+/// Collects a run's snapshots into trajectory rows and per-episode results and streams them into
+/// the run folder files trajectories.csv and episodes.csv (DESIGN.md §5), episode by episode.
+/// Works from snapshots only, so the in-process runner and the DDS world produce byte-identical
+/// files.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/config/scenario_config.hpp"
 #include "core/formation/metrics.hpp"
 #include "core/formation/types.hpp"
+#include "world_sim/result_files.hpp"
 
 namespace swarm::world_sim {
 
@@ -34,51 +37,55 @@ const char* EpisodeEndName(core::formation::EpisodeEnd end);
 /// against wall time).
 inline constexpr const char* kEpisodeTimesHeader = "episode,wall_seconds";
 
-/// Writes (or, with append, extends) logs/episode_times.csv: one row per entry of
-/// `wall_seconds`, episodes first_episode, first_episode + 1, ... Throws std::runtime_error if
-/// the file cannot be written.
-void WriteEpisodeTimes(const std::filesystem::path& path, int first_episode,
-                       const std::vector<double>& wall_seconds, bool append);
+/// One episodes.csv line (without newline), numbers as in TrajectoryRow.
+std::string EpisodeRow(const core::formation::EpisodeResult& e);
+/// One logs/episode_times.csv line (without newline).
+std::string EpisodeTimeRow(int episode, double wall_seconds);
 
 /// Reads an episodes.csv back (as WriteEpisodesCsv writes it; a resumed run's file holds every
 /// episode of the run), so a run's metrics can be rebuilt from disk. Throws std::runtime_error
 /// naming the file and line for a missing file, another header or a malformed row.
 std::vector<core::formation::EpisodeResult> ReadEpisodesCsv(const std::filesystem::path& path);
 
+/// Where a RunRecorder streams its results (result_files.hpp); an unset path is not written.
+struct RecorderFiles {
+  std::optional<std::filesystem::path> trajectories;  ///< trajectories.csv
+  std::optional<std::filesystem::path> episodes;      ///< episodes.csv
+  bool append{false};                                 ///< extend existing files (resume, recovery)
+};
+
 class RunRecorder {
  public:
-  /// record_trajectories = false keeps only the episode results (long benchmark runs).
-  explicit RunRecorder(const core::config::ScenarioConfig& scenario,
-                       bool record_trajectories = true);
+  /// Opens the files (throws std::runtime_error if one cannot be opened). Without files it keeps
+  /// only the aggregate (tests, benchmarks).
+  explicit RunRecorder(const core::config::ScenarioConfig& scenario, const RecorderFiles& files = {});
 
   /// Adds snapshot k of the current episode. A snapshot with tick 0 starts a new episode (an
-  /// unfinished previous one is closed as it stands); a snapshot with end != kNone closes it.
-  /// Throws std::invalid_argument if ticks of one episode are not consecutive.
+  /// unfinished previous one is closed as it stands); a snapshot with end != kNone closes it,
+  /// and a closed episode's rows go to the files at once (flushed). Throws std::invalid_argument
+  /// if ticks of one episode are not consecutive, std::runtime_error if a file write fails.
   void Record(const core::formation::WorldSnapshot& snapshot);
 
   /// Closes the current episode if it has not ended (e.g. a run stopped early); no-op otherwise.
   void EndEpisode();
 
-  /// Results of the closed episodes, in order.
-  const std::vector<core::formation::EpisodeResult>& Episodes() const { return episodes_; }
-  /// Aggregate of Episodes().
-  core::formation::RunMetrics Metrics() const;
-
-  /// Writes trajectories.csv (header + one row per body per recorded snapshot); with append, adds
-  /// the rows to an existing file (no header). Throws std::runtime_error if the file cannot be
-  /// written.
-  void WriteTrajectoriesCsv(const std::filesystem::path& path, bool append = false) const;
-  /// Writes episodes.csv (header + one row per closed episode, numbers as in TrajectoryRow);
-  /// append as above.
-  void WriteEpisodesCsv(const std::filesystem::path& path, bool append = false) const;
+  /// Episodes closed so far, and the last one (valid once EpisodesClosed() > 0).
+  int EpisodesClosed() const { return metrics_.Result().episodes; }
+  const core::formation::EpisodeResult& LastEpisode() const { return last_; }
+  /// Aggregate of the closed episodes (constant memory).
+  core::formation::RunMetrics Metrics() const { return metrics_.Result(); }
 
  private:
-  bool record_trajectories_;
+  void Close();
+
   core::formation::EpisodeAccumulator accumulator_;
+  core::formation::MetricsAccumulator metrics_;
+  core::formation::EpisodeResult last_;
   bool episode_open_{false};
   int last_tick_{-1};
-  std::vector<core::formation::EpisodeResult> episodes_;
-  std::string trajectory_text_;  ///< rows already formatted, each ending in '\n'
+  std::string trajectory_rows_;  ///< the open episode's rows, each ending in '\n'
+  std::optional<CsvAppender> trajectories_;
+  std::optional<CsvAppender> episodes_;
 };
 
 }  // namespace swarm::world_sim

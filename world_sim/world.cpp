@@ -101,9 +101,12 @@ StepReport World::Step(std::span<const cf::Command> commands) {
   }
   StepReport report;
   for (int i = 0; i < n; ++i) {
+    snapshot_.robots[i].held = !fresh[i];
     if (!fresh[i]) {
       ++report.held_commands;
       report.held_robot_ids.push_back(i);
+      last_commands_[i].speed_mps *= kSafeHoldSpeedFactor;
+      last_commands_[i].heading_change_rad = 0.0;
     }
     cf::BodyState& b = snapshot_.bodies[i];
     const cc::UnicycleCommand u = cc::Clamp(

@@ -21,9 +21,15 @@ namespace swarm::world_sim {
 
 class CollisionWorld;  // FCL state (world_sim/collision_world.hpp)
 
+/// Safe hold: a robot whose command for a step is missing keeps its heading (no turn) and brakes,
+/// its speed multiplied by this factor each step (0.5: from v_max = 0.5 m/s under 1 cm/s in six
+/// steps), so a robot whose agent died or hangs comes to rest on a straight line instead of
+/// replaying its last turn in a circle. Within the unicycle limits (speed in [0, v_max], turn 0).
+inline constexpr double kSafeHoldSpeedFactor = 0.5;
+
 /// What one Step() did.
 struct StepReport {
-  int held_commands{0};             ///< robots that held their last command in this step
+  int held_commands{0};             ///< robots in safe hold in this step (command missing)
   std::vector<int> held_robot_ids;  ///< which ones, ascending
   int collided_robots{0};           ///< formation robots in collision after the step
   int near_misses{0};               ///< robot-body pairs with 0 <= clearance < near_miss_margin_m
@@ -48,8 +54,9 @@ class World {
 
   /// Advances from tick k to k+1 with the commands received for tick k, any order, at most one
   /// per robot (std::invalid_argument for an unknown robot id or a duplicate). Commands whose
-  /// tick is not k count as missing. Speeds and heading changes are clamped to the unicycle
-  /// limits. Throws std::logic_error if the episode has already ended.
+  /// tick is not k count as missing: that robot is in safe hold for the step (kSafeHoldSpeedFactor)
+  /// and flagged `held` in the next snapshot. Speeds and heading changes are clamped to the
+  /// unicycle limits. Throws std::logic_error if the episode has already ended.
   StepReport Step(std::span<const core::formation::Command> commands);
 
   /// True once the current episode has ended (Snapshot().end != kNone).

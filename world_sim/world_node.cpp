@@ -13,6 +13,8 @@
 #include "idl/formation_convert.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/files/run_stats.hpp"
+#include "core/math/log_histogram.hpp"
+#include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 #include "world_sim/world.hpp"
 
@@ -61,12 +63,15 @@ class Inbox {
     episode_ = episode;
     tick_ = tick;
     for (auto& p : pending_) p.reset();
+    heard_.assign(pending_.size(), false);
     received_ = 0;
   }
 
   void Drain(const WorldEndpoints& ep) {
     ep.commands.TakeAll([this](const swarm_wire_Command& m) {
       if (m.run_id != run_id_ || m.robot_id >= ready_.size()) return;
+      // Any sample of a robot shows its agent is alive (liveness in world_node.hpp).
+      if (m.robot_id < heard_.size()) heard_[m.robot_id] = true;
       if (m.tick < 0) {
         ready_[m.robot_id] = true;
         return;
@@ -91,7 +96,16 @@ class Inbox {
     }
     return missing;
   }
-  bool AllReceived() const { return received_ == static_cast<int>(pending_.size()); }
+  /// Every robot the barrier waits for (live[i]) has its command for the current tick.
+  bool AllReceived(const std::vector<bool>& live) const {
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      if (live[i] && !pending_[i]) return false;
+    }
+    return true;
+  }
+  bool Received(int robot) const { return pending_[static_cast<std::size_t>(robot)].has_value(); }
+  /// Robot `robot` sent anything (a late command, a readiness announcement) since Expect().
+  bool Heard(int robot) const { return heard_[static_cast<std::size_t>(robot)]; }
   bool Started() const { return started_; }
   bool Stopped() const { return stopped_; }
 
@@ -110,6 +124,7 @@ class Inbox {
   std::uint64_t run_id_;
   std::vector<bool> ready_;
   std::vector<std::optional<cf::Command>> pending_;
+  std::vector<bool> heard_;
   int episode_{-1};
   int tick_{-1};
   int received_{0};
@@ -134,7 +149,7 @@ std::string JoinIds(const std::vector<int>& ids) {
 
 // Readiness barrier (world_node.hpp). Returns false on timeout or stop.
 bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
-                    const core::config::RuntimeConfig& runtime) {
+                    const core::config::RuntimeConfig& runtime, bool need_announcements) {
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(runtime.discovery_timeout_s));
@@ -144,7 +159,8 @@ bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
     if (inbox.Stopped()) return false;
     // Matched counts are polled: status changes do not wake a read-condition waitset. The
     // world_state readers are the n agents plus the orchestrator's monitor.
-    if (inbox.Started() && inbox.AllReady() && ep.world_state.Matched() >= n + 1 &&
+    if (inbox.Started() && (inbox.AllReady() || !need_announcements) &&
+        ep.world_state.Matched() >= n + 1 &&
         ep.commands.Matched() >= n) {
       return true;
     }
@@ -162,25 +178,46 @@ bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
 
 }  // namespace
 
+// The liveness rule of world_node.hpp: misses in a row before the barrier stops waiting.
+constexpr int kMissesBeforeUnresponsive = 2;
+
 int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& options) {
   const std::int64_t launch_ns = options.launch_unix_ns != 0
                                      ? options.launch_unix_ns
                                      : std::chrono::duration_cast<std::chrono::nanoseconds>(
                                            std::chrono::system_clock::now().time_since_epoch())
                                            .count();
+  const std::filesystem::path stats_path = options.out_dir / "logs" / "world_stats.json";
+  std::filesystem::create_directories(options.out_dir / "logs");
+  // A restarted world continues at the first episode that is not in episodes.csv, with the
+  // counters of the world that died (result_files.hpp).
+  runfiles::WorldRunStats stats;
+  int first_episode = options.first_episode;
+  bool append = options.append;
+  if (options.recover) {
+    first_episode = NextEpisodeOnDisk(options.out_dir, options.first_episode);
+    TruncateResults(options.out_dir, first_episode);
+    if (std::filesystem::exists(stats_path)) {
+      stats = runfiles::ReadWorldRunStats(stats_path);
+      ++stats.world_starts;
+    }
+    append = true;
+    spdlog::warn("world: recovering: continuing at episode {} (world start {})", first_episode,
+                 stats.world_starts);
+  }
   World world(config.scenario, config.run.seed, options.run_id);
   const int robots = world.Layout().robot_count;
   WorldEndpoints ep(options.domain_id);
   Inbox inbox(robots, options.run_id);
   spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
                options.run_id, robots);
-  if (!AwaitReadiness(ep, inbox, robots, config.runtime)) {
+  // The agents announced themselves to the world that died; a restarted one needs the matches.
+  if (!AwaitReadiness(ep, inbox, robots, config.runtime, /*need_announcements=*/!options.recover)) {
     return inbox.Stopped() ? 4 : 3;
   }
-  runfiles::WorldRunStats stats;
-  stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
+  if (!options.recover) stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
   spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots,
-               stats.discovery_seconds);
+               SecondsSinceLaunch(launch_ns));
 
   const bool realtime = config.runtime.mode == core::config::RuntimeMode::kRealtime;
   stats.mode = realtime ? "realtime" : "lockstep";
@@ -198,21 +235,31 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     stats.peak_command_writers = std::max(stats.peak_command_writers, ep.commands.Matched());
   };
   note_matches();
-  RunRecorder recorder(config.scenario);
+  RunRecorder recorder(config.scenario, {options.out_dir / "trajectories.csv",
+                                         options.out_dir / "episodes.csv", append});
+  CsvAppender episode_times(options.out_dir / "logs" / "episode_times.csv", kEpisodeTimesHeader,
+                            append);
+  core::math::LogHistogram latency_us(1.0, 1e9, 50);
+  if (!stats.latency_histogram_us.empty()) latency_us.Restore(stats.latency_histogram_us);
+  // Liveness: misses[i] ticks in a row without robot i's command; live robots are waited for.
+  std::vector<int> misses(static_cast<std::size_t>(robots), 0);
+  std::vector<bool> live(static_cast<std::size_t>(robots), true);
   wire::WorldStateMessage msg;
-  std::vector<double> latencies_us;
-  std::vector<double> episode_times;
+  const double loop_seconds_before = stats.loop_seconds;
+  std::int64_t ticks = 0;
   const auto loop_start = Clock::now();
   auto next_tick = loop_start;
   bool stopped = false;
-  for (int episode = options.first_episode; episode < config.run.episodes && !stopped;
-       ++episode) {
+  for (int episode = first_episode; episode < config.run.episodes && !stopped; ++episode) {
     world.ResetEpisode(episode);
     recorder.Record(world.Snapshot());
     while (!world.EpisodeDone()) {
       const cf::WorldSnapshot& snapshot = world.Snapshot();
       inbox.Expect(snapshot.episode, snapshot.tick);
       msg.Fill(snapshot, swarm_wire_kPhaseTick);
+      for (int i = 0; i < robots; ++i) {
+        if (!live[static_cast<std::size_t>(i)]) msg.MarkHeld(i);
+      }
       const auto published = Clock::now();
       ep.world_state.Write(msg.msg());
       next_tick = realtime ? next_tick + period : published;
@@ -220,13 +267,14 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
       const auto deadline = realtime ? next_tick : published + wait;
       for (;;) {
         inbox.Drain(ep);
-        if (inbox.AllReceived() || inbox.Stopped()) break;
+        if (inbox.AllReceived(live) || inbox.Stopped()) break;
         const auto now = Clock::now();
         if (now >= deadline) break;
         ep.waitset.Wait(deadline - now);
       }
-      latencies_us.push_back(
-          std::chrono::duration<double, std::micro>(Clock::now() - published).count());
+      const double latency = std::chrono::duration<double, std::micro>(Clock::now() - published).count();
+      latency_us.Add(latency);
+      stats.tick_latency_max_us = std::max(stats.tick_latency_max_us, latency);
       if (inbox.Stopped()) {
         stopped = true;
         break;
@@ -235,41 +283,62 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
       for (const cf::Command& c : commands) stats.missed_neighbour_states += c.missing_neighbours;
       const StepReport report = world.Step(commands);
       stats.held_commands += static_cast<std::uint64_t>(report.held_commands);
+      ++ticks;
+      for (int i = 0; i < robots; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        misses[u] = inbox.Received(i) || inbox.Heard(i) ? 0 : misses[u] + 1;
+        const bool now_live = misses[u] < kMissesBeforeUnresponsive;
+        if (live[u] && !now_live) {
+          ++stats.unresponsive_events;
+          spdlog::warn("world: robot {} is not answering ({} ticks); safe hold, not waited for",
+                       i, misses[u]);
+        } else if (!live[u] && now_live) {
+          spdlog::info("world: robot {} answers again", i);
+        }
+        live[u] = now_live;
+      }
       if (realtime) std::this_thread::sleep_until(next_tick);
       recorder.Record(world.Snapshot());
     }
+    if (stopped) break;
     note_matches();
-    episode_times.push_back(std::chrono::duration<double>(Clock::now() - loop_start).count());
     // The final snapshot of an episode needs no commands; it goes out for the monitors.
     msg.Fill(world.Snapshot(), swarm_wire_kPhaseTick);
     ep.world_state.Write(msg.msg());
+    // Streamed and flushed episode by episode: the episode's rows, its time, then the counters.
+    const double loop_seconds =
+        loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
+    episode_times.Append(EpisodeTimeRow(episode, loop_seconds) + '\n');
+    stats.loop_seconds = loop_seconds;
+    stats.latency_histogram_us = latency_us.Counts();
+    runfiles::WriteWorldRunStats(stats, stats_path);
   }
-  recorder.EndEpisode();
-  stats.loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+  // An episode cut short by STOP is dropped: the files hold finished episodes only.
+  stats.loop_seconds =
+      loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
 
   msg.Fill(world.Snapshot(), swarm_wire_kPhaseRunEnd);
   ep.world_state.Write(msg.msg());
   ep.world_state.WaitForAcks(std::chrono::seconds(2));
 
-  stats.metrics = recorder.Metrics();
+  stats.metrics = core::formation::Aggregate(ReadEpisodesCsv(options.out_dir / "episodes.csv"));
   stats.ticks_per_second = stats.loop_seconds > 0.0
                                ? static_cast<double>(stats.metrics.ticks) / stats.loop_seconds
                                : 0.0;
-  stats.tick_latency_p50_us = runfiles::Quantile(latencies_us, 0.5);
-  stats.tick_latency_p99_us = runfiles::Quantile(latencies_us, 0.99);
-  stats.tick_latency_max_us = runfiles::Quantile(latencies_us, 1.0);
-  recorder.WriteTrajectoriesCsv(options.out_dir / "trajectories.csv", options.append);
-  recorder.WriteEpisodesCsv(options.out_dir / "episodes.csv", options.append);
-  std::filesystem::create_directories(options.out_dir / "logs");
-  WriteEpisodeTimes(options.out_dir / "logs" / "episode_times.csv", options.first_episode,
-                    episode_times, options.append);
-  runfiles::WriteWorldRunStats(stats, options.out_dir / "logs" / "world_stats.json");
+  stats.tick_latency_p50_us = latency_us.Quantile(0.5);
+  stats.tick_latency_p99_us = latency_us.Quantile(0.99);
+  stats.latency_histogram_us = latency_us.Counts();
+  stats.unresponsive_at_end.clear();
+  for (int i = 0; i < robots; ++i) {
+    if (!live[static_cast<std::size_t>(i)]) stats.unresponsive_at_end.push_back(i);
+  }
+  runfiles::WriteWorldRunStats(stats, stats_path);
   spdlog::info(
       "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
-      "p99 {:.0f} us, {} held commands, {} missed neighbour states",
+      "p99 {:.0f} us, {} held commands, {} missed neighbour states, {} ticks this start",
       stats.metrics.episodes, stats.metrics.ticks, stats.loop_seconds, stats.ticks_per_second,
       stats.tick_latency_p50_us, stats.tick_latency_p99_us, stats.held_commands,
-      stats.missed_neighbour_states);
+      stats.missed_neighbour_states, ticks);
   return stopped ? 4 : 0;
 }
 

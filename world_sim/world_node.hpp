@@ -12,8 +12,21 @@
 /// runtime.discovery_timeout_s the node fails with a message naming the missing robots.
 ///
 /// Lockstep: after writing world_state(k) the world waits up to runtime.command_timeout_ms for
-/// command(k) of every robot; a missing one is held (World::Step) and counted, never waited on
-/// forever. Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
+/// command(k) of every live robot; a missing one is held (World::Step: safe hold) and counted,
+/// never waited on forever.
+///
+/// Liveness: a robot that sent nothing at all (no command, not even a late one) for 2 ticks in a
+/// row is unresponsive: the barrier stops waiting for it, it stays in safe hold and world_state
+/// flags it `held`, so its neighbours do not wait for its agent_state either and the orchestrator
+/// can kill and restart a hung agent. Any sample from it (a late command, the readiness
+/// announcement of a restarted agent) makes it live again, and the next tick waits for it.
+///
+/// Streaming and recovery: trajectories.csv, episodes.csv, logs/episode_times.csv and
+/// logs/world_stats.json are written after every episode (world_sim/result_files.hpp). Started
+/// with `recover`, the world continues at the first episode missing from episodes.csv, drops the
+/// partial rows of later ones, keeps the counters of logs/world_stats.json and skips the
+/// readiness announcements (the agents made them to the world that died); an episode cut short by
+/// a crash or STOP is played again (episodes are seeded) or not at all. Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
 /// arrived by the next tick time are used. With a learned policy in sync mode the tick-0 commands
 /// of an episode may wait up to learning.sync_timeout_s: the agents first wait for the model
 /// version of the episode (learner/learner.hpp).
@@ -34,6 +47,8 @@ struct WorldNodeOptions {
   int first_episode{0};
   /// Append to trajectories.csv and episodes.csv instead of writing them anew.
   bool append{false};
+  /// Restarted after a crash: see "Streaming and recovery" above.
+  bool recover{false};
 };
 
 /// Runs the whole run. Returns the process exit code: 0 done, 3 discovery timeout, 4 stopped by

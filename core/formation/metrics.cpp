@@ -36,40 +36,44 @@ double MinSeparation(const WorldSnapshot& snapshot) {
   return best;
 }
 
-RunMetrics Aggregate(std::span<const EpisodeResult> episodes) {
-  RunMetrics m;
-  m.episodes = static_cast<int>(episodes.size());
-  m.mean_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
-  if (episodes.empty()) return m;
-  int success = 0;
-  int collision = 0;
-  int timeout = 0;
-  double time_to_goal = 0.0;
-  double formation_error = 0.0;
-  double ret = 0.0;
-  m.min_separation_m = std::numeric_limits<double>::infinity();
-  for (const EpisodeResult& e : episodes) {
-    if (e.end == EpisodeEnd::kSuccess) {
-      ++success;
-      time_to_goal += e.time_to_goal_s;
-    }
-    if (e.end == EpisodeEnd::kCollision) ++collision;
-    if (e.end == EpisodeEnd::kTimeout) ++timeout;
-    formation_error += e.mean_formation_error_m;
-    ret += e.mean_return;
-    m.min_separation_m = std::min(m.min_separation_m, e.min_separation_m);
-    m.ticks += e.ticks;
-    m.held_commands += e.held_commands;
+void MetricsAccumulator::Add(const EpisodeResult& e) {
+  if (episodes_ == 0) min_separation_m_ = std::numeric_limits<double>::infinity();
+  ++episodes_;
+  if (e.end == EpisodeEnd::kSuccess) {
+    ++success_;
+    time_to_goal_s_ += e.time_to_goal_s;
   }
-  const double n = static_cast<double>(episodes.size());
-  m.success_rate = success / n;
-  m.collision_rate = collision / n;
-  m.timeout_rate = timeout / n;
-  m.mean_time_to_goal_s =
-      success > 0 ? time_to_goal / success : std::numeric_limits<double>::quiet_NaN();
-  m.mean_formation_error_m = formation_error / n;
-  m.mean_return = ret / n;
+  if (e.end == EpisodeEnd::kCollision) ++collision_;
+  if (e.end == EpisodeEnd::kTimeout) ++timeout_;
+  formation_error_m_ += e.mean_formation_error_m;
+  return_ += e.mean_return;
+  min_separation_m_ = std::min(min_separation_m_, e.min_separation_m);
+  ticks_ += e.ticks;
+  held_commands_ += e.held_commands;
+}
+
+RunMetrics MetricsAccumulator::Result() const {
+  RunMetrics m;
+  m.episodes = episodes_;
+  m.mean_time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
+  if (episodes_ == 0) return m;
+  const double n = static_cast<double>(episodes_);
+  m.success_rate = success_ / n;
+  m.collision_rate = collision_ / n;
+  m.timeout_rate = timeout_ / n;
+  if (success_ > 0) m.mean_time_to_goal_s = time_to_goal_s_ / success_;
+  m.mean_formation_error_m = formation_error_m_ / n;
+  m.mean_return = return_ / n;
+  m.min_separation_m = min_separation_m_;
+  m.ticks = ticks_;
+  m.held_commands = held_commands_;
   return m;
+}
+
+RunMetrics Aggregate(std::span<const EpisodeResult> episodes) {
+  MetricsAccumulator acc;
+  for (const EpisodeResult& e : episodes) acc.Add(e);
+  return acc.Result();
 }
 
 EpisodeAccumulator::EpisodeAccumulator(const ScenarioLayout& layout, double dt_s)

@@ -45,6 +45,27 @@ struct RunMetrics {
   double mean_return{0.0};
 };
 
+/// Aggregates episode results one at a time, in constant memory (a run streams its episodes to
+/// disk and keeps only this).
+class MetricsAccumulator {
+ public:
+  void Add(const EpisodeResult& e);
+  /// The aggregate of the episodes added so far (none: all zero, mean_time_to_goal_s NaN).
+  RunMetrics Result() const;
+
+ private:
+  int episodes_{0};
+  int success_{0};
+  int collision_{0};
+  int timeout_{0};
+  double time_to_goal_s_{0.0};
+  double formation_error_m_{0.0};
+  double return_{0.0};
+  double min_separation_m_{0.0};
+  std::int64_t ticks_{0};
+  std::uint64_t held_commands_{0};
+};
+
 /// Aggregates episode results (empty input: all zero).
 RunMetrics Aggregate(std::span<const EpisodeResult> episodes);
 

@@ -39,6 +39,9 @@ struct RobotStatus {
   bool done{false};      ///< arrived (sticky) or the episode has ended
   bool collided{false};  ///< in collision at this tick
   bool at_goal{false};   ///< ||p - p_g|| <= goal tolerance at this tick
+  /// Its command for the step that led here was missing: the world held it safely
+  /// (world_sim/world.hpp); neighbours and the orchestrator read this as "agent not answering".
+  bool held{false};
 };
 
 /// The world's state at tick k (topic swarm/world_state). bodies[i].id == i, robots[i].id == i.

@@ -10,17 +10,6 @@
 
 namespace swarm::runfiles {
 
-double Quantile(std::span<const double> values, double q) {
-  if (values.empty()) return 0.0;
-  if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("Quantile: q must be in [0, 1]");
-  std::vector<double> v(values.begin(), values.end());
-  // Nearest rank: the smallest value with at least q of the samples at or below it.
-  const std::size_t rank = std::max<std::size_t>(
-      1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(rank - 1), v.end());
-  return v[rank - 1];
-}
-
 namespace {
 
 nlohmann::json NullIfNotFinite(double x) {
@@ -78,10 +67,21 @@ void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& pat
       {"mode", s.mode},
       {"peak_world_state_readers", s.peak_world_state_readers},
       {"peak_command_writers", s.peak_command_writers},
+      {"latency_histogram_us", s.latency_histogram_us},
+      {"world_starts", s.world_starts},
+      {"unresponsive_events", s.unresponsive_events},
+      {"unresponsive_at_end", s.unresponsive_at_end},
   };
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  // Written after every episode: a temporary file renamed over the old one, so a reader (or a
+  // restarted world) never sees half a file.
+  std::filesystem::path tmp = path;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.dump(2) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  std::filesystem::rename(tmp, path);
 }
 
 WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
@@ -103,6 +103,10 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
     s.mode = j.at("mode").get<std::string>();
     s.peak_world_state_readers = j.at("peak_world_state_readers").get<std::uint32_t>();
     s.peak_command_writers = j.at("peak_command_writers").get<std::uint32_t>();
+    s.latency_histogram_us = j.at("latency_histogram_us").get<std::vector<std::uint64_t>>();
+    s.world_starts = j.at("world_starts").get<std::uint32_t>();
+    s.unresponsive_events = j.at("unresponsive_events").get<std::uint64_t>();
+    s.unresponsive_at_end = j.at("unresponsive_at_end").get<std::vector<int>>();
     return s;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());

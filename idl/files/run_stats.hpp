@@ -1,13 +1,15 @@
 #pragma once
-/// What the world process reports to the orchestrator at the end of a DDS run: the task metrics
-/// of its RunRecorder plus the runtime figures only the world can measure (tick rate, per-tick
-/// latency, discovery time). Written as JSON to <run>/logs/world_stats.json; the orchestrator
-/// folds it into metrics.json (DESIGN.md section 5).
+/// What the world process reports to the orchestrator of a DDS run: the task metrics of its
+/// RunRecorder plus the runtime figures only the world can measure (tick rate, per-tick latency,
+/// discovery time, counters). Written as JSON to <run>/logs/world_stats.json after every episode
+/// (atomically), so a restarted world continues the counts of the one that died; the
+/// orchestrator folds it into metrics.json (DESIGN.md section 5).
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "core/formation/metrics.hpp"
 
@@ -15,10 +17,12 @@ namespace swarm::runfiles {
 
 struct WorldRunStats {
   core::formation::RunMetrics metrics;
-  double loop_seconds{0.0};         ///< wall time of the episode loop [s]
+  double loop_seconds{0.0};         ///< wall time of the episode loops [s], all world starts
   double ticks_per_second{0.0};     ///< metrics.ticks / loop_seconds
   double discovery_seconds{0.0};    ///< launch of the run -> readiness barrier passed [s]
-  double tick_latency_p50_us{0.0};  ///< world_state(k) written -> last command(k) taken [us]
+  /// world_state(k) written -> last command(k) taken [us]: quantiles of latency_histogram_us
+  /// (2.3 % resolution) and the exact maximum.
+  double tick_latency_p50_us{0.0};
   double tick_latency_p99_us{0.0};
   double tick_latency_max_us{0.0};
   std::uint64_t held_commands{0};  ///< commands that timed out and were held, whole run
@@ -29,10 +33,15 @@ struct WorldRunStats {
   std::uint32_t peak_world_state_readers{0};
   std::uint32_t peak_command_writers{0};
   std::string mode;  ///< "lockstep" | "realtime"
+  /// Bin counts of the tick latency histogram (core/math/log_histogram.hpp, 1 us to 1000 s,
+  /// 50 bins per decade), kept across world restarts.
+  std::vector<std::uint64_t> latency_histogram_us;
+  std::uint32_t world_starts{1};  ///< 1 + restarts of the world process in this run
+  /// Times a robot's agent stopped answering (world_node.hpp, liveness), and the robots still
+  /// not answering when the run ended (in safe hold).
+  std::uint64_t unresponsive_events{0};
+  std::vector<int> unresponsive_at_end;
 };
-
-/// The q-quantile (q in [0, 1]) of `values` by nearest rank; 0 for no values. Copies the input.
-double Quantile(std::span<const double> values, double q);
 
 /// The task metrics as the JSON object of DESIGN.md section 5 (shared by logs/world_stats.json and
 /// metrics.json). Values that are not finite (no successful episode: mean_time_to_goal_s; a single

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "world_sim/result_files.hpp"
 #include "world_sim/world.hpp"
 
 namespace swarm::world_sim {
@@ -41,34 +42,95 @@ TEST(RunRecorderTest, RowFormatIsExactAndRoundTrips) {
   EXPECT_EQ(std::stod("0.3333333333333333"), 1.0 / 3.0);
 }
 
-TEST(RunRecorderTest, WritesHeaderRowsAndEpisodes) {
+// Plays episode `e` of the world with both robots driving straight, recording every snapshot.
+void PlayEpisode(World& w, RunRecorder& rec, int e) {
+  w.ResetEpisode(e);
+  rec.Record(w.Snapshot());
+  while (!w.EpisodeDone()) {
+    std::vector<cf::Command> c{{0, w.Snapshot().tick, 0.1, 0.0, -1, 0},
+                               {1, w.Snapshot().tick, 0.1, 0.0, -1, 0}};
+    w.Step(c);
+    rec.Record(w.Snapshot());
+  }
+}
+
+std::filesystem::path FreshDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(BNL_BINARY_DIR) / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "logs");
+  return dir;
+}
+
+TEST(RunRecorderTest, StreamsEachEpisodeAsItEnds) {
   const core::config::ScenarioConfig sc = Scenario();
   World w(sc, 1);
-  RunRecorder rec(sc);
-  for (int e = 0; e < 2; ++e) {
-    w.ResetEpisode(e);
-    rec.Record(w.Snapshot());
-    while (!w.EpisodeDone()) {
-      std::vector<cf::Command> c{{0, w.Snapshot().tick, 0.1, 0.0, -1, 0},
-                                 {1, w.Snapshot().tick, 0.1, 0.0, -1, 0}};
-      w.Step(c);
-      rec.Record(w.Snapshot());
-    }
-  }
-  ASSERT_EQ(rec.Episodes().size(), 2u);
-  EXPECT_EQ(rec.Episodes()[1].episode, 1);
+  const std::filesystem::path dir = FreshDir("test_run_recorder");
+  RunRecorder rec(sc, {dir / "trajectories.csv", dir / "episodes.csv", false});
+  PlayEpisode(w, rec, 0);
+  // Episode 0 is on disk before episode 1 starts (a crash now would keep it).
+  const std::string eps0 = Slurp(dir / "episodes.csv");
+  EXPECT_EQ(eps0, std::string(kEpisodesHeader) + "\n" + EpisodeRow(rec.LastEpisode()) + "\n");
+  const int ticks0 = rec.LastEpisode().ticks;
+  PlayEpisode(w, rec, 1);
+  EXPECT_EQ(rec.EpisodesClosed(), 2);
+  EXPECT_EQ(rec.LastEpisode().episode, 1);
   EXPECT_EQ(rec.Metrics().episodes, 2);
-  const std::filesystem::path dir = std::filesystem::path(BNL_BINARY_DIR) / "test_run_recorder";
-  std::filesystem::create_directories(dir);
-  rec.WriteTrajectoriesCsv(dir / "trajectories.csv");
-  rec.WriteEpisodesCsv(dir / "episodes.csv");
   const std::string traj = Slurp(dir / "trajectories.csv");
   EXPECT_EQ(traj.rfind("episode,tick,robot_id,kind,x,y,vx,vy,heading\n", 0), 0u);
-  const int ticks = rec.Episodes()[0].ticks + rec.Episodes()[1].ticks + 2;
+  const int ticks = ticks0 + rec.LastEpisode().ticks + 2;
   EXPECT_EQ(std::count(traj.begin(), traj.end(), '\n'), 1 + 3 * ticks);
   const std::string eps = Slurp(dir / "episodes.csv");
-  EXPECT_EQ(eps.rfind(std::string(kEpisodesHeader) + "\n", 0), 0u);
   EXPECT_EQ(std::count(eps.begin(), eps.end(), '\n'), 3);
+  EXPECT_EQ(ReadEpisodesCsv(dir / "episodes.csv").size(), 2u);
+}
+
+TEST(RunRecorderTest, AnUnfinishedEpisodeNeverReachesTheFiles) {
+  const core::config::ScenarioConfig sc = Scenario();
+  World w(sc, 1);
+  const std::filesystem::path dir = FreshDir("test_run_recorder_cut");
+  {
+    RunRecorder rec(sc, {dir / "trajectories.csv", dir / "episodes.csv", false});
+    PlayEpisode(w, rec, 0);
+    w.ResetEpisode(1);
+    rec.Record(w.Snapshot());  // episode 1 begins, then the process "dies" (recorder dropped)
+  }
+  EXPECT_EQ(ReadEpisodesCsv(dir / "episodes.csv").size(), 1u);
+  const std::string traj = Slurp(dir / "trajectories.csv");
+  EXPECT_EQ(traj.find("\n1,"), std::string::npos) << "rows of the cut episode were written";
+}
+
+TEST(ResultFilesTest, RecoveryContinuesAfterTheLastCommittedEpisode) {
+  const core::config::ScenarioConfig sc = Scenario();
+  World w(sc, 1);
+  const std::filesystem::path dir = FreshDir("test_result_files");
+  EXPECT_EQ(NextEpisodeOnDisk(dir, 3), 3);  // no episodes.csv yet
+  {
+    RunRecorder rec(sc, {dir / "trajectories.csv", dir / "episodes.csv", false});
+    for (int e = 0; e < 3; ++e) PlayEpisode(w, rec, e);
+  }
+  const std::string full_traj = Slurp(dir / "trajectories.csv");
+  EXPECT_EQ(NextEpisodeOnDisk(dir, 0), 3);
+  EXPECT_EQ(NextEpisodeOnDisk(dir, 5), 5);
+  // Recovery after a crash in episode 2: drop episode 2 everywhere, replay it appending.
+  TruncateResults(dir, 2);
+  EXPECT_EQ(NextEpisodeOnDisk(dir, 0), 2);
+  EXPECT_EQ(Slurp(dir / "trajectories.csv").find("\n2,"), std::string::npos);
+  {
+    RunRecorder rec(sc, {dir / "trajectories.csv", dir / "episodes.csv", true});
+    PlayEpisode(w, rec, 2);
+  }
+  EXPECT_EQ(Slurp(dir / "trajectories.csv"), full_traj);  // byte for byte the uninterrupted run
+  EXPECT_EQ(ReadEpisodesCsv(dir / "episodes.csv").size(), 3u);
+}
+
+TEST(ResultFilesTest, AppenderStartsNewFilesWithTheHeaderAndExtendsOldOnes) {
+  const std::filesystem::path dir = FreshDir("test_csv_appender");
+  { CsvAppender a(dir / "t.csv", "h", true); a.Append("1\n"); }
+  { CsvAppender a(dir / "t.csv", "h", true); a.Append("2\n"); }
+  EXPECT_EQ(Slurp(dir / "t.csv"), "h\n1\n2\n");
+  { CsvAppender a(dir / "t.csv", "h", false); a.Append("3\n"); }
+  EXPECT_EQ(Slurp(dir / "t.csv"), "h\n3\n");
+  EXPECT_THROW(CsvAppender(dir / "missing" / "t.csv", "h", false), std::runtime_error);
 }
 
 TEST(RunRecorderTest, RejectsGapsInTicks) {

@@ -57,12 +57,34 @@ TEST(WorldTest, MissingAndStaleCommandsAreHeldAndCounted) {
   EXPECT_EQ(r.held_robot_ids, (std::vector<int>{1}));
   EXPECT_EQ(w.HeldCommandsEpisode(), 1u);
   const cf::WorldSnapshot& s = w.Snapshot();
-  EXPECT_NEAR(s.bodies[0].p_m.x(), -0.9, 1e-12);        // stopped
-  EXPECT_NEAR(s.bodies[1].p_m.x(), -1.0 + 0.2, 1e-12);  // held 0.5 m/s
+  EXPECT_NEAR(s.bodies[0].p_m.x(), -0.9, 1e-12);  // stopped
+  // Safe hold: robot 1 brakes to 0.25 m/s on its heading.
+  EXPECT_NEAR(s.bodies[1].p_m.x(), -1.0 + 0.1 + 0.2 * 0.5 * kSafeHoldSpeedFactor, 1e-12);
+  EXPECT_FALSE(s.robots[0].held);
+  EXPECT_TRUE(s.robots[1].held);
   EXPECT_EQ(w.Step({}).held_commands, 2);
   EXPECT_EQ(w.HeldCommandsTotal(), 3u);
   w.ResetEpisode(1);
   EXPECT_EQ(w.HeldCommandsEpisode(), 0u);
+}
+
+TEST(WorldTest, SafeHoldKeepsTheHeadingAndBrakesInsteadOfCircling) {
+  World w(Scenario(), 1);
+  const double heading = w.Snapshot().bodies[1].heading_rad;
+  std::vector<cf::Command> turn{{0, 0, 0.5, 0.3, -1, 0}, {1, 0, 0.5, 0.3, -1, 0}};
+  w.Step(turn);  // both turn by 0.3 rad at full speed
+  const double turned = w.Snapshot().bodies[1].heading_rad;
+  EXPECT_NEAR(turned, heading + 0.3, 1e-12);
+  double speed = 0.5;
+  for (int k = 1; k < 8; ++k) {
+    std::vector<cf::Command> only0{{0, k, 0.5, 0.0, -1, 0}};
+    w.Step(only0);  // robot 1's agent is gone
+    speed *= kSafeHoldSpeedFactor;
+    EXPECT_NEAR(w.Snapshot().bodies[1].heading_rad, turned, 1e-12) << "step " << k;
+    EXPECT_NEAR(w.Snapshot().bodies[1].v_mps.norm(), speed, 1e-12) << "step " << k;
+    EXPECT_TRUE(w.Snapshot().robots[1].held);
+  }
+  EXPECT_LT(w.Snapshot().bodies[1].v_mps.norm(), 0.01);  // at rest within 7 steps
 }
 
 TEST(WorldTest, RejectsUnknownAndDuplicateCommands) {

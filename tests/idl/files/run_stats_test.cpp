@@ -1,4 +1,4 @@
-// The world -> orchestrator report file and its quantiles.
+// The world -> orchestrator report file: every field survives the round trip.
 #include "idl/files/run_stats.hpp"
 
 #include <gtest/gtest.h>
@@ -12,17 +12,6 @@
 namespace swarm::runfiles {
 namespace {
 
-TEST(RunStats, QuantileIsTheNearestRank) {
-  const std::vector<double> v = {5, 1, 4, 2, 3, 10, 9, 8, 7, 6};
-  EXPECT_EQ(Quantile(v, 0.5), 5.0);
-  EXPECT_EQ(Quantile(v, 0.99), 10.0);
-  EXPECT_EQ(Quantile(v, 0.0), 1.0);
-  EXPECT_EQ(Quantile(v, 1.0), 10.0);
-  EXPECT_EQ(Quantile(v, 0.11), 2.0);  // ceil(1.1) = 2nd smallest
-  EXPECT_EQ(Quantile({}, 0.5), 0.0);
-  EXPECT_THROW(Quantile(v, 1.5), std::invalid_argument);
-}
-
 TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   WorldRunStats s;
   s.metrics.episodes = 3;
@@ -35,6 +24,10 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   s.tick_latency_p99_us = 987.5;
   s.held_commands = 7;
   s.missed_neighbour_states = 11;
+  s.latency_histogram_us = {0, 3, 5, 0, 1};
+  s.world_starts = 2;
+  s.unresponsive_events = 4;
+  s.unresponsive_at_end = {1, 3};
   s.peak_command_writers = 64;
   s.mode = "realtime";
   const std::filesystem::path dir =
@@ -53,6 +46,10 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   EXPECT_EQ(r.tick_latency_p99_us, 987.5);
   EXPECT_EQ(r.held_commands, 7u);
   EXPECT_EQ(r.missed_neighbour_states, 11u);
+  EXPECT_EQ(r.latency_histogram_us, s.latency_histogram_us);
+  EXPECT_EQ(r.world_starts, 2u);
+  EXPECT_EQ(r.unresponsive_events, 4u);
+  EXPECT_EQ(r.unresponsive_at_end, (std::vector<int>{1, 3}));
   EXPECT_EQ(r.peak_command_writers, 64u);
   EXPECT_EQ(r.mode, "realtime");
   EXPECT_THROW(ReadWorldRunStats(path.string() + ".missing"), std::runtime_error);
