@@ -59,15 +59,23 @@ ConfigIssues Validate(const RunConfig& c) {
   auto require = [&issues](bool ok, const char* field, const std::string& message) {
     if (!ok) issues.push_back({field, message});
   };
-  require(c.run.episodes > 0, "run.episodes", "must be > 0");
+  require(c.run.episodes > 0 && c.run.episodes <= kMaxEpisodes, "run.episodes",
+          "must be in 1.." + std::to_string(kMaxEpisodes));
   const ConfigIssues learning = Validate(c.learning);
   issues.insert(issues.end(), learning.begin(), learning.end());
   const RuntimeConfig& r = c.runtime;
-  require(std::isfinite(r.tick_hz) && r.tick_hz > 0.0, "runtime.tick_hz", "must be > 0");
-  require(r.command_timeout_ms > 0, "runtime.command_timeout_ms", "must be > 0");
-  require(r.neighbour_timeout_ms > 0, "runtime.neighbour_timeout_ms", "must be > 0");
-  require(std::isfinite(r.discovery_timeout_s) && r.discovery_timeout_s > 0.0,
-          "runtime.discovery_timeout_s", "must be > 0");
+  require(std::isfinite(r.tick_hz) && r.tick_hz > 0.0 && r.tick_hz <= kMaxTickHz,
+          "runtime.tick_hz", "must be in (0, 100000]");
+  require(r.command_timeout_ms > 0 && r.command_timeout_ms <= kMaxTimeoutMs,
+          "runtime.command_timeout_ms", "must be in 1..3600000");
+  require(r.neighbour_timeout_ms > 0 && r.neighbour_timeout_ms <= kMaxTimeoutMs,
+          "runtime.neighbour_timeout_ms", "must be in 1..3600000");
+  // An agent must give up on a neighbour before the world gives up on the agent.
+  require(r.neighbour_timeout_ms < r.command_timeout_ms, "runtime.neighbour_timeout_ms",
+          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")");
+  require(std::isfinite(r.discovery_timeout_s) && r.discovery_timeout_s > 0.0 &&
+              r.discovery_timeout_s <= kMaxDiscoveryTimeoutS,
+          "runtime.discovery_timeout_s", "must be in (0, 3600]");
   if (r.domain_id) {
     require(*r.domain_id >= 0 && *r.domain_id <= 230, "runtime.domain_id",
             "must be auto or in 0..230");

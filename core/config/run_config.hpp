@@ -59,6 +59,13 @@ struct RuntimeConfig {
 /// Largest number of DDS participants per domain per host with unicast discovery (DDS.md).
 inline constexpr int kMaxParticipants = 119;
 
+/// Upper bounds that keep a run's files, timers and chrono conversions within range (exit 2
+/// naming the field beyond them).
+inline constexpr int kMaxEpisodes = 10'000'000;
+inline constexpr int kMaxTimeoutMs = 3'600'000;       ///< command and neighbour timeouts, 1 h
+inline constexpr double kMaxDiscoveryTimeoutS = 3600.0;
+inline constexpr double kMaxTickHz = 100'000.0;
+
 /// Participants a run needs: world + one per formation robot + orchestrator + learner + 2 spare.
 inline int ParticipantCount(const ScenarioConfig& scenario) { return RobotCount(scenario) + 5; }
 

@@ -77,7 +77,8 @@ void ValidateFormation(const FormationConfig& f, const std::string& path, Checke
 }
 
 void ValidateObstacles(const ObstaclesConfig& o, const std::string& op, Checker& check) {
-  check.Require(o.count >= 0, op + "count", "must be >= 0");
+  check.Require(o.count >= 0 && o.count <= kMaxObstacles, op + "count",
+                "must be in 0.." + std::to_string(kMaxObstacles));
   if (o.pattern == ObstaclePattern::kNone) {
     check.Require(o.count == 0, op + "count", "must be 0 when pattern is none");
   } else {
@@ -132,7 +133,8 @@ ConfigIssues Validate(const ScenarioConfig& s, const std::string& prefix) {
   const std::string& p = prefix;
   check.Require(!s.name.empty(), p + "name", "must not be empty");
   check.Positive(s.dt_s, p + "dt_s");
-  check.Require(s.max_steps > 0, p + "max_steps", "must be > 0");
+  check.Require(s.max_steps > 0 && s.max_steps <= kMaxSteps, p + "max_steps",
+                "must be in 1.." + std::to_string(kMaxSteps));
   check.Positive(s.arena.width_m, p + "arena.width_m");
   check.Positive(s.arena.height_m, p + "arena.height_m");
   check.Positive(s.goal_tolerance_m, p + "goal_tolerance_m");
@@ -177,6 +179,8 @@ ConfigIssues Validate(const ScenarioConfig& s, const std::string& prefix) {
                   "must equal obstacles.radius_m");
   }
 
+  check.Require(s.static_boxes.size() <= kMaxStaticBoxes, p + "static_boxes",
+                "at most " + std::to_string(kMaxStaticBoxes) + " boxes");
   for (std::size_t b = 0; b < s.static_boxes.size(); ++b) {
     const std::string bp = Index(p + "static_boxes", b);
     check.FiniteVec(s.static_boxes[b].center_m, bp + ".center_m");

@@ -108,6 +108,12 @@ struct ScriptedPolicyConfig {
   double safety_weight_m{0.5};  ///< cost w / t_c of a collision t_c seconds ahead [m], > 0
 };
 
+/// Bounds on the size of a scenario (exit 2 naming the field beyond them): steps per episode,
+/// moving obstacles, static boxes.
+inline constexpr int kMaxSteps = 1'000'000;
+inline constexpr int kMaxObstacles = 1000;
+inline constexpr std::size_t kMaxStaticBoxes = 1000;
+
 struct ScenarioConfig {
   std::string name{"unnamed"};
   double dt_s{0.2};    ///< tick length (paper VII-D: 0.2 s), > 0

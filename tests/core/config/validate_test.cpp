@@ -124,6 +124,34 @@ TEST(ValidateTest, RejectsBadRunAndRuntimeFields) {
   }
 }
 
+TEST(ValidateTest, RejectsSizesAndTimeoutsBeyondTheLimits) {
+  RunConfig c = Valid();
+  c.run.episodes = kMaxEpisodes + 1;
+  c.scenario.max_steps = kMaxSteps + 1;
+  c.scenario.obstacles.count = kMaxObstacles + 1;
+  c.runtime.command_timeout_ms = kMaxTimeoutMs + 1;
+  c.runtime.discovery_timeout_s = 1e12;  // would overflow a nanosecond clock
+  c.runtime.tick_hz = 1e9;
+  for (const char* f : {"run.episodes", "scenario.max_steps", "scenario.obstacles.count",
+                        "runtime.command_timeout_ms", "runtime.discovery_timeout_s",
+                        "runtime.tick_hz"}) {
+    EXPECT_TRUE(HasIssue(c, f)) << f;
+  }
+  RunConfig at_limits = Valid();
+  at_limits.run.episodes = kMaxEpisodes;
+  at_limits.scenario.max_steps = kMaxSteps;
+  EXPECT_TRUE(Validate(at_limits).empty());
+}
+
+TEST(ValidateTest, NeighbourTimeoutMustBeShorterThanTheCommandTimeout) {
+  RunConfig c = Valid();
+  c.runtime.command_timeout_ms = 300;
+  c.runtime.neighbour_timeout_ms = 300;
+  EXPECT_TRUE(HasIssue(c, "runtime.neighbour_timeout_ms"));
+  c.runtime.neighbour_timeout_ms = 299;
+  EXPECT_FALSE(HasIssue(c, "runtime.neighbour_timeout_ms"));
+}
+
 TEST(ValidateTest, RejectsOutOfRangeGains) {
   RunConfig c = Valid();
   c.scenario.consensus.alpha = 1.5;

@@ -1,0 +1,215 @@
+#!/usr/bin/python3
+"""Fault benchmark (issue 8): what a DDS run costs and keeps when its processes fail.
+
+On formation_opposite with the scripted policy, in one session on this machine:
+  - undisturbed: wall time of a run of --episodes episodes (the baseline);
+  - hung agent: agent 1 gets SIGSTOP once the world ticks and is never continued;
+  - killed world: the world gets SIGKILL after a quarter of the episodes;
+  - SIGINT: the orchestrator gets SIGINT after a quarter of the episodes;
+  - memory: the world's resident set after 200 and after --long-episodes episodes.
+Each disturbed run is compared with the undisturbed one: exit code, wall-time ratio, episodes
+on disk (each exactly once), byte equality of episodes.csv, and the counters of metrics.json.
+
+Every process is started by this script and stopped by its pid; every run has a timeout.
+
+  /usr/bin/python3 bench/swarm/faults.py --build build [--episodes 200] [--long-episodes 2000]
+      [--out docs/benchmarks_faults.md]
+"""
+
+import argparse
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SCENARIO = os.path.join(REPO, "configs/scenarios/formation_opposite.yaml")
+
+
+def children(pid, word):
+    """Pids of the direct children of `pid` whose command line contains `word`."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
+            with open(f"/proc/{entry}/cmdline", "rb") as f:
+                cmd = f.read().replace(b"\0", b" ").decode()
+        except (OSError, ValueError, IndexError):
+            continue
+        if ppid == pid and word in cmd:
+            out.append(int(entry))
+    return out
+
+
+def episodes_on_disk(out):
+    try:
+        with open(os.path.join(out, "episodes.csv")) as f:
+            return [int(line.split(",", 1)[0]) for line in f.read().splitlines()[1:] if line]
+    except OSError:
+        return []
+
+
+def rss_kib(pid):
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1])
+    return 0
+
+
+def wait_until(predicate, timeout_s, what):
+    deadline = time.monotonic() + timeout_s
+    while not predicate():
+        if time.monotonic() > deadline:
+            raise RuntimeError(f"timed out waiting for {what}")
+        time.sleep(0.02)
+
+
+def run(build, out, episodes, disturb=None, timeout_s=900):
+    """Runs `swarm run` into `out`; disturb(proc, out) acts on it while it runs."""
+    cmd = [os.path.join(build, "bin/swarm"), "run", SCENARIO, "--out", out, "--policy",
+           "scripted", "--episodes", str(episodes), "--progress", "off"]
+    start = time.monotonic()
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    extra = {}
+    try:
+        if disturb:
+            extra = disturb(proc, out) or {}
+        output, _ = proc.communicate(timeout=timeout_s)
+    except BaseException:
+        proc.kill()
+        proc.wait()
+        raise
+    wall = time.monotonic() - start
+    metrics = {}
+    path = os.path.join(out, "metrics.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            metrics = json.load(f)
+    return {"exit": proc.returncode, "wall": wall, "metrics": metrics, "output": output,
+            "episodes": episodes_on_disk(out), **extra}
+
+
+def world_ticking(out):
+    try:
+        with open(os.path.join(out, "logs/world.log")) as f:
+            return "matched and ready" in f.read()
+    except OSError:
+        return False
+
+
+def hang_agent(proc, out):
+    wait_until(lambda: world_ticking(out), 60, "the world to tick")
+    victim = children(proc.pid, "--robot-id 1 ")[0]
+    os.kill(victim, signal.SIGSTOP)
+    return {"victim": victim}
+
+
+def kill_world_after(n):
+    def disturb(proc, out):
+        wait_until(lambda: len(episodes_on_disk(out)) >= n, 300, f"{n} episodes")
+        os.kill(children(proc.pid, "swarm-world")[0], signal.SIGKILL)
+    return disturb
+
+
+def sigint_after(n):
+    def disturb(proc, out):
+        wait_until(lambda: len(episodes_on_disk(out)) >= n, 300, f"{n} episodes")
+        proc.send_signal(signal.SIGINT)
+    return disturb
+
+
+def rss_at(marks):
+    def disturb(proc, out):
+        wait_until(lambda: world_ticking(out), 60, "the world to tick")
+        world = children(proc.pid, "swarm-world")[0]
+        seen = {}
+        for mark in marks:
+            wait_until(lambda: len(episodes_on_disk(out)) >= mark, 1800, f"{mark} episodes")
+            seen[mark] = rss_kib(world)
+        return {"rss_kib": seen}
+    return disturb
+
+
+def read(path):
+    with open(path, "rb") as f:
+        return f.read()
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--build", default=os.path.join(REPO, "build"))
+    ap.add_argument("--episodes", type=int, default=200)
+    ap.add_argument("--long-episodes", type=int, default=2000)
+    ap.add_argument("--out", default=os.path.join(REPO, "docs/benchmarks_faults.md"))
+    args = ap.parse_args()
+    tmp = tempfile.mkdtemp(prefix="bnl-faults-")
+    n = args.episodes
+    rows = []
+
+    def case(name, disturb=None, episodes=n):
+        out = os.path.join(tmp, name)
+        print(f"faults: {name} ({episodes} episodes) ...", file=sys.stderr, flush=True)
+        r = run(args.build, out, episodes, disturb)
+        r["dir"] = out
+        return r
+
+    base = case("undisturbed")
+    hung = case("hung_agent", hang_agent)
+    if "victim" in hung:  # killed and replaced by the run; make sure of it
+        try:
+            os.kill(hung["victim"], signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    world = case("killed_world", kill_world_after(n // 4))
+    sigint = case("sigint", sigint_after(n // 4))
+    memory = case("memory", rss_at([200, args.long_episodes]), episodes=args.long_episodes)
+
+    base_eps = read(os.path.join(base["dir"], "episodes.csv"))
+    for name, r in [("undisturbed", base), ("hung agent (SIGSTOP, never continued)", hung),
+                    (f"world SIGKILL after {n // 4} episodes", world),
+                    (f"SIGINT after {n // 4} episodes", sigint)]:
+        m = r["metrics"]
+        dds = m.get("dds", {})
+        once = r["episodes"] == list(range(len(r["episodes"])))
+        same = read(os.path.join(r["dir"], "episodes.csv")) == base_eps[:len(read(os.path.join(
+            r["dir"], "episodes.csv")))]
+        rows.append(f"| {name} | {r['exit']} | {r['wall']:.1f} s | {r['wall'] / base['wall']:.2f} | "
+                    f"{len(r['episodes'])} | {'yes' if once else 'NO'} | {'yes' if same else 'NO'} | "
+                    f"{m.get('world_restarts', '-')} | {m.get('agent_restarts', '-')} | "
+                    f"{dds.get('hung_agents_killed', '-')} | {dds.get('unresponsive_events', '-')} | "
+                    f"{dds.get('held_commands', '-')} | {m.get('interrupted', '-')} |")
+    rss = memory["rss_kib"]
+    text = "\n".join([
+        "# Fault benchmark (`bench/swarm/faults.py`)",
+        "",
+        f"formation_opposite, scripted policy, {n} episodes over loopback DDS, one session. "
+        "Wall ratio: against the undisturbed run. \"Same results\": episodes.csv equals the "
+        "undisturbed run's (its first rows, for the interrupted run).",
+        "",
+        "| case | exit | wall | ratio | episodes | each once | same results | world restarts | "
+        "agent restarts | hung killed | unresponsive | held commands | interrupted |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        *rows,
+        "",
+        f"World resident memory: {rss[200] / 1024:.1f} MiB after 200 episodes, "
+        f"{rss[args.long_episodes] / 1024:.1f} MiB after {args.long_episodes} "
+        f"(ratio {rss[args.long_episodes] / rss[200]:.2f}); run exit {memory['exit']}.",
+        "",
+        "Command: `/usr/bin/python3 bench/swarm/faults.py --build build --episodes "
+        f"{n} --long-episodes {args.long_episodes}`",
+        "",
+    ])
+    with open(args.out, "w") as f:
+        f.write(text)
+    print(text)
+
+
+if __name__ == "__main__":
+    main()

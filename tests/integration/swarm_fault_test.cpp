@@ -1,0 +1,140 @@
+// Faults a real swarm meets, over loopback DDS (issue 8): a hung agent is detected, killed and
+// restarted while its robot is held safely; a killed world is restarted and the run still holds
+// every episode exactly once, byte for byte the undisturbed run; SIGINT leaves metrics.json of
+// the finished episodes, marked interrupted, over DDS and in process.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "process_runner.hpp"
+
+namespace swarm::integration {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
+const std::string kSmall =
+    std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_no_obstacles.yaml";
+
+// The episode numbers of episodes.csv, in file order.
+std::vector<int> EpisodeNumbers(const std::string& path) {
+  std::istringstream in(ReadFile(path));
+  std::string line;
+  std::getline(in, line);
+  std::vector<int> out;
+  while (std::getline(in, line)) out.push_back(std::stoi(line.substr(0, line.find(','))));
+  return out;
+}
+
+std::vector<int> Range(int n) {
+  std::vector<int> v;
+  for (int i = 0; i < n; ++i) v.push_back(i);
+  return v;
+}
+
+// Waits until `file` holds `text` (a failed assertion after `timeout`).
+void WaitForText(const std::string& file, const std::string& text, seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (ReadFile(file).find(text) == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "'" << text << "' never in " << file;
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+}
+
+// Waits until episodes.csv of `out` has at least `rows` episodes.
+void WaitForEpisodes(const std::string& out, std::size_t rows, seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (EpisodeNumbers(out + "/episodes.csv").size() < rows) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "episodes never reached " << rows;
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+}
+
+TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
+  const std::string out = MakeTempDir("hung");
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "40"});
+  WaitForText(out + "/logs/world.log", "matched and ready", seconds(60));
+  const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 2 "});
+  ASSERT_EQ(victims.size(), 1u);
+  ASSERT_EQ(kill(victims[0], SIGSTOP), 0);  // hangs for good: never continued
+  const ProcessResult r = swarm.Wait(seconds(120));
+  kill(victims[0], SIGKILL);  // in case the run failed to
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  EXPECT_EQ(m["episodes"], 40);
+  EXPECT_GE(m["dds"]["unresponsive_events"].get<int>(), 1);  // the world noticed
+  EXPECT_EQ(m["dds"]["hung_agents_killed"], 1);              // the orchestrator acted
+  EXPECT_GE(m["agent_restarts"].get<int>(), 1);               // and the agent came back
+  EXPECT_EQ(m["dds"]["safe_hold_robots"], nlohmann::json::array());
+  EXPECT_GT(m["dds"]["held_commands"].get<int>(), 0);
+  EXPECT_NE(r.output.find("agent_2"), std::string::npos) << r.output;
+  EXPECT_NE(ReadFile(out + "/logs/world.log").find("robot 2 is not answering"), std::string::npos);
+  fs::remove_all(out);
+}
+
+TEST(SwarmFaults, KilledWorldIsRestartedAndEveryEpisodeIsOnDiskOnce) {
+  const std::string dir = MakeTempDir("world-kill");
+  const std::string out = dir + "/dds";
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "30",
+                 "--seed", "5"});
+  WaitForEpisodes(out, 3, seconds(60));
+  const std::vector<pid_t> world = ChildPids(swarm.pid(), {"swarm-world"});
+  ASSERT_EQ(world.size(), 1u);
+  ASSERT_EQ(kill(world[0], SIGKILL), 0);
+  const ProcessResult r = swarm.Wait(seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  EXPECT_GE(m["world_restarts"].get<int>(), 1);
+  EXPECT_EQ(m["episodes"], 30);
+  EXPECT_EQ(EpisodeNumbers(out + "/episodes.csv"), Range(30));
+  EXPECT_NE(ReadFile(out + "/logs/world.log").find("recovering"), std::string::npos);
+  // Episodes are seeded: the recovered run is the undisturbed one, byte for byte.
+  const ProcessResult ref = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/ref", "--progress",
+                                        "off", "--episodes", "30", "--seed", "5", "--transport",
+                                        "inproc"},
+                                       seconds(60));
+  ASSERT_EQ(ref.exit_code, 0) << ref.output;
+  EXPECT_TRUE(ReadFile(out + "/trajectories.csv") == ReadFile(dir + "/ref/trajectories.csv"));
+  EXPECT_EQ(ReadFile(out + "/episodes.csv"), ReadFile(dir + "/ref/episodes.csv"));
+  fs::remove_all(dir);
+}
+
+// SIGINT after a few episodes: exit 130, metrics.json of exactly the episodes on disk.
+void ExpectInterruptedRunKeepsItsEpisodes(const std::string& transport) {
+  const std::string out = MakeTempDir("sigint-" + transport);
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "100000",
+                 "--transport", transport});
+  WaitForEpisodes(out, 2, seconds(60));
+  ASSERT_EQ(kill(swarm.pid(), SIGINT), 0);
+  const ProcessResult r = swarm.Wait(seconds(30));
+  EXPECT_EQ(r.exit_code, 130) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  EXPECT_EQ(m["interrupted"], true);
+  const std::vector<int> on_disk = EpisodeNumbers(out + "/episodes.csv");
+  EXPECT_GE(on_disk.size(), 2u);
+  EXPECT_EQ(m["episodes"].get<std::size_t>(), on_disk.size());
+  EXPECT_EQ(on_disk, Range(static_cast<int>(on_disk.size())));
+  EXPECT_TRUE(ChildPids(swarm.pid(), {"swarm-"}).empty());
+  fs::remove_all(out);
+}
+
+TEST(SwarmFaults, SigintOverDdsLeavesMetricsOfTheFinishedEpisodes) {
+  ExpectInterruptedRunKeepsItsEpisodes("dds");
+}
+
+TEST(SwarmFaults, SigintInProcessLeavesMetricsOfTheFinishedEpisodes) {
+  ExpectInterruptedRunKeepsItsEpisodes("inproc");
+}
+
+}  // namespace
+}  // namespace swarm::integration
