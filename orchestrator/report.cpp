@@ -48,6 +48,7 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
         {"unresponsive_events", r.dds->unresponsive_events},
         {"safe_hold_robots", r.dds->safe_hold_robots},
         {"hung_agents_killed", r.dds->hung_agents_killed},
+        {"network_isolation", r.dds->network_isolation},
         {"mode", r.dds->mode},
         {"peak_world_state_readers", r.dds->peak_world_state_readers},
         {"peak_command_writers", r.dds->peak_command_writers},

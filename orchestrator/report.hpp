@@ -26,6 +26,7 @@ struct DdsFigures {
   std::uint64_t unresponsive_events{0};
   std::vector<int> safe_hold_robots;
   int hung_agents_killed{0};
+  std::string network_isolation;  ///< "private network namespace", or where and why not
   std::string mode;                           ///< lockstep | realtime
   std::uint32_t peak_world_state_readers{0};  ///< see idl/files/run_stats.hpp
   std::uint32_t peak_command_writers{0};

@@ -16,6 +16,7 @@
 #include "idl/qos_profiles.hpp"
 #include "learner/learner_report.hpp"
 #include "orchestrator/launch_plan.hpp"
+#include "orchestrator/network_isolation.hpp"
 #include "orchestrator/progress.hpp"
 #include "idl/files/run_stats.hpp"
 
@@ -132,6 +133,12 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const auto started = Clock::now();
   const std::int64_t launch_ns = UnixNowNs();
   const std::uint64_t run_id = MakeRunId(launch_ns);
+  // Before any DDS entity, thread or child exists (network_isolation.hpp).
+  const IsolationOutcome isolation = IsolateNetwork(config.runtime.network_isolation);
+  if (!isolation.isolated && config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
+    std::cerr << "swarm: warning: the run is not isolated from the network: " << isolation.detail
+              << "\n";
+  }
   wire::DomainClaim claim(config.runtime.domain_id.value_or(-1));
   wire::CycloneConfigParams cyclone;
   cyclone.participants = LaunchedParticipants(config);
@@ -215,6 +222,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
     if (std::filesystem::exists(stats)) r.learner = learner::ReadLearnerReport(stats);
   }
   DdsFigures dds;
+  dds.network_isolation = isolation.detail;
   dds.domain_id = claim.DomainId();
   dds.discovery_seconds = stats.discovery_seconds;
   dds.tick_latency_p50_us = stats.tick_latency_p50_us;

@@ -54,6 +54,25 @@ std::string_view RuntimeModeName(RuntimeMode mode) {
   return mode == RuntimeMode::kRealtime ? "realtime" : "lockstep";
 }
 
+std::optional<NetworkIsolation> NetworkIsolationFromName(std::string_view name) {
+  if (name == "auto") return NetworkIsolation::kAuto;
+  if (name == "required") return NetworkIsolation::kRequired;
+  if (name == "off") return NetworkIsolation::kOff;
+  return std::nullopt;
+}
+
+std::string_view NetworkIsolationName(NetworkIsolation isolation) {
+  switch (isolation) {
+    case NetworkIsolation::kAuto:
+      return "auto";
+    case NetworkIsolation::kRequired:
+      return "required";
+    case NetworkIsolation::kOff:
+      return "off";
+  }
+  return "auto";
+}
+
 ConfigIssues Validate(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
   auto require = [&issues](bool ok, const char* field, const std::string& message) {

@@ -46,6 +46,17 @@ enum class RuntimeMode {
 std::optional<RuntimeMode> RuntimeModeFromName(std::string_view name);
 std::string_view RuntimeModeName(RuntimeMode mode);
 
+/// Where a DDS run's sockets live (orchestrator/network_isolation.hpp).
+enum class NetworkIsolation {
+  kAuto,      ///< a private network namespace (loopback only) if the OS allows, else the host's,
+              ///< announced in the log and metrics.json
+  kRequired,  ///< a private network namespace or the run fails (exit 1)
+  kOff,       ///< the host's network namespace (needed to reach other hosts)
+};
+
+std::optional<NetworkIsolation> NetworkIsolationFromName(std::string_view name);
+std::string_view NetworkIsolationName(NetworkIsolation isolation);
+
 /// DDS runtime settings (used by the nodes and the orchestrator; ignored by --transport inproc).
 struct RuntimeConfig {
   RuntimeMode mode{RuntimeMode::kLockstep};
@@ -54,6 +65,7 @@ struct RuntimeConfig {
   int neighbour_timeout_ms{200};      ///< agent waits this long for its neighbours' agent_state
   double discovery_timeout_s{120.0};  ///< give up if not everyone matched by then, > 0
   std::optional<int> domain_id;       ///< nullopt = "auto" (claimed per run); else 0..230
+  NetworkIsolation network_isolation{NetworkIsolation::kAuto};
 };
 
 /// Largest number of DDS participants per domain per host with unicast discovery (DDS.md).

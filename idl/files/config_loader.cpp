@@ -355,6 +355,11 @@ cfg::RunConfig ParseRoot(const Parser& p, const YAML::Node& root) {
     rr.Int("command_timeout_ms", &c.runtime.command_timeout_ms);
     rr.Int("neighbour_timeout_ms", &c.runtime.neighbour_timeout_ms);
     rr.Number("discovery_timeout_s", &c.runtime.discovery_timeout_s);
+    if (auto iso = rr.Get("network_isolation")) {
+      c.runtime.network_isolation =
+          p.Name<cfg::NetworkIsolation>(*iso, "runtime.network_isolation",
+                                        cfg::NetworkIsolationFromName, "auto, required, off");
+    }
     if (auto d = rr.Get("domain_id")) {
       if (d->IsScalar() && d->Scalar() == "auto") {
         c.runtime.domain_id.reset();
@@ -546,6 +551,8 @@ std::string DumpRunConfig(const cfg::RunConfig& c) {
   e << YAML::Key << "command_timeout_ms" << YAML::Value << c.runtime.command_timeout_ms;
   e << YAML::Key << "neighbour_timeout_ms" << YAML::Value << c.runtime.neighbour_timeout_ms;
   e << YAML::Key << "discovery_timeout_s" << YAML::Value << Num(c.runtime.discovery_timeout_s);
+  e << YAML::Key << "network_isolation" << YAML::Value
+    << std::string(cfg::NetworkIsolationName(c.runtime.network_isolation));
   e << YAML::Key << "domain_id" << YAML::Value;
   if (c.runtime.domain_id) {
     e << *c.runtime.domain_id;

@@ -58,6 +58,11 @@ TEST(ConfigLoaderTest, ParsesAValidConfig) {
   EXPECT_EQ(c.runtime.domain_id, 7);
   EXPECT_FALSE(ParseRunConfig(Replace(kValid, "domain_id: 7", "domain_id: auto"), "x")
                    .runtime.domain_id.has_value());
+  EXPECT_EQ(c.runtime.network_isolation, core::config::NetworkIsolation::kAuto);  // default
+  EXPECT_EQ(ParseRunConfig(Replace(kValid, "domain_id: 7", "domain_id: 7, network_isolation: off"),
+                           "x")
+                .runtime.network_isolation,
+            core::config::NetworkIsolation::kOff);
 }
 
 TEST(ConfigLoaderTest, RejectsMissingFields) {
@@ -98,6 +103,8 @@ TEST(ConfigLoaderTest, RejectsUnknownNames) {
                  "scenario.formations[0].topology");
   ExpectRejected(Replace(kValid, "policy: scripted", "policy: bnl-ucb"), "run.policy");
   ExpectRejected(Replace(kValid, "pattern: side", "pattern: circle"), "scenario.obstacles.pattern");
+  ExpectRejected(Replace(kValid, "domain_id: 7", "domain_id: 7, network_isolation: vpn"),
+                 "runtime.network_isolation");
   ExpectRejected(Replace(kValid, "mode: realtime", "mode: turbo"), "runtime.mode");
 }
 
