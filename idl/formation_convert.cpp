@@ -100,7 +100,8 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             command.heading_change_rad,
                             command.action_index,
                             command.policy_version,
-                            command.missing_neighbours};
+                            command.missing_neighbours,
+                            command.dropped_samples};
 }
 
 cf::Command FromWire(const swarm_wire_Command& msg) {
@@ -112,6 +113,7 @@ cf::Command FromWire(const swarm_wire_Command& msg) {
   c.action_index = msg.action_index;
   c.policy_version = msg.policy_version;
   c.missing_neighbours = msg.missing_neighbours;
+  c.dropped_samples = msg.dropped_samples;
   return c;
 }
 

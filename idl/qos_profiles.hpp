@@ -35,15 +35,6 @@ Qos PolicyQos();
 /// swarm/run_control: reliable, transient-local, keep-last 1 (a restarted agent reads it).
 Qos RunControlQos();
 
-/// Takes every run_control sample and tells whether one of them is this run's STOP.
-inline bool StopReceived(const Reader<swarm_wire_RunControl>& run_control, std::uint64_t run_id) {
-  bool stop = false;
-  run_control.TakeAll([&](const swarm_wire_RunControl& m) {
-    stop |= m.run_id == run_id && m.command == swarm_wire_kControlStop;
-  });
-  return stop;
-}
-
 /// The topics every node creates, each with its name, wire type and QoS from this file.
 inline Topic<swarm_wire_WorldState> WorldStateTopic(const Participant& participant) {
   return {participant, kWorldStateTopic, &swarm_wire_WorldState_desc, WorldStateQos()};

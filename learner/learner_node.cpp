@@ -9,6 +9,7 @@
 
 #include "idl/entities.hpp"
 #include "idl/learning_convert.hpp"
+#include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/learner.hpp"
@@ -76,7 +77,8 @@ int Serve(const core::config::RunConfig& config, const LearnerNodeOptions& optio
   Publish(ep, checkpoint.models, options.run_id);
   spdlog::info("learner: serving {} frozen model(s) from {} (trained {} episodes)",
                checkpoint.models.size(), options.serve.string(), checkpoint.header.episodes);
-  while (!wire::StopReceived(ep.run_control, options.run_id)) ep.waitset.Wait(std::chrono::milliseconds(200));
+  wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
+  while (!control.StopReceived()) ep.waitset.Wait(std::chrono::milliseconds(200));
   return 0;
 }
 
@@ -84,7 +86,11 @@ int Serve(const core::config::RunConfig& config, const LearnerNodeOptions& optio
 class TrainingLoop {
  public:
   TrainingLoop(const core::config::RunConfig& config, const LearnerNodeOptions& options)
-      : config_(config), options_(options), learner_(config), ep_(options.domain_id) {
+      : config_(config),
+        options_(options),
+        learner_(config),
+        ep_(options.domain_id),
+        control_(ep_.run_control, options.run_id, options.identities) {
     report_.models = learner_.NumModels();
   }
 
@@ -119,7 +125,7 @@ class TrainingLoop {
                  core::config::LearningModeName(config_.learning.mode), learner_.Model(0).version);
     for (;;) {
       ep_.waitset.Wait(std::chrono::milliseconds(async() ? 1 : 20));
-      if (wire::StopReceived(ep_.run_control, options_.run_id)) break;
+      if (control_.StopReceived()) break;
       Pass();
     }
     // The last episode's experience may still be on its way: drain briefly.
@@ -206,6 +212,7 @@ class TrainingLoop {
   const LearnerNodeOptions& options_;
   Learner learner_;
   LearnerEndpoints ep_;
+  wire::RunControlWatch control_;
   LearnerReport report_;
   bool awaiting_first_batch_{false};
   std::int64_t last_checkpoint_episodes_{0};

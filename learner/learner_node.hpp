@@ -30,6 +30,8 @@ struct LearnerNodeOptions {
   int domain_id{0};
   std::uint64_t run_id{0};
   std::filesystem::path out_dir;  ///< run folder (exists)
+  /// The run's identity folder (idl/provenance.hpp): whose run_control to obey.
+  std::filesystem::path identities;
   bool resume{false};
   std::filesystem::path serve;  ///< non-empty: serve this policy checkpoint
 };

@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(0, 230));
   app.add_option("--run-id", options.run_id, "run id stamped into every sample")->required();
+  app.add_option("--identities", options.identities,
+                 "folder of the writer identities to trust (idl/provenance.hpp)")
+      ->required();
   app.add_flag("--resume", options.resume,
                "continue from <out>/checkpoints/learner.ckpt when it exists");
   app.add_option("--serve", options.serve,

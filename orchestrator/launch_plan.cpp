@@ -11,7 +11,8 @@ ProcessSpec Child(const LaunchParams& p, const std::string& name, const char* ex
   spec.name = name;
   spec.argv = {(p.bin_dir / exe).string(), "--config",  p.config_yaml.string(),
                "--domain",                 std::to_string(p.domain_id), "--run-id",
-               std::to_string(p.run_id)};
+               std::to_string(p.run_id), "--identities",
+               (p.out_dir / "logs" / "identities").string()};
   spec.extra_env = {"CYCLONEDDS_URI=" + p.cyclone_xml};
   spec.log_file = p.out_dir / "logs" / (name + ".log");
   return spec;

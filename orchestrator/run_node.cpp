@@ -13,6 +13,7 @@
 #include "idl/cyclone_config.hpp"
 #include "idl/domain_claim.hpp"
 #include "idl/entities.hpp"
+#include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "learner/learner_report.hpp"
 #include "orchestrator/launch_plan.hpp"
@@ -145,6 +146,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const std::string xml = wire::MakeCycloneConfig(cyclone);
 
   OrchestratorEndpoints ep(claim.DomainId(), xml);
+  // Before any child exists: the run's processes obey this writer only (idl/provenance.hpp).
+  wire::DeclareIdentity(wire::IdentityFile(job.out_dir / "logs" / "identities", "run_control"),
+                        ep.run_control.get());
   // START is transient-local: processes that match later still receive it.
   SendControl(ep, run_id, swarm_wire_kControlStart, config);
 
@@ -231,6 +235,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.held_commands = stats.held_commands;
   dds.missed_neighbour_states = stats.missed_neighbour_states;
   dds.unresponsive_events = stats.unresponsive_events;
+  dds.dropped_samples = stats.dropped_samples;
   dds.safe_hold_robots = stats.unresponsive_at_end;
   dds.hung_agents_killed = hung_killed;
   dds.mode = stats.mode;

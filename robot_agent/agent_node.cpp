@@ -15,7 +15,9 @@
 #include "idl/entities.hpp"
 #include "idl/formation_convert.hpp"
 #include "idl/learning_convert.hpp"
+#include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
+#include "idl/world_state_filter.hpp"
 #include "robot_agent/experience_outbox.hpp"
 #include "robot_agent/robot_agent.hpp"
 
@@ -116,7 +118,8 @@ struct AgentEndpoints {
 };
 
 // Waits until this agent's own endpoints are matched; see AgentNodeOptions::rejoin.
-bool AwaitReadiness(const AgentEndpoints& ep, std::size_t in_degree, std::size_t out_degree,
+bool AwaitReadiness(const AgentEndpoints& ep, wire::RunControlWatch& control,
+                    std::size_t in_degree, std::size_t out_degree,
                     const AgentNodeOptions& options, double timeout_s, bool* stop) {
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(timeout_s));
@@ -126,7 +129,7 @@ bool AwaitReadiness(const AgentEndpoints& ep, std::size_t in_degree, std::size_t
         options.rejoin || ((!ep.agent_state_in || ep.agent_state_in->Matched() >= in_degree) &&
                            (!ep.agent_state_out || ep.agent_state_out->Matched() >= out_degree));
     if (world && neighbours) return true;
-    if (wire::StopReceived(ep.run_control, options.run_id)) {
+    if (control.StopReceived()) {
       *stop = true;
       return false;
     }
@@ -306,7 +309,11 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
                options.rejoin ? ", rejoining" : "", learned ? ", learned policy" : "");
 
   bool stop = false;
-  if (!AwaitReadiness(ep, in_neighbours.size(), out_neighbours.size(), options,
+  wire::DeclareIdentity(
+      wire::IdentityFile(options.identities, "command_" + std::to_string(options.robot_id)),
+      ep.command.get());
+  wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
+  if (!AwaitReadiness(ep, control, in_neighbours.size(), out_neighbours.size(), options,
                       config.runtime.discovery_timeout_s, &stop)) {
     return stop ? 0 : 3;
   }
@@ -330,27 +337,30 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
   int last_episode = -1;
   int last_tick = -1;
   int ended_episode = -1;
-  dds_instance_handle_t world_writer = 0;
+  wire::WorldStateFilter world_filter(layout, options.run_id, options.identities);
+  std::uint64_t dropped_reported = 0;
   std::uint64_t commands = 0;
   std::vector<cf::WorldSnapshot> snapshots;
   std::vector<int> awaited;
   for (;;) {
     ep.control_waitset.Wait(std::chrono::seconds(1));
-    if (wire::StopReceived(ep.run_control, options.run_id)) break;
+    if (control.StopReceived()) break;
     snapshots.clear();
     bool run_end = false;
     ep.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
                                        const dds_sample_info_t& info) {
-      if (m.run_id != options.run_id) return;
+      std::optional<cf::WorldSnapshot> s = world_filter.Accept(ep.world_state.get(), m, info);
+      if (!s) return;
       // A restarted world (another writer) replays its first episode from tick 0: answer it
       // even if this agent answered that very tick to the world that died.
-      if (info.publication_handle != world_writer) {
-        world_writer = info.publication_handle;
+      if (world_filter.TakeWorldChanged()) {
+        spdlog::warn("agent {}: a new world writer took over (world restarted)",
+                     options.robot_id);
         last_episode = -1;
         last_tick = -1;
       }
       if (m.phase == swarm_wire_kPhaseRunEnd) run_end = true;
-      snapshots.push_back(wire::FromWire(m));
+      snapshots.push_back(std::move(*s));
     });
     // An episode's final snapshot closes its last transition, even when the next episode's first
     // snapshot arrived with it.
@@ -383,7 +393,10 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
     const std::vector<cf::AgentState> neighbours = GatherNeighbours(
         ep, awaited, options.run_id, snapshot.episode, snapshot.tick,
         snapshot.tick == 0 ? first_tick_timeout : neighbour_timeout);
-    const cf::Command command = agent.Act(snapshot, neighbours);
+    cf::Command command = agent.Act(snapshot, neighbours);
+    const std::uint64_t dropped = world_filter.Dropped() + control.Refused();
+    command.dropped_samples = static_cast<std::uint32_t>(dropped - dropped_reported);
+    dropped_reported = dropped;
     ep.command.Write(wire::ToWire(command, options.run_id, snapshot.episode));
     ++commands;
     if (link) link->Collect(snapshot.episode, /*episode_over=*/false);
@@ -392,8 +405,10 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
     link->Drain();
     link->Report();
   }
-  spdlog::info("agent {}: done, {} commands, {} missing neighbour states", options.robot_id,
-               commands, agent.MissingNeighbours());
+  spdlog::info("agent {}: done, {} commands, {} missing neighbour states, {} world_state samples "
+               "refused ({} malformed, {} from another writer), {} run_control samples refused",
+               options.robot_id, commands, agent.MissingNeighbours(), world_filter.Dropped(),
+               world_filter.Malformed(), world_filter.Foreign(), control.Refused());
   return 0;
 }
 

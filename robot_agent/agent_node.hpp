@@ -23,6 +23,7 @@
 /// that discovery has to announce.
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "core/config/run_config.hpp"
@@ -32,6 +33,8 @@ namespace swarm::robot_agent {
 struct AgentNodeOptions {
   int domain_id{0};
   std::uint64_t run_id{0};
+  /// The run's identity folder (idl/provenance.hpp): whose samples to accept.
+  std::filesystem::path identities;
   int robot_id{0};
   /// A restarted agent joins a running world: it waits only for the world's endpoints, not for
   /// every neighbour (some may be down too), and starts with the next world_state.

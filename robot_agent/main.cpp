@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(0, 230));
   app.add_option("--run-id", options.run_id, "run id stamped into every sample")->required();
+  app.add_option("--identities", options.identities,
+                 "folder of the writer identities to trust (idl/provenance.hpp)")
+      ->required();
   app.add_flag("--rejoin", options.rejoin, "join a run that is already ticking (after a restart)");
   app.add_flag("--frozen", options.frozen,
                "evaluate a frozen learned policy: greedy, no experience (swarm eval)");

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(0, 230));
   app.add_option("--run-id", options.run_id, "run id stamped into every sample")->required();
+  app.add_option("--identities", options.identities,
+                 "folder of the writer identities to trust (idl/provenance.hpp)")
+      ->required();
   app.add_option("--launch-ns", options.launch_unix_ns,
                  "Unix time [ns] at which the run was launched (discovery time origin)");
   app.add_option("--first-episode", options.first_episode, "first episode to run (resume)")

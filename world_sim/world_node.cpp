@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -11,6 +12,7 @@
 
 #include "idl/entities.hpp"
 #include "idl/formation_convert.hpp"
+#include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/files/run_stats.hpp"
 #include "core/math/log_histogram.hpp"
@@ -56,8 +58,12 @@ struct WorldEndpoints {
 // Commands of the tick in progress, plus the readiness announcements and run control.
 class Inbox {
  public:
-  Inbox(int robots, std::uint64_t run_id)
-      : run_id_(run_id), ready_(robots, false), pending_(robots) {}
+  Inbox(int robots, std::uint64_t run_id, const std::filesystem::path& identities)
+      : run_id_(run_id), ready_(robots, false), pending_(robots) {
+    for (int i = 0; i < robots; ++i) {
+      owners_.emplace_back(wire::IdentityFile(identities, "command_" + std::to_string(i)));
+    }
+  }
 
   void Expect(int episode, int tick) {
     episode_ = episode;
@@ -67,9 +73,17 @@ class Inbox {
     received_ = 0;
   }
 
+  // Takes the commands that arrived: robot i's from agent i's writer only (idl/provenance.hpp).
   void Drain(const WorldEndpoints& ep) {
-    ep.commands.TakeAll([this](const swarm_wire_Command& m) {
-      if (m.run_id != run_id_ || m.robot_id >= ready_.size()) return;
+    ep.commands.TakeAllWithInfo([&](const swarm_wire_Command& m, const dds_sample_info_t& info) {
+      if (m.run_id != run_id_) return;
+      if (m.robot_id >= ready_.size() || !std::isfinite(m.speed) ||
+          !std::isfinite(m.heading_change)) {
+        ++dropped_;  // malformed
+        return;
+      }
+      if (!owners_[m.robot_id].Accept(ep.commands.get(), info.publication_handle)) return;
+      dropped_by_agents_ += m.dropped_samples;
       // Any sample of a robot shows its agent is alive (liveness in world_node.hpp).
       if (m.robot_id < heard_.size()) heard_[m.robot_id] = true;
       if (m.tick < 0) {
@@ -81,11 +95,13 @@ class Inbox {
       pending_[m.robot_id] = wire::FromWire(m);
       ++received_;
     });
-    ep.run_control.TakeAll([this](const swarm_wire_RunControl& m) {
-      if (m.run_id != run_id_) return;
-      if (m.command == swarm_wire_kControlStart) started_ = true;
-      if (m.command == swarm_wire_kControlStop) stopped_ = true;
-    });
+  }
+
+  /// Samples refused here (malformed, foreign) and reported refused by the agents.
+  std::uint64_t Dropped() const {
+    std::uint64_t refused = 0;
+    for (const wire::TrustedWriter& o : owners_) refused += o.Refused();
+    return dropped_ + refused + dropped_by_agents_;
   }
 
   bool AllReady() const { return NotReady().empty(); }
@@ -106,8 +122,7 @@ class Inbox {
   bool Received(int robot) const { return pending_[static_cast<std::size_t>(robot)].has_value(); }
   /// Robot `robot` sent anything (a late command, a readiness announcement) since Expect().
   bool Heard(int robot) const { return heard_[static_cast<std::size_t>(robot)]; }
-  bool Started() const { return started_; }
-  bool Stopped() const { return stopped_; }
+
 
   // Received commands in robot id order (World::Step accepts any order; id order keeps it
   // identical to the in-process runner anyway).
@@ -125,11 +140,12 @@ class Inbox {
   std::vector<bool> ready_;
   std::vector<std::optional<cf::Command>> pending_;
   std::vector<bool> heard_;
+  std::vector<wire::TrustedWriter> owners_;  ///< robot i's commands: agent i's writer only
+  std::uint64_t dropped_{0};
+  std::uint64_t dropped_by_agents_{0};
   int episode_{-1};
   int tick_{-1};
   int received_{0};
-  bool started_{false};
-  bool stopped_{false};
 };
 
 double SecondsSinceLaunch(std::int64_t launch_unix_ns) {
@@ -148,7 +164,7 @@ std::string JoinIds(const std::vector<int>& ids) {
 }
 
 // Readiness barrier (world_node.hpp). Returns false on timeout or stop.
-bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
+bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, wire::RunControlWatch& control, int robots,
                     const core::config::RuntimeConfig& runtime, bool need_announcements) {
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
@@ -156,10 +172,10 @@ bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
   const auto n = static_cast<std::uint32_t>(robots);
   for (;;) {
     inbox.Drain(ep);
-    if (inbox.Stopped()) return false;
+    if (control.StopReceived()) return false;
     // Matched counts are polled: status changes do not wake a read-condition waitset. The
     // world_state readers are the n agents plus the orchestrator's monitor.
-    if (inbox.Started() && (inbox.AllReady() || !need_announcements) &&
+    if (control.Started() && (inbox.AllReady() || !need_announcements) &&
         ep.world_state.Matched() >= n + 1 &&
         ep.commands.Matched() >= n) {
       return true;
@@ -169,7 +185,7 @@ bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, int robots,
           "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
           "matched {}/{}, robots not ready: [{}], run_control START {}",
           runtime.discovery_timeout_s, ep.world_state.Matched(), n + 1, ep.commands.Matched(), n,
-          JoinIds(inbox.NotReady()), inbox.Started() ? "received" : "missing");
+          JoinIds(inbox.NotReady()), control.Started() ? "received" : "missing");
       return false;
     }
     ep.waitset.Wait(std::chrono::milliseconds(20));
@@ -208,12 +224,16 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   World world(config.scenario, config.run.seed, options.run_id);
   const int robots = world.Layout().robot_count;
   WorldEndpoints ep(options.domain_id);
-  Inbox inbox(robots, options.run_id);
+  wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
+                        ep.world_state.get());
+  Inbox inbox(robots, options.run_id, options.identities);
+  wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
   spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
                options.run_id, robots);
   // The agents announced themselves to the world that died; a restarted one needs the matches.
-  if (!AwaitReadiness(ep, inbox, robots, config.runtime, /*need_announcements=*/!options.recover)) {
-    return inbox.Stopped() ? 4 : 3;
+  if (!AwaitReadiness(ep, inbox, control, robots, config.runtime,
+                      /*need_announcements=*/!options.recover)) {
+    return control.StopReceived() ? 4 : 3;
   }
   if (!options.recover) stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
   spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots,
@@ -228,6 +248,8 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
                              config.learning.mode == core::config::LearningMode::kSync;
   const auto model_timeout = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(config.learning.sync_timeout_s));
+  const auto discovery_timeout = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config.runtime.discovery_timeout_s));
 
   const auto note_matches = [&ep, &stats] {
     stats.peak_world_state_readers =
@@ -246,6 +268,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   std::vector<bool> live(static_cast<std::size_t>(robots), true);
   wire::WorldStateMessage msg;
   const double loop_seconds_before = stats.loop_seconds;
+  const std::uint64_t dropped_before = stats.dropped_samples;
   std::int64_t ticks = 0;
   const auto loop_start = Clock::now();
   auto next_tick = loop_start;
@@ -263,11 +286,16 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
       const auto published = Clock::now();
       ep.world_state.Write(msg.msg());
       next_tick = realtime ? next_tick + period : published;
-      const auto wait = sync_learning && snapshot.tick == 0 ? model_timeout : command_timeout;
-      const auto deadline = realtime ? next_tick : published + wait;
+      // A recovered world's first tick waits for every agent as long as discovery may take (they
+      // match the new world first; idl/provenance.hpp names it to them).
+      const bool first_after_recovery = options.recover && ticks == 0;
+      const auto wait = first_after_recovery ? discovery_timeout
+                        : sync_learning && snapshot.tick == 0 ? model_timeout
+                                                              : command_timeout;
+      const auto deadline = realtime && !first_after_recovery ? next_tick : published + wait;
       for (;;) {
         inbox.Drain(ep);
-        if (inbox.AllReceived(live) || inbox.Stopped()) break;
+        if (inbox.AllReceived(live) || control.StopReceived()) break;
         const auto now = Clock::now();
         if (now >= deadline) break;
         ep.waitset.Wait(deadline - now);
@@ -275,7 +303,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
       const double latency = std::chrono::duration<double, std::micro>(Clock::now() - published).count();
       latency_us.Add(latency);
       stats.tick_latency_max_us = std::max(stats.tick_latency_max_us, latency);
-      if (inbox.Stopped()) {
+      if (control.StopReceived()) {
         stopped = true;
         break;
       }
@@ -311,6 +339,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     episode_times.Append(EpisodeTimeRow(episode, loop_seconds) + '\n');
     stats.loop_seconds = loop_seconds;
     stats.latency_histogram_us = latency_us.Counts();
+    stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
     runfiles::WriteWorldRunStats(stats, stats_path);
   }
   // An episode cut short by STOP is dropped: the files hold finished episodes only.
@@ -328,6 +357,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   stats.tick_latency_p50_us = latency_us.Quantile(0.5);
   stats.tick_latency_p99_us = latency_us.Quantile(0.99);
   stats.latency_histogram_us = latency_us.Counts();
+  stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
   stats.unresponsive_at_end.clear();
   for (int i = 0; i < robots; ++i) {
     if (!live[static_cast<std::size_t>(i)]) stats.unresponsive_at_end.push_back(i);

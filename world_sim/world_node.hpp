@@ -42,6 +42,8 @@ struct WorldNodeOptions {
   int domain_id{0};                ///< DDS domain claimed by the orchestrator
   std::uint64_t run_id{0};         ///< stamped into every sample; others' samples are dropped
   std::filesystem::path out_dir;   ///< run folder (must exist)
+  /// The run's identity folder (idl/provenance.hpp): whose samples to accept.
+  std::filesystem::path identities;
   std::int64_t launch_unix_ns{0};  ///< when the orchestrator started launching (0 = now)
   /// First episode to run (a resumed run continues where its checkpoint left off).
   int first_episode{0};

@@ -69,6 +69,9 @@ struct Command {
   /// In-neighbour states that had not arrived when this command was computed (left out of
   /// Eq. 13); always 0 in process. The world sums them into metrics.json.
   std::uint32_t missing_neighbours{0};
+  /// Samples the agent refused (malformed, or from a writer not entitled to them) since its
+  /// previous command (idl/provenance.hpp); the world sums them into metrics.json.
+  std::uint32_t dropped_samples{0};
 };
 
 /// What a robot publishes to its graph neighbours at tick k (topic swarm/agent_state): its p and

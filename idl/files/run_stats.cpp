@@ -70,6 +70,7 @@ void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& pat
       {"latency_histogram_us", s.latency_histogram_us},
       {"world_starts", s.world_starts},
       {"unresponsive_events", s.unresponsive_events},
+      {"dropped_samples", s.dropped_samples},
       {"unresponsive_at_end", s.unresponsive_at_end},
   };
   // Written after every episode: a temporary file renamed over the old one, so a reader (or a
@@ -106,6 +107,7 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
     s.latency_histogram_us = j.at("latency_histogram_us").get<std::vector<std::uint64_t>>();
     s.world_starts = j.at("world_starts").get<std::uint32_t>();
     s.unresponsive_events = j.at("unresponsive_events").get<std::uint64_t>();
+    s.dropped_samples = j.at("dropped_samples").get<std::uint64_t>();
     s.unresponsive_at_end = j.at("unresponsive_at_end").get<std::vector<int>>();
     return s;
   } catch (const nlohmann::json::exception& e) {

@@ -40,6 +40,9 @@ struct WorldRunStats {
   /// Times a robot's agent stopped answering (world_node.hpp, liveness), and the robots still
   /// not answering when the run ended (in safe hold).
   std::uint64_t unresponsive_events{0};
+  /// Samples refused as malformed or as from a writer not entitled to them (idl/provenance.hpp),
+  /// by the world and, as their commands report, by the agents.
+  std::uint64_t dropped_samples{0};
   std::vector<int> unresponsive_at_end;
 };
 

@@ -15,6 +15,7 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   c.action_index = 7;
   c.policy_version = 12;
   c.missing_neighbours = 2;
+  c.dropped_samples = 4;
   const swarm_wire_Command m = ToWire(c, 99, 5);
   EXPECT_EQ(m.run_id, 99u);
   EXPECT_EQ(m.episode, 5);
@@ -26,6 +27,7 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   EXPECT_EQ(back.action_index, 7);
   EXPECT_EQ(back.policy_version, 12u);
   EXPECT_EQ(back.missing_neighbours, 2u);
+  EXPECT_EQ(back.dropped_samples, 4u);
 }
 
 }  // namespace

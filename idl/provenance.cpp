@@ -1,0 +1,101 @@
+#include "idl/provenance.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace swarm::wire {
+
+namespace fs = std::filesystem;
+
+std::string GuidText(const dds_guid_t& guid) {
+  std::string out;
+  char byte[3];
+  for (unsigned char b : guid.v) {
+    std::snprintf(byte, sizeof byte, "%02x", b);
+    out += byte;
+  }
+  return out;
+}
+
+std::string EntityGuid(dds_entity_t entity) {
+  dds_guid_t guid;
+  CheckDds(dds_get_guid(entity, &guid), "dds_get_guid");
+  return GuidText(guid);
+}
+
+std::string PublicationGuid(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* e = dds_get_matched_publication_data(reader, publication);
+  if (e == nullptr) return "";
+  const std::string guid = GuidText(e->key);
+  dds_builtintopic_free_endpoint(e);
+  return guid;
+}
+
+fs::path IdentityFile(const fs::path& identities, const std::string& role) {
+  return identities / (role + ".guid");
+}
+
+void DeclareIdentity(const fs::path& file, dds_entity_t writer) {
+  fs::create_directories(file.parent_path());
+  fs::path tmp = file;
+  tmp += ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << EntityGuid(writer) << "\n";
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, file);
+}
+
+namespace {
+
+std::string ReadIdentity(const fs::path& file) {
+  std::ifstream in(file);
+  std::string guid;
+  in >> guid;
+  return guid;
+}
+
+}  // namespace
+
+bool TrustedWriter::Accept(dds_entity_t reader, dds_instance_handle_t writer) {
+  if (trusted_ && *trusted_ == writer) return true;
+  // Writers refused before stay refused until the role's file changes (a restart).
+  std::error_code ec;
+  const fs::file_time_type stamp = fs::last_write_time(file_, ec);
+  if (stamp != checked_at_) {
+    refused_writers_.clear();
+    checked_at_ = stamp;
+  }
+  if (!refused_writers_.count(writer)) {
+    const std::string holder = ReadIdentity(file_);
+    if (!holder.empty() && PublicationGuid(reader, writer) == holder) {
+      replaced_ = trusted_.has_value();
+      trusted_ = writer;
+      return true;
+    }
+    refused_writers_.insert(writer);
+  }
+  ++refused_;
+  return false;
+}
+
+bool TrustedWriter::TakeReplaced() {
+  const bool r = replaced_;
+  replaced_ = false;
+  return r;
+}
+
+void RunControlWatch::Poll() {
+  reader_.TakeAllWithInfo([&](const swarm_wire_RunControl& m, const dds_sample_info_t& info) {
+    if (m.run_id != run_id_ || !orchestrator_.Accept(reader_.get(), info.publication_handle)) {
+      return;
+    }
+    if (m.command == swarm_wire_kControlStart) started_ = true;
+    if (m.command == swarm_wire_kControlStop) stopped_ = true;
+  });
+}
+
+}  // namespace swarm::wire

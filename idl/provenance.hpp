@@ -1,0 +1,89 @@
+#pragma once
+/// Provenance without DDS Security (issue 8): who may say what in a run. Every sample carries the
+/// run id, and anyone who learns it could write one; so each role's samples are accepted only
+/// from the writer that holds the role.
+///
+/// Identities: every process that holds a role writes the GUID of its writer for that role into
+/// the run's identity folder (`<run>/logs/identities/<role>.guid`, written atomically) before it
+/// writes any sample: the orchestrator `run_control`, the world `world_state`, agent i
+/// `command_<i>`. A reader accepts a sample only when the GUID of the writer behind it (from the
+/// discovery data Cyclone holds for its matched writers) is the one in the role's file. A
+/// restarted process writes its new GUID first, so it is accepted at once, and its dead
+/// predecessor is refused from then on.
+///
+/// This stops a stranger on the same DDS domain who knows the run id (the test: one who ends,
+/// stops, steers and crashes nothing). It trusts the run folder, and it authenticates nobody on
+/// the wire: that is what the DDS Security mode is for.
+
+#include <dds/dds.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+
+#include "idl/entities.hpp"
+#include "swarm.h"
+
+namespace swarm::wire {
+
+/// A GUID as 32 lower-case hex digits.
+std::string GuidText(const dds_guid_t& guid);
+/// The GUID of a local entity (e.g. one's own writer).
+std::string EntityGuid(dds_entity_t entity);
+/// The GUID of the matched remote writer behind `publication` as `reader` sees it; "" if unknown.
+std::string PublicationGuid(dds_entity_t reader, dds_instance_handle_t publication);
+
+/// `<identities>/<role>.guid`.
+std::filesystem::path IdentityFile(const std::filesystem::path& identities, const std::string& role);
+/// Declares that `writer` holds the role whose file is `file` (atomic write; creates the folder).
+/// Throws std::runtime_error if it cannot be written.
+void DeclareIdentity(const std::filesystem::path& file, dds_entity_t writer);
+
+/// Accepts samples of one role: from the writer named in its identity file only.
+class TrustedWriter {
+ public:
+  explicit TrustedWriter(std::filesystem::path identity_file)
+      : file_(std::move(identity_file)) {}
+  /// Whether the sample `reader` received from `writer` is the role holder's (counted if not).
+  bool Accept(dds_entity_t reader, dds_instance_handle_t writer);
+  /// True once after the role moved to another writer (a restarted process), then false.
+  bool TakeReplaced();
+  std::uint64_t Refused() const { return refused_; }
+
+ private:
+  std::filesystem::path file_;
+  std::optional<dds_instance_handle_t> trusted_;
+  std::set<dds_instance_handle_t> refused_writers_;  ///< checked against the file as it was
+  std::filesystem::file_time_type checked_at_{};
+  bool replaced_{false};
+  std::uint64_t refused_{0};
+};
+
+/// This run's run_control, from the orchestrator only: START and STOP, once seen, stay seen.
+/// Samples of other runs are ignored; those of another writer are refused and counted.
+class RunControlWatch {
+ public:
+  RunControlWatch(const Reader<swarm_wire_RunControl>& reader, std::uint64_t run_id,
+                  const std::filesystem::path& identities)
+      : reader_(reader), run_id_(run_id), orchestrator_(IdentityFile(identities, "run_control")) {}
+  /// Takes what arrived.
+  void Poll();
+  bool Started() const { return started_; }
+  /// Polls and tells whether STOP has arrived.
+  bool StopReceived() {
+    Poll();
+    return stopped_;
+  }
+  std::uint64_t Refused() const { return orchestrator_.Refused(); }
+
+ private:
+  const Reader<swarm_wire_RunControl>& reader_;
+  std::uint64_t run_id_;
+  TrustedWriter orchestrator_;
+  bool started_{false};
+  bool stopped_{false};
+};
+
+}  // namespace swarm::wire
