@@ -1,12 +1,49 @@
 #include "orchestrator/cli.hpp"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cstdint>
+#include <limits>
+#include <string>
 
 #include "idl/files/config_loader.hpp"
 
 namespace swarm::orchestrator {
 
 namespace {
+
+// --out names a folder: an empty value would mean the current one.
+CLI::Validator NamesAFolder() {
+  return CLI::Validator(
+      [](const std::string& value) {
+        return value.empty() ? std::string("must name a folder, not be empty") : std::string();
+      },
+      "DIR");
+}
+
+// --seed: decimal digits only, within std::uint64_t. CLI11 would wrap "-1" to 2^64 - 1 and read
+// "010" as octal, so the value is checked here and handed on in canonical decimal.
+CLI::Validator WholeNumber64() {
+  return CLI::Validator(
+      [](std::string& value) {
+        std::uint64_t n = 0;
+        const char* end = value.data() + value.size();
+        const std::from_chars_result r = std::from_chars(value.data(), end, n);
+        if (value.empty() || r.ec != std::errc() || r.ptr != end) {
+          return "must be a whole number from 0 to " +
+                 std::to_string(std::numeric_limits<std::uint64_t>::max()) + ", not '" + value +
+                 "'";
+        }
+        value = std::to_string(n);
+        return std::string();
+      },
+      "UINT64");
+}
+
+constexpr const char* kForceHelp =
+    "overwrite the results in the --out folder: an earlier run's config.yaml, metrics.json, "
+    "CSV files, logs/, plots/ and checkpoints/ are removed first (other files stay); a folder "
+    "in use by another run is still refused";
 
 void AddRunOptions(CLI::App* cmd, RunOptions* o) {
   cmd->add_option("--transport", o->transport, "dds (one process per robot) or inproc")
@@ -24,26 +61,38 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
 std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App app{"swarm: run bnl-swarm formation scenarios (world + robot agents over DDS)"};
   app.require_subcommand(1);
+  // One line per usage error, naming the option and the problem.
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "swarm: " + std::string(e.what()) + " (see --help)\n";
+  });
   CliCommand cmd;
   RunOptions& o = cmd.options;
 
   CLI::App* run = app.add_subcommand("run", "run a scenario and write the run folder");
   CLI::Option* config = run->add_option("config", o.config, "run config (YAML)");
-  CLI::Option* out = run->add_option("--out", o.out_dir, "run folder to create");
+  CLI::Option* out =
+      run->add_option("--out", o.out_dir, "run folder to write (created if missing)")
+          ->check(NamesAFolder());
+  CLI::Option* force = run->add_flag("--force", o.force, kForceHelp);
   CLI::Option* resume = run->add_option(
       "--resume", o.resume, "continue a learning run folder from its last checkpoint");
   config->excludes(resume);
   out->excludes(resume);
+  force->excludes(resume);
   run->add_option("--policy", o.policy,
                   "policy override: consensus | scripted | orca | bnl-ids | bnl-ts | dqn");
-  run->add_option("--seed", o.seed, "master seed override");
+  run->add_option("--seed", o.seed, "master seed override")->transform(WholeNumber64());
   AddRunOptions(run, &o);
 
   CLI::App* eval = app.add_subcommand("eval", "evaluate a frozen learned policy");
   eval->add_option("config", o.config, "run config (YAML)")->required();
   eval->add_option("--checkpoint", o.checkpoint, "policy or training checkpoint")->required();
-  eval->add_option("--out", o.out_dir, "run folder to create")->required();
-  eval->add_option("--seed", o.seed, "master seed override (use one the policy never saw)");
+  eval->add_option("--out", o.out_dir, "run folder to write (created if missing)")
+      ->required()
+      ->check(NamesAFolder());
+  eval->add_flag("--force", o.force, kForceHelp);
+  eval->add_option("--seed", o.seed, "master seed override (use one the policy never saw)")
+      ->transform(WholeNumber64());
   AddRunOptions(eval, &o);
 
   CLI::App* validate = app.add_subcommand("validate", "check a run config and exit");
@@ -51,7 +100,7 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-    if (run->parsed() && o.resume.empty() && (o.config.empty() || o.out_dir.empty())) {
+    if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
       throw CLI::ValidationError("run", "needs CONFIG and --out DIR, or --resume RUN_DIR");
     }
   } catch (const CLI::ParseError& e) {

@@ -1,11 +1,17 @@
 #pragma once
 /// The `swarm` command line (DESIGN.md section 5):
-///   swarm run CONFIG --out DIR [--transport dds|inproc] [--policy NAME] [--episodes N]
+///   swarm run CONFIG --out DIR [--force] [--transport dds|inproc] [--policy NAME] [--episodes N]
 ///             [--seed N] [--progress auto|on|off]
 ///   swarm run --resume RUN_DIR [--transport dds|inproc] [--episodes N] [--progress ...]
-///   swarm eval CONFIG --checkpoint FILE --out DIR [--transport dds|inproc] [--episodes N]
-///             [--seed N] [--progress ...]
+///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
+///             [--episodes N] [--seed N] [--progress ...]
 ///   swarm validate CONFIG
+///
+/// Every value is checked before anything is created or started; a bad one exits 2 with one line
+/// naming the option and the problem. --out names a folder that is created if missing; an
+/// existing one must hold nothing yet unless --force (overwrite the results of the run that
+/// folder holds). --seed is a whole number in [0, 2^64). A run folder in use by another run
+/// (its .swarm.lock held, orchestrator/run_folder_lock.hpp) is refused, even with --force.
 
 #include <cstdint>
 #include <filesystem>
@@ -22,6 +28,7 @@ enum class Transport { kDds, kInproc };
 struct RunOptions {
   std::filesystem::path config;
   std::filesystem::path out_dir;
+  bool force{false};  ///< run/eval: --out may hold an earlier run, whose results are replaced
   Transport transport{Transport::kDds};
   std::optional<std::string> policy;  ///< overrides run.policy
   std::optional<int> episodes;        ///< overrides run.episodes
@@ -38,7 +45,7 @@ struct CliCommand {
 };
 
 /// Parses the command line. Returns the exit code instead when nothing is to be run (--help:
-/// 0, usage error: 2, with CLI11's message printed).
+/// 0, usage error: 2, with CLI11's message printed on one line of stderr).
 std::variant<CliCommand, int> ParseCli(int argc, char** argv);
 
 /// Applies the command-line overrides to a loaded config and validates the result. Throws

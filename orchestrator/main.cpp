@@ -2,7 +2,9 @@
 // DIR` resolves it, writes the run folder and runs it in process or over DDS (one process per
 // robot, plus the learner for a learned policy); `swarm run --resume RUN_DIR` continues a
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
-// frozen policy. Exit codes: 0 ok, 1 runtime failure, 2 bad config, checkpoint or usage,
+// frozen policy. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
+// before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
+// 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force),
 // 3 discovery timeout, 130 interrupted.
 #include <unistd.h>
 
@@ -20,6 +22,7 @@
 #include "orchestrator/inproc_runner.hpp"
 #include "orchestrator/progress.hpp"
 #include "orchestrator/report.hpp"
+#include "orchestrator/run_folder_lock.hpp"
 #include "orchestrator/run_job.hpp"
 #include "orchestrator/run_node.hpp"
 #include "orchestrator/supervisor.hpp"
@@ -85,8 +88,12 @@ orch::RunReport RunInprocess(const orch::RunJob& job) {
   return r;
 }
 
-int Run(const orch::RunJob& job, const orch::SignalWatch& signals) {
-  // Nothing has started yet; from here on the run folder exists.
+int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
+  // Nothing has started yet; from here on the run folder exists, and the lock comes before
+  // anything else is written into it.
+  fs::create_directories(job.out_dir);
+  lock->Take(job.out_dir, /*create=*/true);
+  if (job.force) orch::RemoveRunOutputs(job.out_dir);
   fs::create_directories(job.out_dir / "logs");
   fs::create_directories(job.out_dir / "plots");
   std::ofstream(job.out_dir / "config.yaml") << rf::DumpRunConfig(job.config);
@@ -128,7 +135,13 @@ int main(int argc, char** argv) {
       std::cout << cmd.options.config.string() << ": ok\n";
       return 0;
     }
-    return Run(orch::PrepareJob(cmd), signals);
+    // A folder in use is refused before anything in it is read (a lock file exists) or written.
+    orch::RunFolderLock lock;
+    lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);
+    return Run(orch::PrepareJob(cmd), &lock, signals);
+  } catch (const orch::RunFolderBusy& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
   } catch (const rf::ConfigError& e) {
     std::cerr << e.what() << "\n";
     return 2;

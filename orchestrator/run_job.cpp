@@ -1,10 +1,13 @@
 #include "orchestrator/run_job.hpp"
 
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "idl/files/config_loader.hpp"
+#include "orchestrator/run_folder_lock.hpp"
 
 namespace swarm::orchestrator {
 
@@ -12,9 +15,48 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// What a run writes into its folder (world: the CSV files and logs/world_stats.json; learner:
+// checkpoints/ and logs/learner_stats.json; orchestrator: the rest).
+constexpr const char* kRunOutputs[] = {"config.yaml",      "metrics.json", "episodes.csv",
+                                       "trajectories.csv", "logs",         "plots",
+                                       "checkpoints"};
+
+runfiles::ConfigError OutError(const std::string& message) {
+  return runfiles::ConfigError("command line", "--out", message);
+}
+
+// --out of a fresh run: an existing folder (empty but for a lock file, unless `force`), or a
+// path whose nearest existing ancestor is a folder this process may write into.
+void CheckOutFolder(const fs::path& out, bool force) {
+  std::string quoted = "'";  // appended, not "'" + ...: GCC 12 warns falsely (-Wrestrict)
+  quoted += out.string();
+  quoted += "'";
+  if (fs::exists(out)) {
+    if (!fs::is_directory(out)) throw OutError(quoted + " exists and is not a folder");
+    if (access(out.c_str(), W_OK | X_OK) != 0) throw OutError("cannot write into " + quoted);
+    if (force) return;
+    for (const fs::directory_entry& entry : fs::directory_iterator(out)) {
+      if (entry.path().filename() == kRunFolderLockName) continue;
+      throw OutError(quoted + " is not empty (it holds '" + entry.path().filename().string() +
+                     "'); pass --force to overwrite its results, or choose another folder");
+    }
+    return;
+  }
+  fs::path ancestor = fs::absolute(out).parent_path();
+  while (!fs::exists(ancestor)) ancestor = ancestor.parent_path();
+  if (!fs::is_directory(ancestor)) {
+    throw OutError(quoted + " cannot be created: '" + ancestor.string() + "' is not a folder");
+  }
+  if (access(ancestor.c_str(), W_OK | X_OK) != 0) {
+    throw OutError(quoted + " cannot be created: no write permission in '" +
+                   ancestor.string() + "'");
+  }
+}
+
 RunJob Common(const RunOptions& o) {
   RunJob job;
   job.out_dir = o.out_dir;
+  job.force = o.force;
   job.transport = o.transport;
   job.progress = o.progress;
   return job;
@@ -56,6 +98,7 @@ RunJob PrepareResume(const RunOptions& o) {
 RunJob PrepareEval(const RunOptions& o) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
+  CheckOutFolder(o.out_dir, o.force);
   const learner::PolicyCheckpoint ckpt = learner::ReadPolicyCheckpoint(o.checkpoint);
   RunOptions overrides = o;
   overrides.policy = ckpt.header.policy;
@@ -93,7 +136,16 @@ RunJob PrepareJob(const CliCommand& command) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
   ApplyOverrides(o, &job.config);
+  CheckOutFolder(o.out_dir, o.force);
   return job;
+}
+
+const fs::path& TargetFolder(const RunOptions& options) {
+  return options.resume.empty() ? options.out_dir : options.resume;
+}
+
+void RemoveRunOutputs(const fs::path& run_dir) {
+  for (const char* name : kRunOutputs) fs::remove_all(run_dir / name);
 }
 
 void TruncateResults(const fs::path& run_dir, int first_episode) {

@@ -17,6 +17,8 @@ namespace swarm::orchestrator {
 struct RunJob {
   core::config::RunConfig config;
   std::filesystem::path out_dir;
+  /// --force: out_dir may hold an earlier run, whose results are removed before this one writes.
+  bool force{false};
   Transport transport{Transport::kDds};
   std::string progress{"auto"};
   /// First episode played: 0, or where a resumed run's checkpoint left off.
@@ -34,9 +36,18 @@ struct RunJob {
 /// Resolves the command. run: loads CONFIG and applies the overrides. run --resume: loads
 /// RUN_DIR/config.yaml (overrides: --episodes, --transport, --progress) and the training
 /// checkpoint; there must be episodes left to play. eval: loads CONFIG and the checkpoint, takes
-/// the policy kind from the checkpoint, and checks that it fits the scenario. Throws
-/// runfiles::ConfigError or learner::CheckpointError.
+/// the policy kind from the checkpoint, and checks that it fits the scenario. run and eval check
+/// --out: a folder, or a path that can be created as one, holding nothing but a lock file unless
+/// --force. Creates nothing. Throws runfiles::ConfigError or learner::CheckpointError.
 RunJob PrepareJob(const CliCommand& command);
+
+/// The folder a command writes into: --resume RUN_DIR, else --out DIR.
+const std::filesystem::path& TargetFolder(const RunOptions& options);
+
+/// Before a --force run writes: removes from `run_dir` what a run writes there (config.yaml,
+/// metrics.json, episodes.csv, trajectories.csv, logs/, plots/, checkpoints/); other files and
+/// the lock file stay. Throws std::filesystem::filesystem_error on I/O failure.
+void RemoveRunOutputs(const std::filesystem::path& run_dir);
 
 /// Before a resumed run continues: drops the rows of episodes >= first_episode from the run
 /// folder's episodes.csv and trajectories.csv (they were played after the checkpoint and are
