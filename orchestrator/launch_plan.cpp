@@ -60,6 +60,7 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
       learner.argv.push_back("--resume");
     }
     learner.restart_on_crash = true;
+    learner.required = true;
     if (!frozen && !p.resume) learner.restart_args = {"--resume"};
     plan.push_back(learner);
   }

@@ -30,7 +30,9 @@ struct LaunchParams {
 
 /// World first, then agents 0..n-1 (restarted with --rejoin when they crash), then the learner
 /// if the policy learns (restarted with --resume: it continues from its last checkpoint). The
-/// world is not restarted: its state is the run.
+/// world is not restarted: its state is the run. The learner is required (the run cannot learn,
+/// or serve an evaluated policy, without it); an agent is not (the world holds a robot whose
+/// agent stays down).
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
                                         const LaunchParams& params);
 

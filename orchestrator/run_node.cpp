@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "core/formation/types.hpp"
@@ -135,6 +136,15 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
     }
     supervisor.Poll(/*allow_restart=*/true);
     if (supervisor.State(kWorld) != ChildState::kRunning) break;
+    if (const std::optional<int> lost = supervisor.Unrecoverable()) {
+      progress.Finish();
+      std::cerr << "swarm: " << supervisor.Name(*lost) << " " << supervisor.GiveUpReason(*lost)
+                << ", ending the run; see " << supervisor.LogFile(*lost).string() << "\n";
+      SendControl(ep, run_id, swarm_wire_kControlStop, config);
+      supervisor.TerminateAll(std::chrono::milliseconds(2000));
+      outcome.exit_code = 1;
+      return outcome;
+    }
     UpdateProgress(ep, run_id, &state);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

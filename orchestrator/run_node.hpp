@@ -19,7 +19,9 @@
 namespace swarm::orchestrator {
 
 struct DdsRunOutcome {
-  int exit_code{0};  ///< 0 ok; 1 the world failed; 3 discovery timeout; 130 interrupted
+  /// 0 ok; 1 the world failed, or a process is down for good (Supervisor::Unrecoverable());
+  /// 3 discovery timeout; 130 interrupted
+  int exit_code{0};
   RunReport report;  ///< valid when exit_code == 0
 };
 

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <stdexcept>
 #include <thread>
@@ -86,11 +87,20 @@ int DecodeStatus(int wstatus) {
   return -1;
 }
 
+// Exit 2 (bad config or checkpoint) and 3 (discovery timeout) are answers, not crashes.
+bool IsFinalStatus(int status) { return status == 2 || status == 3; }
+
 }  // namespace
 
 Supervisor::Supervisor(SupervisorConfig config) : config_(config) {
   if (config_.max_restarts_per_process < 0) {
     throw std::invalid_argument("Supervisor: max_restarts_per_process must be >= 0");
+  }
+  if (config_.first_backoff.count() < 0 || config_.max_backoff < config_.first_backoff) {
+    throw std::invalid_argument("Supervisor: need 0 <= first_backoff <= max_backoff");
+  }
+  if (config_.crash_loop_crashes < 1) {
+    throw std::invalid_argument("Supervisor: crash_loop_crashes must be >= 1");
   }
 }
 
@@ -113,33 +123,97 @@ int Supervisor::Spawn(ProcessSpec spec) {
   if (spec.argv.empty()) throw std::invalid_argument("Supervisor::Spawn: empty argv");
   Child child;
   child.pid = Launch(spec, false);
+  child.launched = Clock::now();
   child.spec = std::move(spec);
   children_.push_back(std::move(child));
   return static_cast<int>(children_.size()) - 1;
 }
 
+std::chrono::milliseconds Supervisor::Backoff(int restarts_done) const {
+  std::chrono::milliseconds wait = config_.first_backoff;
+  for (int i = 0; i < restarts_done && wait < config_.max_backoff; ++i) wait *= 2;
+  return std::min(wait, config_.max_backoff);
+}
+
+void Supervisor::Ended(Child* c, int status, Clock::time_point now) {
+  c->status = status;
+  if (status == 0) {
+    c->state = ChildState::kExited;
+    return;
+  }
+  c->state = ChildState::kCrashed;
+  if (!c->spec.restart_on_crash) return;
+  if (IsFinalStatus(status)) {
+    c->give_up = GiveUp::kFinalStatus;
+    return;
+  }
+  c->early_crashes = now - c->launched <= config_.crash_loop_window ? c->early_crashes + 1 : 0;
+  if (c->early_crashes >= config_.crash_loop_crashes) {
+    c->give_up = GiveUp::kCrashLoop;
+  } else if (c->restarts >= config_.max_restarts_per_process) {
+    c->give_up = GiveUp::kRestartsUsedUp;
+  } else {
+    c->state = ChildState::kRestartPending;
+    c->restart_due = now + Backoff(c->restarts);
+  }
+}
+
 void Supervisor::Poll(bool allow_restart) {
   for (Child& c : children_) {
-    if (c.state != ChildState::kRunning) continue;
-    int wstatus = 0;
-    const pid_t r = waitpid(c.pid, &wstatus, WNOHANG);
-    if (r != c.pid) continue;
-    c.status = DecodeStatus(wstatus);
-    c.state = c.status == 0 ? ChildState::kExited : ChildState::kCrashed;
-    if (c.state == ChildState::kCrashed && allow_restart && c.spec.restart_on_crash &&
-        c.restarts < config_.max_restarts_per_process) {
-      c.pid = Launch(c.spec, true);
-      c.state = ChildState::kRunning;
-      c.status = 0;
-      ++c.restarts;
-      ++restarts_;
+    if (c.state == ChildState::kRunning) {
+      int wstatus = 0;
+      if (waitpid(c.pid, &wstatus, WNOHANG) != c.pid) continue;
+      Ended(&c, DecodeStatus(wstatus), Clock::now());
     }
+    if (c.state != ChildState::kRestartPending) continue;
+    if (!allow_restart) {
+      c.state = ChildState::kCrashed;
+      continue;
+    }
+    const Clock::time_point now = Clock::now();
+    if (now < c.restart_due) continue;
+    c.pid = Launch(c.spec, true);
+    c.launched = now;
+    c.state = ChildState::kRunning;
+    c.status = 0;
+    ++c.restarts;
+    ++restarts_;
   }
+}
+
+std::string Supervisor::GiveUpReason(int index) const {
+  const Child& c = children_.at(index);
+  if (c.state != ChildState::kCrashed) return "";
+  const std::string status = c.status < 0 ? "signal " + std::to_string(-c.status)
+                                          : "exit status " + std::to_string(c.status);
+  switch (c.give_up) {
+    case GiveUp::kFinalStatus:
+      return "ended with " + status + " (final: not restarted)";
+    case GiveUp::kRestartsUsedUp:
+      return "crashed again (" + status + ") after " + std::to_string(c.restarts) +
+             " restarts, the most allowed";
+    case GiveUp::kCrashLoop:
+      return "crashed " + std::to_string(c.early_crashes) + " times in a row within " +
+             std::to_string(config_.crash_loop_window.count()) + " ms of its start (last: " +
+             status + ")";
+    case GiveUp::kNone:
+      break;
+  }
+  return "ended with " + status;
+}
+
+std::optional<int> Supervisor::Unrecoverable() const {
+  for (int i = 0; i < NumChildren(); ++i) {
+    const Child& c = children_[static_cast<std::size_t>(i)];
+    if (c.give_up == GiveUp::kCrashLoop) return i;
+    if (c.spec.required && c.state == ChildState::kCrashed) return i;
+  }
+  return std::nullopt;
 }
 
 bool Supervisor::AllEnded() const {
   for (const Child& c : children_) {
-    if (c.state == ChildState::kRunning) return false;
+    if (c.state == ChildState::kRunning || c.state == ChildState::kRestartPending) return false;
   }
   return true;
 }
