@@ -135,7 +135,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
       return outcome;
     }
     supervisor.Poll(/*allow_restart=*/true);
-    if (supervisor.State(kWorld) != ChildState::kRunning) break;
+    // The run is over once the world is down for good (a pending restart is not an end).
+    const ChildState world = supervisor.State(kWorld);
+    if (world == ChildState::kExited || world == ChildState::kCrashed) break;
     if (const std::optional<int> lost = supervisor.Unrecoverable()) {
       progress.Finish();
       std::cerr << "swarm: " << supervisor.Name(*lost) << " " << supervisor.GiveUpReason(*lost)
