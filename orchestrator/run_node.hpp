@@ -22,7 +22,7 @@ struct DdsRunOutcome {
   /// 0 ok; 1 the world failed, or a process is down for good (Supervisor::Unrecoverable());
   /// 3 discovery timeout; 130 interrupted
   int exit_code{0};
-  RunReport report;  ///< valid when exit_code == 0
+  RunReport report;  ///< valid when exit_code is 0 or 130 (then marked interrupted)
 };
 
 /// Runs the job (its config already written to out_dir/config.yaml) over DDS.
