@@ -30,7 +30,9 @@ struct LaunchParams {
 
 /// World first (restarted with --recover when it crashes: it continues at the first episode
 /// missing from episodes.csv), then agents 0..n-1 (restarted with --rejoin), then the learner
-/// if the policy learns (restarted with --resume: it continues from its last checkpoint).
+/// if the policy learns (restarted with --resume: it continues from its last checkpoint). The
+/// learner is required (the run cannot learn, or serve an evaluated policy, without it); an
+/// agent is not (the world holds a robot whose agent stays down).
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
                                         const LaunchParams& params);
 

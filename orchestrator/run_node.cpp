@@ -6,8 +6,8 @@
 #include <chrono>
 #include <iostream>
 #include <optional>
-#include <vector>
 #include <thread>
+#include <vector>
 
 #include "core/formation/types.hpp"
 #include "idl/cyclone_config.hpp"
@@ -184,7 +184,18 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
       break;
     }
     supervisor.Poll(/*allow_restart=*/true);
-    if (supervisor.State(kWorld) != ChildState::kRunning) break;
+    // The run is over once the world is down for good (a pending restart is not an end).
+    const ChildState world = supervisor.State(kWorld);
+    if (world == ChildState::kExited || world == ChildState::kCrashed) break;
+    if (const std::optional<int> lost = supervisor.Unrecoverable()) {
+      progress.Finish();
+      std::cerr << "swarm: " << supervisor.Name(*lost) << " " << supervisor.GiveUpReason(*lost)
+                << ", ending the run; see " << supervisor.LogFile(*lost).string() << "\n";
+      SendControl(ep, run_id, swarm_wire_kControlStop, config);
+      supervisor.TerminateAll(std::chrono::milliseconds(2000));
+      outcome.exit_code = 1;
+      return outcome;
+    }
     UpdateProgress(ep, run_id, &state);
     hung_killed += KillHungAgents(supervisor, &state);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
