@@ -26,6 +26,7 @@
 #include "orchestrator/run_job.hpp"
 #include "orchestrator/run_node.hpp"
 #include "orchestrator/supervisor.hpp"
+#include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 
 namespace {
@@ -106,7 +107,8 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   fs::create_directories(job.out_dir / "logs");
   fs::create_directories(job.out_dir / "plots");
   std::ofstream(job.out_dir / "config.yaml") << rf::DumpRunConfig(job.config);
-  if (job.resume) orch::TruncateResults(job.out_dir, job.first_episode);
+  // A resumed run drops the rows of episodes played after its checkpoint: they are played again.
+  if (job.resume) swarm::world_sim::TruncateResults(job.out_dir, job.first_episode);
 
   orch::RunReport report;
   if (job.transport == orch::Transport::kInproc) {

@@ -110,23 +110,6 @@ RunJob PrepareEval(const RunOptions& o) {
   return job;
 }
 
-// Keeps the header and the rows whose first field (the episode) is < first_episode.
-void TruncateCsv(const fs::path& path, int first_episode) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;
-  std::string line;
-  std::string kept;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (header || std::stoi(line.substr(0, line.find(','))) < first_episode) kept += line + '\n';
-    header = false;
-  }
-  in.close();
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << kept;
-  if (!out) throw std::runtime_error("cannot rewrite " + path.string());
-}
-
 }  // namespace
 
 RunJob PrepareJob(const CliCommand& command) {
@@ -148,9 +131,5 @@ void RemoveRunOutputs(const fs::path& run_dir) {
   for (const char* name : kRunOutputs) fs::remove_all(run_dir / name);
 }
 
-void TruncateResults(const fs::path& run_dir, int first_episode) {
-  TruncateCsv(run_dir / "episodes.csv", first_episode);
-  TruncateCsv(run_dir / "trajectories.csv", first_episode);
-}
 
 }  // namespace swarm::orchestrator

@@ -49,9 +49,4 @@ const std::filesystem::path& TargetFolder(const RunOptions& options);
 /// the lock file stay. Throws std::filesystem::filesystem_error on I/O failure.
 void RemoveRunOutputs(const std::filesystem::path& run_dir);
 
-/// Before a resumed run continues: drops the rows of episodes >= first_episode from the run
-/// folder's episodes.csv and trajectories.csv (they were played after the checkpoint and are
-/// played again). Throws std::runtime_error on I/O failure.
-void TruncateResults(const std::filesystem::path& run_dir, int first_episode);
-
 }  // namespace swarm::orchestrator

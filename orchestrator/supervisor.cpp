@@ -54,6 +54,9 @@ ExecImage BuildImage(const std::vector<std::string>& args, const std::vector<std
 [[noreturn]] void ExecChild(const ExecImage& image, pid_t parent) {
   // Die with the supervisor, and close the race where it died before prctl took effect.
   prctl(PR_SET_PDEATHSIG, SIGKILL);
+  // Its own process group: a terminal's Ctrl-C reaches the orchestrator only, which stops the
+  // run in order (STOP, grace, SIGTERM, SIGKILL) instead of every process dying at once.
+  setpgid(0, 0);
   if (getppid() != parent) _exit(126);
   sigset_t none;
   sigemptyset(&none);

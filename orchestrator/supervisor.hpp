@@ -25,7 +25,8 @@
 ///
 /// Signals: the supervisor owns no signal handler and no global flag. SignalWatch blocks SIGINT
 /// and SIGTERM in the orchestrator and reads them from a signalfd; children get the default mask
-/// and dispositions back before exec.
+/// and dispositions back before exec. Each child runs in its own process group, so a terminal's
+/// Ctrl-C reaches the orchestrator alone and the run stops in order.
 
 #include <sys/types.h>
 
