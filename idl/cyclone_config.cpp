@@ -11,6 +11,9 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
                                 std::to_string(kMaxParticipantsPerDomain) + "], got " +
                                 std::to_string(params.participants));
   }
+  if (params.loss_per_mille < 0 || params.loss_per_mille > 1000) {
+    throw std::invalid_argument("MakeCycloneConfig: loss_per_mille must be in [0, 1000]");
+  }
   if (params.index_margin < 0) {
     throw std::invalid_argument("MakeCycloneConfig: index_margin must be >= 0");
   }
@@ -31,15 +34,23 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
     xml += "<SPDPInterval>5s</SPDPInterval><LeaseDuration>30s</LeaseDuration>";
   }
   xml += "</Discovery>";
+  if (large || params.loss_per_mille > 0) xml += "<Internal>";
   if (large) {
     // Without multicast the built-in writers heartbeat every peer; packets grow like N^2 and a
     // full delivery queue silently drops discovery samples (DDS.md, measured at N = 100).
     xml +=
-        "<Internal><HeartbeatInterval>2s</HeartbeatInterval>"
+        "<HeartbeatInterval>2s</HeartbeatInterval>"
         "<DeliveryQueueMaxSamples>4096</DeliveryQueueMaxSamples>"
         "<SocketReceiveBufferSize max=\"4MiB\"/>"
-        "<MultipleReceiveThreads>false</MultipleReceiveThreads></Internal>";
+        "<MultipleReceiveThreads>false</MultipleReceiveThreads>";
   }
+  if (params.loss_per_mille > 0) {
+    // Cyclone's own fault injection (DDS.md: no netem here): drops that many outgoing packets
+    // per thousand, in every process of the run.
+    xml += "<Test><XmitLossiness>" + std::to_string(params.loss_per_mille) +
+           "</XmitLossiness></Test>";
+  }
+  if (large || params.loss_per_mille > 0) xml += "</Internal>";
   xml += "</Domain></CycloneDDS>";
   return xml;
 }

@@ -23,6 +23,9 @@ struct CycloneConfigParams {
   int participants{2};
   /// Participant-index head room for restarted processes whose old index is still leased.
   int index_margin{8};
+  /// Outgoing packets every process drops per thousand (Internal/Test/XmitLossiness): a test
+  /// and benchmark knob for lossy networks, 0 in normal runs.
+  int loss_per_mille{0};
 };
 
 /// The XML for CYCLONEDDS_URI (domain id "any": the domain id is passed to the participant).

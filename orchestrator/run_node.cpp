@@ -143,6 +143,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   wire::DomainClaim claim(config.runtime.domain_id.value_or(-1));
   wire::CycloneConfigParams cyclone;
   cyclone.participants = LaunchedParticipants(config);
+  cyclone.loss_per_mille = config.runtime.test_loss_per_mille;
   const std::string xml = wire::MakeCycloneConfig(cyclone);
 
   OrchestratorEndpoints ep(claim.DomainId(), xml);

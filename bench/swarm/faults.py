@@ -6,7 +6,9 @@ On formation_opposite with the scripted policy, in one session on this machine:
   - hung agent: agent 1 gets SIGSTOP once the world ticks and is never continued;
   - killed world: the world gets SIGKILL after a quarter of the episodes;
   - SIGINT: the orchestrator gets SIGINT after a quarter of the episodes;
-  - memory: the world's resident set after 200 and after --long-episodes episodes.
+  - memory: the world's resident set after 200 and after --long-episodes episodes;
+  - loss: every process drops 1 % and 5 % of its outgoing packets (Cyclone's XmitLossiness),
+    --loss-episodes episodes, against the same episodes in process (byte equality, ticks/s).
 Each disturbed run is compared with the undisturbed one: exit code, wall-time ratio, episodes
 on disk (each exactly once), byte equality of episodes.csv, and the counters of metrics.json.
 
@@ -71,16 +73,16 @@ def wait_until(predicate, timeout_s, what):
         time.sleep(0.02)
 
 
-def run(build, out, episodes, disturb=None, timeout_s=900):
+def run(build, out, episodes, disturb=None, timeout_s=1800, scenario=SCENARIO, extra=()):
     """Runs `swarm run` into `out`; disturb(proc, out) acts on it while it runs."""
-    cmd = [os.path.join(build, "bin/swarm"), "run", SCENARIO, "--out", out, "--policy",
-           "scripted", "--episodes", str(episodes), "--progress", "off"]
+    cmd = [os.path.join(build, "bin/swarm"), "run", scenario, "--out", out, "--policy",
+           "scripted", "--episodes", str(episodes), "--progress", "off", *extra]
     start = time.monotonic()
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    extra = {}
+    found = {}
     try:
         if disturb:
-            extra = disturb(proc, out) or {}
+            found = disturb(proc, out) or {}
         output, _ = proc.communicate(timeout=timeout_s)
     except BaseException:
         proc.kill()
@@ -93,7 +95,7 @@ def run(build, out, episodes, disturb=None, timeout_s=900):
         with open(path) as f:
             metrics = json.load(f)
     return {"exit": proc.returncode, "wall": wall, "metrics": metrics, "output": output,
-            "episodes": episodes_on_disk(out), **extra}
+            "episodes": episodes_on_disk(out), **found}
 
 
 def world_ticking(out):
@@ -147,6 +149,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(REPO, "build"))
     ap.add_argument("--episodes", type=int, default=200)
     ap.add_argument("--long-episodes", type=int, default=2000)
+    ap.add_argument("--loss-episodes", type=int, default=10)
     ap.add_argument("--out", default=os.path.join(REPO, "docs/benchmarks_faults.md"))
     args = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="bnl-faults-")
@@ -170,6 +173,29 @@ def main():
     world = case("killed_world", kill_world_after(n // 4))
     sigint = case("sigint", sigint_after(n // 4))
     memory = case("memory", rss_at([200, args.long_episodes]), episodes=args.long_episodes)
+    reference = os.path.join(tmp, "inproc")
+    run(args.build, reference, args.loss_episodes, extra=("--transport", "inproc"))
+    loss_rows = []
+    for per_mille in (0, 10, 50):
+        with open(SCENARIO) as f:
+            text = f.read().replace("runtime:\n", f"runtime:\n  test_loss_per_mille: {per_mille}\n", 1)
+        scenario = os.path.join(tmp, f"loss_{per_mille}.yaml")
+        with open(scenario, "w") as f:
+            f.write(text)
+        print(f"faults: loss {per_mille / 10:g} % ({args.loss_episodes} episodes) ...",
+              file=sys.stderr, flush=True)
+        out = os.path.join(tmp, f"loss_{per_mille}")
+        r = run(args.build, out, args.loss_episodes, scenario=scenario)
+        m = r["metrics"]
+        dds = m.get("dds", {})
+        same = read(os.path.join(out, "trajectories.csv")) == read(
+            os.path.join(reference, "trajectories.csv"))
+        loss_rows.append(f"| {per_mille / 10:g} % | {r['exit']} | {r['wall']:.1f} s | "
+                         f"{m.get('ticks_per_second', 0):.0f} | {len(r['episodes'])} | "
+                         f"{'yes' if same else 'NO'} | {dds.get('held_commands', '-')} | "
+                         f"{dds.get('missed_neighbour_states', '-')} | "
+                         f"{dds.get('tick_latency_p50_us', 0) / 1000:.2f} / "
+                         f"{dds.get('tick_latency_p99_us', 0) / 1000:.1f} ms |")
 
     base_eps = read(os.path.join(base["dir"], "episodes.csv"))
     for name, r in [("undisturbed", base), ("hung agent (SIGSTOP, never continued)", hung),
@@ -202,8 +228,16 @@ def main():
         f"{rss[args.long_episodes] / 1024:.1f} MiB after {args.long_episodes} "
         f"(ratio {rss[args.long_episodes] / rss[200]:.2f}); run exit {memory['exit']}.",
         "",
+        f"Packet loss (`runtime.test_loss_per_mille`, every process), {args.loss_episodes} "
+        "episodes, against the same episodes in process:",
+        "",
+        "| loss | exit | wall | ticks/s | episodes | trajectories = inproc | held commands | "
+        "missed neighbour states | tick latency p50 / p99 |",
+        "|---|---|---|---|---|---|---|---|---|",
+        *loss_rows,
+        "",
         "Command: `/usr/bin/python3 bench/swarm/faults.py --build build --episodes "
-        f"{n} --long-episodes {args.long_episodes}`",
+        f"{n} --long-episodes {args.long_episodes} --loss-episodes {args.loss_episodes}`",
         "",
     ])
     with open(args.out, "w") as f:

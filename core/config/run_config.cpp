@@ -95,6 +95,8 @@ ConfigIssues Validate(const RunConfig& c) {
   require(std::isfinite(r.discovery_timeout_s) && r.discovery_timeout_s > 0.0 &&
               r.discovery_timeout_s <= kMaxDiscoveryTimeoutS,
           "runtime.discovery_timeout_s", "must be in (0, 3600]");
+  require(r.test_loss_per_mille >= 0 && r.test_loss_per_mille <= 1000,
+          "runtime.test_loss_per_mille", "must be in 0..1000");
   if (r.domain_id) {
     require(*r.domain_id >= 0 && *r.domain_id <= 230, "runtime.domain_id",
             "must be auto or in 0..230");

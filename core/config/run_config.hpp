@@ -66,6 +66,8 @@ struct RuntimeConfig {
   double discovery_timeout_s{120.0};  ///< give up if not everyone matched by then, > 0
   std::optional<int> domain_id;       ///< nullopt = "auto" (claimed per run); else 0..230
   NetworkIsolation network_isolation{NetworkIsolation::kAuto};
+  /// Fault injection: outgoing DDS packets each process drops, per thousand (0..1000; 0 = none).
+  int test_loss_per_mille{0};
 };
 
 /// Largest number of DDS participants per domain per host with unicast discovery (DDS.md).

@@ -355,6 +355,7 @@ cfg::RunConfig ParseRoot(const Parser& p, const YAML::Node& root) {
     rr.Int("command_timeout_ms", &c.runtime.command_timeout_ms);
     rr.Int("neighbour_timeout_ms", &c.runtime.neighbour_timeout_ms);
     rr.Number("discovery_timeout_s", &c.runtime.discovery_timeout_s);
+    rr.Int("test_loss_per_mille", &c.runtime.test_loss_per_mille);
     if (auto iso = rr.Get("network_isolation")) {
       c.runtime.network_isolation =
           p.Name<cfg::NetworkIsolation>(*iso, "runtime.network_isolation",
@@ -551,6 +552,7 @@ std::string DumpRunConfig(const cfg::RunConfig& c) {
   e << YAML::Key << "command_timeout_ms" << YAML::Value << c.runtime.command_timeout_ms;
   e << YAML::Key << "neighbour_timeout_ms" << YAML::Value << c.runtime.neighbour_timeout_ms;
   e << YAML::Key << "discovery_timeout_s" << YAML::Value << Num(c.runtime.discovery_timeout_s);
+  e << YAML::Key << "test_loss_per_mille" << YAML::Value << c.runtime.test_loss_per_mille;
   e << YAML::Key << "network_isolation" << YAML::Value
     << std::string(cfg::NetworkIsolationName(c.runtime.network_isolation));
   e << YAML::Key << "domain_id" << YAML::Value;

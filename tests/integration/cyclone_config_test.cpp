@@ -42,9 +42,23 @@ TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
   // A domain created from the text must come up (Cyclone rejects unknown or malformed elements).
   const DomainClaim claim(-1, 200);
   for (int participants : {4, 66}) {
-    const Participant p(claim.DomainId(), MakeCycloneConfig({.participants = participants}));
-    EXPECT_GT(p.get(), 0);
+    for (int loss : {0, 10}) {
+      const Participant p(claim.DomainId(),
+                          MakeCycloneConfig({.participants = participants, .loss_per_mille = loss}));
+      EXPECT_GT(p.get(), 0);
+    }
   }
+}
+
+TEST(CycloneConfig, LossInjectionIsOneInternalTestElement) {
+  EXPECT_FALSE(Has(MakeCycloneConfig({.participants = 6}), "XmitLossiness"));
+  const std::string small = MakeCycloneConfig({.participants = 6, .loss_per_mille = 50});
+  EXPECT_TRUE(Has(small, "<Internal><Test><XmitLossiness>50</XmitLossiness></Test></Internal>"));
+  const std::string large = MakeCycloneConfig({.participants = 66, .loss_per_mille = 10});
+  EXPECT_TRUE(Has(large, "<Test><XmitLossiness>10</XmitLossiness></Test></Internal>"));
+  EXPECT_EQ(large.find("<Internal>"), large.rfind("<Internal>"));  // one element, not two
+  EXPECT_THROW(MakeCycloneConfig({.participants = 6, .loss_per_mille = 1001}),
+               std::invalid_argument);
 }
 
 }  // namespace
