@@ -34,8 +34,13 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
     xml += "<SPDPInterval>5s</SPDPInterval><LeaseDuration>30s</LeaseDuration>";
   }
   xml += "</Discovery>";
-  if (large || params.loss_per_mille > 0) xml += "<Internal>";
-  if (large) {
+  xml += "<Internal>";
+  if (!large) {
+    // A lost packet is repaired after the writer's next heartbeat: at the default 100 ms, 1 %
+    // loss cut a lockstep run from 2877 to 27 ticks/s and neighbour states came too late;
+    // at 10 ms it ran at 151 ticks/s, byte for byte the lossless run (docs/benchmarks_faults.md).
+    xml += "<HeartbeatInterval>10ms</HeartbeatInterval>";
+  } else {
     // Without multicast the built-in writers heartbeat every peer; packets grow like N^2 and a
     // full delivery queue silently drops discovery samples (DDS.md, measured at N = 100).
     xml +=
@@ -50,7 +55,7 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
     xml += "<Test><XmitLossiness>" + std::to_string(params.loss_per_mille) +
            "</XmitLossiness></Test>";
   }
-  if (large || params.loss_per_mille > 0) xml += "</Internal>";
+  xml += "</Internal>";
   xml += "</Domain></CycloneDDS>";
   return xml;
 }
