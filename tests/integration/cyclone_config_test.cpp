@@ -54,7 +54,7 @@ TEST(CycloneConfig, LossInjectionIsOneInternalTestElement) {
   EXPECT_FALSE(Has(MakeCycloneConfig({.participants = 6}), "XmitLossiness"));
   const std::string small = MakeCycloneConfig({.participants = 6, .loss_per_mille = 50});
   EXPECT_TRUE(Has(small, "<Test><XmitLossiness>50</XmitLossiness></Test></Internal>"));
-  EXPECT_TRUE(Has(small, "<HeartbeatInterval>10ms</HeartbeatInterval>"));  // fast repair
+  EXPECT_TRUE(Has(small, "<HeartbeatInterval>10ms</HeartbeatInterval><NackDelay>10ms</NackDelay>"));
   const std::string large = MakeCycloneConfig({.participants = 66, .loss_per_mille = 10});
   EXPECT_TRUE(Has(large, "<Test><XmitLossiness>10</XmitLossiness></Test></Internal>"));
   EXPECT_EQ(large.find("<Internal>"), large.rfind("<Internal>"));  // one element, not two
