@@ -36,7 +36,8 @@ std::string EntityGuid(dds_entity_t entity);
 std::string PublicationGuid(dds_entity_t reader, dds_instance_handle_t publication);
 
 /// `<identities>/<role>.guid`.
-std::filesystem::path IdentityFile(const std::filesystem::path& identities, const std::string& role);
+std::filesystem::path IdentityFile(const std::filesystem::path& identities,
+                                   const std::string& role);
 /// Declares that `writer` holds the role whose file is `file` (atomic write; creates the folder).
 /// Throws std::runtime_error if it cannot be written.
 void DeclareIdentity(const std::filesystem::path& file, dds_entity_t writer);

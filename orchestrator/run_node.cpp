@@ -136,7 +136,8 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const std::uint64_t run_id = MakeRunId(launch_ns);
   // Before any DDS entity, thread or child exists (network_isolation.hpp).
   const IsolationOutcome isolation = IsolateNetwork(config.runtime.network_isolation);
-  if (!isolation.isolated && config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
+  if (!isolation.isolated &&
+      config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
     std::cerr << "swarm: warning: the run is not isolated from the network: " << isolation.detail
               << "\n";
   }

@@ -43,8 +43,9 @@ TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
   const DomainClaim claim(-1, 200);
   for (int participants : {4, 66}) {
     for (int loss : {0, 10}) {
-      const Participant p(claim.DomainId(),
-                          MakeCycloneConfig({.participants = participants, .loss_per_mille = loss}));
+      const std::string xml =
+          MakeCycloneConfig({.participants = participants, .loss_per_mille = loss});
+      const Participant p(claim.DomainId(), xml);
       EXPECT_GT(p.get(), 0);
     }
   }
@@ -54,7 +55,9 @@ TEST(CycloneConfig, LossInjectionIsOneInternalTestElement) {
   EXPECT_FALSE(Has(MakeCycloneConfig({.participants = 6}), "XmitLossiness"));
   const std::string small = MakeCycloneConfig({.participants = 6, .loss_per_mille = 50});
   EXPECT_TRUE(Has(small, "<Test><XmitLossiness>50</XmitLossiness></Test></Internal>"));
-  EXPECT_TRUE(Has(small, "<HeartbeatInterval>10ms</HeartbeatInterval><NackDelay>10ms</NackDelay>"));
+  // Fast repair of lost packets.
+  EXPECT_TRUE(Has(small, "<HeartbeatInterval>10ms</HeartbeatInterval>"));
+  EXPECT_TRUE(Has(small, "<NackDelay>10ms</NackDelay>"));
   const std::string large = MakeCycloneConfig({.participants = 66, .loss_per_mille = 10});
   EXPECT_TRUE(Has(large, "<Test><XmitLossiness>10</XmitLossiness></Test></Internal>"));
   EXPECT_EQ(large.find("<Internal>"), large.rfind("<Internal>"));  // one element, not two

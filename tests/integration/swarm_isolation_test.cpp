@@ -51,7 +51,8 @@ std::set<std::string> UdpInodes(const std::string& net_dir) {
       std::istringstream cells(line);
       std::vector<std::string> f;
       for (std::string c; cells >> c;) f.push_back(c);
-      if (f.size() > 9) out.insert(f[9]);  // sl local rem st tx:rx tr:when retrnsmt uid timeout inode
+      // Columns: sl local rem st tx:rx tr:when retrnsmt uid timeout inode ...
+      if (f.size() > 9) out.insert(f[9]);
     }
   }
   return out;
