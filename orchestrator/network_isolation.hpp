@@ -1,6 +1,6 @@
 #pragma once
 /// Keeps a DDS run off the host's network (issue 8; DDS.md "Isolation"). Cyclone binds its
-/// receive sockets to 0.0.0.0 whatever its NetworkInterface says, so a config cannot make a run
+/// receive sockets to 0.0.0.0 whatever interface its config names, so a config cannot make a run
 /// loopback-only. A private network namespace can: the orchestrator moves itself into a new one
 /// whose only interface is `lo` before it creates any DDS entity or child, and every process it
 /// starts inherits it. No socket of the run then exists in the host's namespace, and no packet

@@ -172,7 +172,9 @@ def main():
             pass
     world = case("killed_world", kill_world_after(n // 4))
     sigint = case("sigint", sigint_after(n // 4))
-    memory = case("memory", rss_at([200, args.long_episodes]), episodes=args.long_episodes)
+    marks = sorted({m for m in (200, 1000, 2000, 5000, 10000) if m < args.long_episodes} |
+                   {args.long_episodes})
+    memory = case("memory", rss_at(marks), episodes=args.long_episodes)
     reference = os.path.join(tmp, "inproc")
     run(args.build, reference, args.loss_episodes, extra=("--transport", "inproc"))
     loss_rows = []
@@ -212,6 +214,8 @@ def main():
                     f"{dds.get('hung_agents_killed', '-')} | {dds.get('unresponsive_events', '-')} | "
                     f"{dds.get('held_commands', '-')} | {m.get('interrupted', '-')} |")
     rss = memory["rss_kib"]
+    mm = memory["metrics"]
+    soak = ", ".join(f"{rss[m] / 1024:.1f} MiB at {m}" for m in marks)
     text = "\n".join([
         "# Fault benchmark (`bench/swarm/faults.py`)",
         "",
@@ -224,9 +228,12 @@ def main():
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
-        f"World resident memory: {rss[200] / 1024:.1f} MiB after 200 episodes, "
-        f"{rss[args.long_episodes] / 1024:.1f} MiB after {args.long_episodes} "
-        f"(ratio {rss[args.long_episodes] / rss[200]:.2f}); run exit {memory['exit']}.",
+        f"Soak, {args.long_episodes} episodes undisturbed: world resident memory {soak} episodes "
+        f"(last / 200: {rss[args.long_episodes] / rss[200]:.2f}); exit {memory['exit']}, "
+        f"{memory['wall']:.0f} s, restarts {mm.get('restarts', '-')}, held commands "
+        f"{mm.get('dds', {}).get('held_commands', '-')}, missed neighbour states "
+        f"{mm.get('dds', {}).get('missed_neighbour_states', '-')}, dropped samples "
+        f"{mm.get('dds', {}).get('dropped_samples', '-')}.",
         "",
         f"Packet loss (`runtime.test_loss_per_mille`, every process), {args.loss_episodes} "
         "episodes, against the same episodes in process:",

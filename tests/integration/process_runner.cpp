@@ -115,4 +115,13 @@ std::string MakeTempDir(const std::string& tag) {
   return tmpl;
 }
 
+void WaitForText(const std::string& file, const std::string& text,
+                 std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (ReadFile(file).find(text) == std::string::npos) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "'" << text << "' never in " << file;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
 }  // namespace swarm::integration

@@ -47,4 +47,8 @@ nlohmann::json ReadJson(const std::string& path);
 /// A fresh empty directory under the system temp dir.
 std::string MakeTempDir(const std::string& tag);
 
+/// Waits until `file` holds `text`; a failed assertion after `timeout`.
+void WaitForText(const std::string& file, const std::string& text,
+                 std::chrono::milliseconds timeout);
+
 }  // namespace swarm::integration

@@ -42,15 +42,6 @@ std::vector<int> Range(int n) {
   return v;
 }
 
-// Waits until `file` holds `text` (a failed assertion after `timeout`).
-void WaitForText(const std::string& file, const std::string& text, seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (ReadFile(file).find(text) == std::string::npos) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "'" << text << "' never in " << file;
-    std::this_thread::sleep_for(milliseconds(20));
-  }
-}
-
 // Waits until episodes.csv of `out` has at least `rows` episodes.
 void WaitForEpisodes(const std::string& out, std::size_t rows, seconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -66,14 +66,6 @@ ProcessResult Swarm(const std::vector<std::string>& args, seconds timeout = seco
   return RunProcess(argv, timeout);
 }
 
-void WaitForText(const std::string& file, const std::string& text, seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (ReadFile(file).find(text) == std::string::npos) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "'" << text << "' never in " << file;
-    std::this_thread::sleep_for(milliseconds(50));
-  }
-}
-
 TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
   const std::string dir = MakeTempDir("learn-eq");
   const std::string config = LearningConfig(dir);
