@@ -21,6 +21,7 @@ Every process is started by this script and stopped by its pid; every run has a 
 import argparse
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -250,6 +251,7 @@ def main():
     with open(args.out, "w") as f:
         f.write(text)
     print(text)
+    shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":
