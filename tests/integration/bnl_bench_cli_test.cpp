@@ -70,6 +70,7 @@ TEST(BnlBenchCli, ShortRunWritesSummaryAndRegretCurve) {
   }
   EXPECT_EQ(rows, 300);
   EXPECT_DOUBLE_EQ(last, s.at("final_mean").get<double>());
+  fs::remove_all(out.parent_path());
 }
 
 struct BadInput {
