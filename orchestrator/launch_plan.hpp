@@ -39,6 +39,10 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
 /// Index of the learner in the plan, or -1 if the run has none.
 int LearnerIndex(const core::config::RunConfig& config);
 
+/// Index of the world, and of robot `robot_id`'s agent, in the plan.
+inline constexpr int kWorldIndex = 0;
+inline int AgentIndex(int robot_id) { return 1 + robot_id; }
+
 /// DDS participants of the run as launched: world + agents + learner (if any) + orchestrator.
 int LaunchedParticipants(const core::config::RunConfig& config);
 

@@ -112,7 +112,7 @@ constexpr auto kHungAgentAfter = std::chrono::milliseconds(1500);
 int KillHungAgents(Supervisor& supervisor, ProgressState* s) {
   int killed = 0;
   for (std::size_t robot = 0; robot < s->held_since.size(); ++robot) {
-    const int index = 1 + static_cast<int>(robot);  // the launch plan: world, agents 0..n-1, ...
+    const int index = AgentIndex(static_cast<int>(robot));
     if (!s->held_since[robot] || index >= supervisor.NumChildren()) continue;
     if (Clock::now() - *s->held_since[robot] < kHungAgentAfter) continue;
     if (supervisor.State(index) != ChildState::kRunning) continue;
@@ -167,7 +167,6 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   if (job.eval) params.serve_checkpoint = job.checkpoint_file;
   Supervisor supervisor;
   for (ProcessSpec& spec : MakeLaunchPlan(config, params)) supervisor.Spawn(std::move(spec));
-  constexpr int kWorld = 0;
 
   DdsRunOutcome outcome;
   ProgressLine progress(job.progress, config.run.episodes);
@@ -187,7 +186,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
     }
     supervisor.Poll(/*allow_restart=*/true);
     // The run is over once the world is down for good (a pending restart is not an end).
-    const ChildState world = supervisor.State(kWorld);
+    const ChildState world = supervisor.State(kWorldIndex);
     if (world == ChildState::kExited || world == ChildState::kCrashed) break;
     if (const std::optional<int> lost = supervisor.Unrecoverable()) {
       progress.Finish();
@@ -210,7 +209,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   SendControl(ep, run_id, swarm_wire_kControlStop, config);
   const auto grace = std::chrono::milliseconds(interrupted ? 5000 : learner >= 0 ? 60000 : 5000);
   if (!supervisor.WaitAll(grace)) supervisor.TerminateAll(std::chrono::milliseconds(2000));
-  const int world_status = supervisor.ExitStatus(kWorld);
+  const int world_status = supervisor.ExitStatus(kWorldIndex);
   if (interrupted) outcome.exit_code = 130;
   if (!interrupted && world_status != 0) {
     std::cerr << "swarm: the world process failed (status " << world_status << "); see "
@@ -222,7 +221,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const std::filesystem::path stats_path = job.out_dir / "logs" / "world_stats.json";
   RunReport& r = outcome.report;
   r.interrupted = interrupted;
-  r.world_restarts = supervisor.RestartsOf(kWorld);
+  r.world_restarts = supervisor.RestartsOf(kWorldIndex);
   // An interrupt before the first episode ended leaves no stats: the report is the empty run.
   const runfiles::WorldRunStats stats = std::filesystem::exists(stats_path)
                                             ? runfiles::ReadWorldRunStats(stats_path)

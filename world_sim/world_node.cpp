@@ -123,7 +123,6 @@ class Inbox {
   /// Robot `robot` sent anything (a late command, a readiness announcement) since Expect().
   bool Heard(int robot) const { return heard_[static_cast<std::size_t>(robot)]; }
 
-
   // Received commands in robot id order (World::Step accepts any order; id order keeps it
   // identical to the in-process runner anyway).
   std::vector<cf::Command> Commands() const {
@@ -271,6 +270,13 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   const std::uint64_t dropped_before = stats.dropped_samples;
   std::int64_t ticks = 0;
   const auto loop_start = Clock::now();
+  // The whole-run counters as of now (this world start added to what earlier ones left).
+  const auto update_counters = [&] {
+    stats.loop_seconds =
+        loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
+    stats.latency_histogram_us = latency_us.Counts();
+    stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
+  };
   auto next_tick = loop_start;
   bool stopped = false;
   for (int episode = first_episode; episode < config.run.episodes && !stopped; ++episode) {
@@ -300,7 +306,8 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
         if (now >= deadline) break;
         ep.waitset.Wait(deadline - now);
       }
-      const double latency = std::chrono::duration<double, std::micro>(Clock::now() - published).count();
+      const double latency =
+          std::chrono::duration<double, std::micro>(Clock::now() - published).count();
       latency_us.Add(latency);
       stats.tick_latency_max_us = std::max(stats.tick_latency_max_us, latency);
       if (control.StopReceived()) {
@@ -334,17 +341,12 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     msg.Fill(world.Snapshot(), swarm_wire_kPhaseTick);
     ep.world_state.Write(msg.msg());
     // Streamed and flushed episode by episode: the episode's rows, its time, then the counters.
-    const double loop_seconds =
-        loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
-    episode_times.Append(EpisodeTimeRow(episode, loop_seconds) + '\n');
-    stats.loop_seconds = loop_seconds;
-    stats.latency_histogram_us = latency_us.Counts();
-    stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
+    update_counters();
+    episode_times.Append(EpisodeTimeRow(episode, stats.loop_seconds) + '\n');
     runfiles::WriteWorldRunStats(stats, stats_path);
   }
   // An episode cut short by STOP is dropped: the files hold finished episodes only.
-  stats.loop_seconds =
-      loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
+  update_counters();
 
   msg.Fill(world.Snapshot(), swarm_wire_kPhaseRunEnd);
   ep.world_state.Write(msg.msg());
@@ -356,8 +358,6 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
                                : 0.0;
   stats.tick_latency_p50_us = latency_us.Quantile(0.5);
   stats.tick_latency_p99_us = latency_us.Quantile(0.99);
-  stats.latency_histogram_us = latency_us.Counts();
-  stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
   stats.unresponsive_at_end.clear();
   for (int i = 0; i < robots; ++i) {
     if (!live[static_cast<std::size_t>(i)]) stats.unresponsive_at_end.push_back(i);
