@@ -1,7 +1,7 @@
 #pragma once
 /// Run configuration: a scenario plus what to run (episodes, seed, policy), how the learned
 /// policy learns and how the DDS runtime behaves. The YAML file has the sections `scenario`,
-/// `run`, `learning` (optional) and `runtime`.
+/// `run`, `learning` (optional), `runtime` and `security` (optional).
 
 #include <cstdint>
 #include <optional>
@@ -83,15 +83,22 @@ inline constexpr double kMaxTickHz = 100'000.0;
 /// Participants a run needs: world + one per formation robot + orchestrator + learner + 2 spare.
 inline int ParticipantCount(const ScenarioConfig& scenario) { return RobotCount(scenario) + 5; }
 
+/// DDS Security (orchestrator/run_security.hpp): a per-run CA, one identity per process, signed
+/// governance and permissions. Off by default; `--secure` turns it on.
+struct SecurityConfig {
+  bool enabled{false};
+};
+
 struct RunConfig {
   ScenarioConfig scenario;
   RunSettings run;
   LearningConfig learning;
   RuntimeConfig runtime;
+  SecurityConfig security;
 };
 
-/// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*";
-/// includes the participant limit (reported on "scenario.formations").
+/// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*" and
+/// "security.*"; includes the participant limit (reported on "scenario.formations").
 ConfigIssues Validate(const RunConfig& config);
 
 }  // namespace swarm::core::config

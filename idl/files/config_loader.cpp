@@ -375,6 +375,11 @@ cfg::RunConfig ParseRoot(const Parser& p, const YAML::Node& root) {
     }
     rr.Finish();
   }
+  if (auto sec = m.Get("security")) {
+    MapReader sr(p, *sec, "security");
+    sr.Bool("enabled", &c.security.enabled);
+    sr.Finish();
+  }
   m.Finish();
   return c;
 }
@@ -561,6 +566,9 @@ std::string DumpRunConfig(const cfg::RunConfig& c) {
   } else {
     e << "auto";
   }
+  e << YAML::EndMap;
+  e << YAML::Key << "security" << YAML::Value << YAML::BeginMap;
+  e << YAML::Key << "enabled" << YAML::Value << c.security.enabled;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
