@@ -13,3 +13,12 @@ target_link_libraries(bnl_wire PUBLIC CycloneDDS::ddsc bnl_core_formation
 # idlc output is C we do not control: keep our warning set away from it.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/swarm.c PROPERTIES
   GENERATED TRUE COMPILE_OPTIONS "-w")
+# Cyclone's builtin DDS Security plugins (Debian keeps them in libddsc0debian's private folder;
+# upstream installs put them next to libddsc). Empty when absent: --secure then fails clearly.
+find_path(BNL_DDS_SECURITY_DIR libdds_security_auth.so
+  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/libddsc0debian /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}
+  NO_DEFAULT_PATH)
+if(NOT BNL_DDS_SECURITY_DIR)
+  set(BNL_DDS_SECURITY_DIR "")
+endif()
+target_compile_definitions(bnl_wire PRIVATE BNL_DDS_SECURITY_DIR="${BNL_DDS_SECURITY_DIR}")

@@ -5,6 +5,42 @@
 
 namespace swarm::wire {
 
+namespace {
+
+std::string FileUri(const std::filesystem::path& p) { return "file:" + p.string(); }
+
+std::string PluginLibrary(const std::string& file, const char* init, const char* finalize) {
+  return "<Library path=\"" + (SecurityPluginDir() / file).string() + "\" initFunction=\"" +
+         init + "\" finalizeFunction=\"" + finalize + "\"/>";
+}
+
+// The Security element of one process (Cyclone's builtin plugins, loaded by full path).
+std::string SecurityXml(const SecurityFiles& f) {
+  if (SecurityPluginDir().empty()) {
+    throw std::runtime_error(
+        "DDS Security was asked for, but Cyclone's security plugins were not found when "
+        "bnl-swarm was configured (Debian: libddsc0debian)");
+  }
+  std::string x = "<Security><Authentication>";
+  x += PluginLibrary("libdds_security_auth.so", "init_authentication", "finalize_authentication");
+  x += "<IdentityCA>" + FileUri(f.identity_ca) + "</IdentityCA>";
+  x += "<IdentityCertificate>" + FileUri(f.identity_certificate) + "</IdentityCertificate>";
+  x += "<PrivateKey>" + FileUri(f.private_key) + "</PrivateKey>";
+  x += "</Authentication><Cryptographic>";
+  x += PluginLibrary("libdds_security_crypto.so", "init_crypto", "finalize_crypto");
+  x += "</Cryptographic><AccessControl>";
+  x += PluginLibrary("libdds_security_ac.so", "init_access_control", "finalize_access_control");
+  x += "<PermissionsCA>" + FileUri(f.permissions_ca) + "</PermissionsCA>";
+  x += "<Governance>" + FileUri(f.governance) + "</Governance>";
+  x += "<Permissions>" + FileUri(f.permissions) + "</Permissions>";
+  x += "</AccessControl></Security>";
+  return x;
+}
+
+}  // namespace
+
+std::filesystem::path SecurityPluginDir() { return BNL_DDS_SECURITY_DIR; }
+
 std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   if (params.participants < 1 || params.participants > kMaxParticipantsPerDomain) {
     throw std::invalid_argument("MakeCycloneConfig: participants must be in [1, " +
@@ -57,6 +93,7 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
            "</XmitLossiness></Test>";
   }
   xml += "</Internal>";
+  if (params.security) xml += SecurityXml(*params.security);
   xml += "</Domain></CycloneDDS>";
   return xml;
 }

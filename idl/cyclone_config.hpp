@@ -5,7 +5,11 @@
 /// buffer settings DDS.md measured (SPDP 5 s, lease 30 s, heartbeat 2 s, delivery queue 4096,
 /// 4 MiB receive buffer, one receive thread).
 
+#include <filesystem>
+#include <optional>
 #include <string>
+
+#include "idl/files/security_documents.hpp"
 
 namespace swarm::wire {
 
@@ -17,6 +21,11 @@ inline constexpr int kMaxParticipantsPerDomain = 119;
 /// loopback rules discover faster (DDS.md: 0.3-0.4 s instead of 1.2 s at 20 participants).
 inline constexpr int kLargeRunParticipants = 20;
 
+/// The folder of Cyclone's builtin security plugins (libdds_security_{auth,ac,crypto}.so; in
+/// Debian, the libddsc0debian private folder), found when the project was configured; "" if
+/// they were not found.
+std::filesystem::path SecurityPluginDir();
+
 struct CycloneConfigParams {
   /// Participants expected in the run (world + agents + orchestrator + learner), >= 1 and
   /// <= kMaxParticipantsPerDomain.
@@ -26,10 +35,13 @@ struct CycloneConfigParams {
   /// Outgoing packets every process drops per thousand (Internal/Test/XmitLossiness): a test
   /// and benchmark knob for lossy networks, 0 in normal runs.
   int loss_per_mille{0};
+  /// DDS Security for this process (authentication, access control, encryption); none = off.
+  std::optional<SecurityFiles> security{};
 };
 
 /// The XML for CYCLONEDDS_URI (domain id "any": the domain id is passed to the participant).
-/// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain].
+/// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain], and
+/// std::runtime_error if security is asked for but the plugins were not found.
 std::string MakeCycloneConfig(const CycloneConfigParams& params);
 
 }  // namespace swarm::wire

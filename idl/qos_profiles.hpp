@@ -5,17 +5,11 @@
 #include <cstdint>
 
 #include "idl/entities.hpp"
+#include "idl/topic_names.hpp"
 #include "swarm.h"  // idlc-generated wire types (build tree)
 
 namespace swarm::wire {
 
-/// Topic names (DESIGN.md section 3).
-inline constexpr const char* kWorldStateTopic = "swarm/world_state";
-inline constexpr const char* kAgentStateTopic = "swarm/agent_state";
-inline constexpr const char* kCommandTopic = "swarm/command";
-inline constexpr const char* kExperienceTopic = "swarm/experience";
-inline constexpr const char* kPolicyTopic = "swarm/policy";
-inline constexpr const char* kRunControlTopic = "swarm/run_control";
 
 /// swarm/world_state: reliable, volatile, keep-last 2 (one tick in flight plus the next).
 Qos WorldStateQos();

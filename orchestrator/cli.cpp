@@ -54,6 +54,9 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
   cmd->add_option("--episodes", o->episodes, "episode count override");
   cmd->add_option("--progress", o->progress, "live progress line: auto | on | off")
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  cmd->add_flag("--secure", o->secure,
+                "DDS Security: a per-run CA, one identity per process, signed permissions, "
+                "encrypted traffic (as security.enabled: true; --transport dds only)");
 }
 
 }  // namespace
@@ -129,6 +132,7 @@ void ApplyOverrides(const RunOptions& options, core::config::RunConfig* config) 
     config->run.episodes = *options.episodes;
   }
   if (options.seed) config->run.seed = *options.seed;
+  if (options.secure) config->security.enabled = true;
   const core::config::ConfigIssues issues = core::config::Validate(*config);
   if (!issues.empty()) {
     throw runfiles::ConfigError(options.config.string(), issues.front().field, issues.front().message);

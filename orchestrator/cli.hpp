@@ -33,6 +33,7 @@ struct RunOptions {
   std::optional<std::string> policy;  ///< overrides run.policy
   std::optional<int> episodes;        ///< overrides run.episodes
   std::optional<std::uint64_t> seed;  ///< overrides run.seed
+  bool secure{false};                 ///< --secure: turns security.enabled on
   std::string progress{"auto"};       ///< live progress line: auto (if a terminal), on, off
   std::filesystem::path resume;       ///< run: continue this run folder from its checkpoint
   std::filesystem::path checkpoint;   ///< eval: the frozen policy

@@ -13,7 +13,7 @@ ProcessSpec Child(const LaunchParams& p, const std::string& name, const char* ex
                "--domain",                 std::to_string(p.domain_id), "--run-id",
                std::to_string(p.run_id), "--identities",
                (p.out_dir / "logs" / "identities").string()};
-  spec.extra_env = {"CYCLONEDDS_URI=" + p.cyclone_xml};
+  spec.extra_env = {"CYCLONEDDS_URI=" + p.cyclone_xml.at(name)};
   spec.log_file = p.out_dir / "logs" / (name + ".log");
   return spec;
 }

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,9 @@ struct LaunchParams {
   int domain_id{0};
   std::uint64_t run_id{0};
   std::int64_t launch_unix_ns{0};
-  std::string cyclone_xml;  ///< CYCLONEDDS_URI content
+  /// CYCLONEDDS_URI of each process, by process name ("world", "agent_<i>", "learner"): one
+  /// text for all, or one per process when each has its own DDS Security identity.
+  std::map<std::string, std::string> cyclone_xml;
   /// A resumed run: the world starts at first_episode and appends; the learner resumes.
   int first_episode{0};
   bool resume{false};

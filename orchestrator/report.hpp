@@ -28,6 +28,10 @@ struct DdsFigures {
   std::vector<int> safe_hold_robots;
   int hung_agents_killed{0};
   std::string network_isolation;  ///< "private network namespace", or where and why not
+  std::string security{"off"};    ///< DDS Security: "off", or what is on (run_security.hpp)
+  double security_setup_seconds{0.0};  ///< making the CA, identities and signed documents [s]
+  /// Handshakes the run's security plugins logged as failed (foreign or invalid identities).
+  std::uint64_t security_handshake_failures{0};
   std::string mode;                           ///< lockstep | realtime
   std::uint32_t peak_world_state_readers{0};  ///< see idl/files/run_stats.hpp
   std::uint32_t peak_command_writers{0};

@@ -16,10 +16,11 @@ namespace fs = std::filesystem;
 namespace {
 
 // What a run writes into its folder (world: the CSV files and logs/world_stats.json; learner:
-// checkpoints/ and logs/learner_stats.json; orchestrator: the rest).
+// checkpoints/ and logs/learner_stats.json; orchestrator: the rest, DDS Security credentials
+// included).
 constexpr const char* kRunOutputs[] = {"config.yaml",      "metrics.json", "episodes.csv",
                                        "trajectories.csv", "logs",         "plots",
-                                       "checkpoints"};
+                                       "checkpoints",      "security"};
 
 runfiles::ConfigError OutError(const std::string& message) {
   return runfiles::ConfigError("command line", "--out", message);
@@ -73,6 +74,7 @@ RunJob PrepareResume(const RunOptions& o) {
   RunOptions overrides;
   overrides.config = dir / "config.yaml";
   overrides.episodes = o.episodes;
+  overrides.secure = o.secure;
   ApplyOverrides(overrides, &job.config);
   if (!core::config::IsLearned(job.config.run.policy)) {
     throw runfiles::ConfigError((dir / "config.yaml").string(), "run.policy",
@@ -112,15 +114,33 @@ RunJob PrepareEval(const RunOptions& o) {
 
 }  // namespace
 
-RunJob PrepareJob(const CliCommand& command) {
-  const RunOptions& o = command.options;
-  if (command.verb == CliCommand::Verb::kEval) return PrepareEval(o);
-  if (!o.resume.empty()) return PrepareResume(o);
+namespace {
+
+// DDS Security protects DDS traffic; an in-process run has none, and would silently not be what
+// the config asked for.
+RunJob RefuseInprocSecurity(RunJob job) {
+  if (job.transport == Transport::kInproc && job.config.security.enabled) {
+    throw runfiles::ConfigError("command line", "--transport",
+                                "security.enabled (--secure) needs --transport dds");
+  }
+  return job;
+}
+
+RunJob PrepareRun(const RunOptions& o) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
   ApplyOverrides(o, &job.config);
   CheckOutFolder(o.out_dir, o.force);
   return job;
+}
+
+}  // namespace
+
+RunJob PrepareJob(const CliCommand& command) {
+  const RunOptions& o = command.options;
+  if (command.verb == CliCommand::Verb::kEval) return RefuseInprocSecurity(PrepareEval(o));
+  if (!o.resume.empty()) return RefuseInprocSecurity(PrepareResume(o));
+  return RefuseInprocSecurity(PrepareRun(o));
 }
 
 const fs::path& TargetFolder(const RunOptions& options) {

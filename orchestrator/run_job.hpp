@@ -45,8 +45,8 @@ RunJob PrepareJob(const CliCommand& command);
 const std::filesystem::path& TargetFolder(const RunOptions& options);
 
 /// Before a --force run writes: removes from `run_dir` what a run writes there (config.yaml,
-/// metrics.json, episodes.csv, trajectories.csv, logs/, plots/, checkpoints/); other files and
-/// the lock file stay. Throws std::filesystem::filesystem_error on I/O failure.
+/// metrics.json, episodes.csv, trajectories.csv, logs/, plots/, checkpoints/, security/); other
+/// files and the lock file stay. Throws std::filesystem::filesystem_error on I/O failure.
 void RemoveRunOutputs(const std::filesystem::path& run_dir);
 
 }  // namespace swarm::orchestrator

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <fstream>
 #include <iostream>
+#include <string>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -19,7 +21,9 @@
 #include "orchestrator/launch_plan.hpp"
 #include "orchestrator/network_isolation.hpp"
 #include "orchestrator/progress.hpp"
+#include "orchestrator/run_security.hpp"
 #include "idl/files/run_stats.hpp"
+#include "idl/files/security_documents.hpp"
 
 namespace swarm::orchestrator {
 
@@ -126,6 +130,24 @@ int KillHungAgents(Supervisor& supervisor, ProgressState* s) {
   return killed;
 }
 
+// Authentication failures the security plugins of the run's processes logged (a peer with a
+// certificate of another CA, an expired or tampered one); Cyclone keeps no counter of its own.
+// Participants without credentials are ignored silently and appear nowhere.
+std::uint64_t CountHandshakeFailures(const std::filesystem::path& logs) {
+  std::uint64_t failures = 0;
+  for (const std::filesystem::directory_entry& e : std::filesystem::directory_iterator(logs)) {
+    if (e.path().extension() != ".log") continue;
+    std::ifstream in(e.path());
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("handshake") != std::string::npos &&
+          line.find("failed") != std::string::npos) {
+        ++failures;
+      }
+    }
+  }
+  return failures;
+}
+
 }  // namespace
 
 DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
@@ -145,9 +167,28 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   wire::CycloneConfigParams cyclone;
   cyclone.participants = LaunchedParticipants(config);
   cyclone.loss_per_mille = config.runtime.test_loss_per_mille;
-  const std::string xml = wire::MakeCycloneConfig(cyclone);
+  const int learner = LearnerIndex(config);
+  const int robots = core::config::RobotCount(config.scenario);
+  // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
+  std::optional<RunCredentials> credentials;
+  const auto security_started = Clock::now();
+  if (config.security.enabled) {
+    // A resumed run gets new identities: the old ones belong to the run id that ended.
+    std::filesystem::remove_all(job.out_dir / "security");
+    std::filesystem::create_directories(job.out_dir / "logs");
+    credentials.emplace(job.out_dir / "security", claim.DomainId(),
+                        wire::RunGrants(robots, learner >= 0),
+                        job.out_dir / "logs" / "openssl.log");
+  }
+  const double security_setup_s =
+      std::chrono::duration<double>(Clock::now() - security_started).count();
+  const auto xml_for = [&](const std::string& role) {
+    wire::CycloneConfigParams p = cyclone;
+    if (credentials) p.security = credentials->For(role);
+    return wire::MakeCycloneConfig(p);
+  };
 
-  OrchestratorEndpoints ep(claim.DomainId(), xml);
+  OrchestratorEndpoints ep(claim.DomainId(), xml_for("orchestrator"));
   // Before any child exists: the run's processes obey this writer only (idl/provenance.hpp).
   wire::DeclareIdentity(wire::IdentityFile(job.out_dir / "logs" / "identities", "run_control"),
                         ep.run_control.get());
@@ -161,7 +202,12 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   params.domain_id = claim.DomainId();
   params.run_id = run_id;
   params.launch_unix_ns = launch_ns;
-  params.cyclone_xml = xml;
+  params.cyclone_xml["world"] = xml_for("world");
+  for (int id = 0; id < robots; ++id) {
+    const std::string name = "agent_" + std::to_string(id);
+    params.cyclone_xml[name] = xml_for(name);
+  }
+  if (learner >= 0) params.cyclone_xml["learner"] = xml_for("learner");
   params.first_episode = job.first_episode;
   params.resume = job.resume;
   if (job.eval) params.serve_checkpoint = job.checkpoint_file;
@@ -170,7 +216,6 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
 
   DdsRunOutcome outcome;
   ProgressLine progress(job.progress, config.run.episodes);
-  const int learner = LearnerIndex(config);
   ProgressState state;
   int hung_killed = 0;
   bool interrupted = false;
@@ -239,6 +284,12 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   }
   DdsFigures dds;
   dds.network_isolation = isolation.detail;
+  if (credentials) {
+    dds.security = "on: per-run CA, one identity per process, signed permissions; "
+                   "discovery, liveliness, submessages and payloads encrypted (AES-GCM)";
+    dds.security_setup_seconds = security_setup_s;
+    dds.security_handshake_failures = CountHandshakeFailures(job.out_dir / "logs");
+  }
   dds.domain_id = claim.DomainId();
   dds.discovery_seconds = stats.discovery_seconds;
   dds.tick_latency_p50_us = stats.tick_latency_p50_us;

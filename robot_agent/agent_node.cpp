@@ -30,7 +30,7 @@ namespace cf = core::formation;
 
 std::vector<std::string> Partitions(const std::vector<int>& robot_ids) {
   std::vector<std::string> out;
-  for (int id : robot_ids) out.push_back(AgentStatePartition(id));
+  for (int id : robot_ids) out.push_back(wire::RobotPartition(id));
   return out;
 }
 
@@ -74,15 +74,15 @@ struct AgentEndpoints {
         run_control_topic(wire::RunControlTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
+        own_publisher(participant, Partitions({robot_id})),
         world_state(subscriber, world_state_topic, wire::WorldStateQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
-        command(publisher, command_topic, wire::CommandQos()),
+        command(own_publisher, command_topic, wire::CommandQos()),
         control_waitset(participant),
         neighbour_waitset(participant) {
     if (has_out_neighbours) {
-      own_publisher = std::make_unique<wire::Publisher>(participant, Partitions({robot_id}));
       agent_state_out = std::make_unique<wire::Writer<swarm_wire_AgentState>>(
-          *own_publisher, agent_state_topic, wire::AgentStateQos());
+          own_publisher, agent_state_topic, wire::AgentStateQos());
     }
     if (!in_neighbours.empty()) {
       neighbour_subscriber =
@@ -103,12 +103,12 @@ struct AgentEndpoints {
   wire::Topic<swarm_wire_AgentState> agent_state_topic;
   wire::Topic<swarm_wire_Command> command_topic;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
-  wire::Publisher publisher;
-  wire::Subscriber subscriber;
+  wire::Publisher publisher;    // default partition: experience
+  wire::Subscriber subscriber;  // default partition: world_state, run_control, policy
+  wire::Publisher own_publisher;  // this robot's partition: command, agent_state
   wire::Reader<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_RunControl> run_control;
   wire::Writer<swarm_wire_Command> command;
-  std::unique_ptr<wire::Publisher> own_publisher;
   std::unique_ptr<wire::Writer<swarm_wire_AgentState>> agent_state_out;
   std::unique_ptr<wire::Subscriber> neighbour_subscriber;
   std::unique_ptr<wire::Reader<swarm_wire_AgentState>> agent_state_in;
@@ -291,7 +291,6 @@ class LearningLink {
 
 }  // namespace
 
-std::string AgentStatePartition(int robot_id) { return "swarm.robot." + std::to_string(robot_id); }
 
 int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& options) {
   const cf::ScenarioLayout layout = cf::BuildLayout(config.scenario);

@@ -14,8 +14,9 @@
 /// reproducible. In async mode it installs whatever arrives, at any tick. Transitions go out in
 /// batches through an ExperienceOutbox; a write that would block is retried on later ticks.
 ///
-/// Neighbour exchange: one DDS partition per robot ("swarm.robot.<id>"). Each agent writes its
-/// agent_state in its own partition and reads the partitions of its in-neighbours N_i only. The
+/// Neighbour exchange: one DDS partition per robot (wire::RobotPartition). Each agent writes its
+/// agent_state and its commands in its own partition and reads the agent_state partitions of its
+/// in-neighbours N_i only. The
 /// restriction is applied at discovery time, so a writer sends only to the readers of its
 /// out-neighbours and an agent is never woken by a non-neighbour. A content filter would keep
 /// every agent_state flowing to every agent (Cyclone 0.10 filters in the receiving reader),
@@ -42,9 +43,6 @@ struct AgentNodeOptions {
   /// Evaluation of a frozen learned policy: greedy, no experience sent (swarm eval).
   bool frozen{false};
 };
-
-/// Partition of robot `robot_id`'s agent_state.
-std::string AgentStatePartition(int robot_id);
 
 /// Runs until the world announces the end of the run (exit code 0) or the orchestrator sends
 /// STOP (0). Returns 3 if the readiness barrier times out. Throws on DDS errors.

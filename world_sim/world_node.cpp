@@ -29,15 +29,16 @@ namespace cf = core::formation;
 
 // The world's endpoints: one writer, two readers (see world_node.hpp).
 struct WorldEndpoints {
-  explicit WorldEndpoints(int domain_id)
+  WorldEndpoints(int domain_id, int robots)
       : participant(domain_id),
         world_state_topic(wire::WorldStateTopic(participant)),
         command_topic(wire::CommandTopic(participant)),
         run_control_topic(wire::RunControlTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
+        command_subscriber(participant, wire::RobotPartitions(robots)),
         world_state(publisher, world_state_topic, wire::WorldStateQos()),
-        commands(subscriber, command_topic, wire::CommandQos()),
+        commands(command_subscriber, command_topic, wire::CommandQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
         waitset(participant) {
     waitset.AttachReader(commands.get());
@@ -49,6 +50,7 @@ struct WorldEndpoints {
   wire::Topic<swarm_wire_RunControl> run_control_topic;
   wire::Publisher publisher;
   wire::Subscriber subscriber;
+  wire::Subscriber command_subscriber;  // every robot's partition
   wire::Writer<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_Command> commands;
   wire::Reader<swarm_wire_RunControl> run_control;
@@ -222,7 +224,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   }
   World world(config.scenario, config.run.seed, options.run_id);
   const int robots = world.Layout().robot_count;
-  WorldEndpoints ep(options.domain_id);
+  WorldEndpoints ep(options.domain_id, robots);
   wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
                         ep.world_state.get());
   Inbox inbox(robots, options.run_id, options.identities);

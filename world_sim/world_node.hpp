@@ -3,7 +3,8 @@
 /// DESIGN.md section 3 and writes trajectories.csv, episodes.csv and logs/world_stats.json.
 ///
 /// Endpoints (kept few, DDS.md: discovery cost grows with endpoints): one writer
-/// (swarm/world_state) and two readers (swarm/command, swarm/run_control), default partition.
+/// (swarm/world_state) and two readers (swarm/command in every robot's partition,
+/// swarm/run_control in the default partition).
 ///
 /// Readiness barrier: ticking starts only when the world_state writer has matched every agent's
 /// reader and the orchestrator's monitor, the command reader has matched every agent's writer,

@@ -1,4 +1,5 @@
 # idl/files: the run files every process of a run reads or writes besides DDS: the resolved
-# config.yaml (strict YAML <-> RunConfig) and the world's logs/world_stats.json. No DDS here.
+# config.yaml (strict YAML <-> RunConfig), the world's logs/world_stats.json and the DDS Security
+# documents (security_documents.hpp). No DDS here.
 bnl_folder_library(bnl_run_files ${CMAKE_CURRENT_SOURCE_DIR}
   DEPS bnl_core_config bnl_core_formation yaml-cpp nlohmann_json::nlohmann_json)

@@ -42,9 +42,10 @@ class Stranger {
         command_topic_(wire::CommandTopic(participant_)),
         run_control_topic_(wire::RunControlTopic(participant_)),
         publisher_(participant_, {}),
+        robot_publisher_(participant_, {wire::RobotPartition(1), wire::RobotPartition(2)}),
         subscriber_(participant_, {}),
         world_state_(publisher_, world_state_topic_, wire::WorldStateQos()),
-        command_(publisher_, command_topic_, wire::CommandQos()),
+        command_(robot_publisher_, command_topic_, wire::CommandQos()),
         run_control_(publisher_, run_control_topic_, wire::RunControlQos()),
         watch_(subscriber_, world_state_topic_, wire::WorldStateMonitorQos()) {}
 
@@ -81,6 +82,7 @@ class Stranger {
   wire::Topic<swarm_wire_Command> command_topic_;
   wire::Topic<swarm_wire_RunControl> run_control_topic_;
   wire::Publisher publisher_;
+  wire::Publisher robot_publisher_;  // robots 1 and 2's partitions: where the world reads
   wire::Subscriber subscriber_;
   wire::Writer<swarm_wire_WorldState> world_state_;
   wire::Writer<swarm_wire_Command> command_;

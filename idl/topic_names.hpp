@@ -1,0 +1,34 @@
+#pragma once
+/// Topic and partition names of a run (DESIGN.md section 3). No DDS here: the security
+/// documents (idl/files/security_documents.hpp) name the same topics.
+
+#include <string>
+#include <vector>
+
+namespace swarm::wire {
+
+inline constexpr const char* kWorldStateTopic = "swarm/world_state";
+inline constexpr const char* kAgentStateTopic = "swarm/agent_state";
+inline constexpr const char* kCommandTopic = "swarm/command";
+inline constexpr const char* kExperienceTopic = "swarm/experience";
+inline constexpr const char* kPolicyTopic = "swarm/policy";
+inline constexpr const char* kRunControlTopic = "swarm/run_control";
+
+/// Partition of robot `robot_id`'s per-robot samples ("swarm.robot.<id>"): its agent_state (read
+/// by its graph neighbours only) and its commands (read by the world). One partition per robot is
+/// also what lets the DDS Security permissions say "agent i writes robot i only".
+inline std::string RobotPartition(int robot_id) {
+  return "swarm.robot." + std::to_string(robot_id);
+}
+
+/// RobotPartition(0 .. robots - 1).
+inline std::vector<std::string> RobotPartitions(int robots) {
+  std::vector<std::string> out;
+  for (int id = 0; id < robots; ++id) out.push_back(RobotPartition(id));
+  return out;
+}
+
+/// The permissions-document pattern (fnmatch) of every robot partition.
+inline constexpr const char* kAnyRobotPartition = "swarm.robot.*";
+
+}  // namespace swarm::wire
