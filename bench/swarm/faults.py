@@ -6,7 +6,8 @@ On formation_opposite with the scripted policy, in one session on this machine:
   - hung agent: agent 1 gets SIGSTOP once the world ticks and is never continued;
   - killed world: the world gets SIGKILL after a quarter of the episodes;
   - SIGINT: the orchestrator gets SIGINT after a quarter of the episodes;
-  - memory: the world's resident set after 200 and after --long-episodes episodes;
+  - soak: the world's resident set, the restarts and the counters after 200, 1000, ... and
+    --long-episodes episodes;
   - loss: every process drops 1 % and 5 % of its outgoing packets (Cyclone's XmitLossiness),
     --loss-episodes episodes, against the same episodes in process (byte equality, ticks/s).
 Each disturbed run is compared with the undisturbed one: exit code, wall-time ratio, episodes
@@ -128,15 +129,34 @@ def sigint_after(n):
     return disturb
 
 
-def rss_at(marks):
+def world_stats(out):
+    """The world's whole-run counters as of its last finished episode (logs/world_stats.json)."""
+    try:
+        with open(os.path.join(out, "logs/world_stats.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
+def soak_at(marks):
+    """At each episode mark: the world's resident memory, the agent processes started so far
+    (restarts = starts - robots) and the world's counters."""
     def disturb(proc, out):
         wait_until(lambda: world_ticking(out), 60, "the world to tick")
         world = children(proc.pid, "swarm-world")[0]
+        agents = set(children(proc.pid, "swarm-agent"))
+        robots = len(agents)
         seen = {}
         for mark in marks:
             wait_until(lambda: len(episodes_on_disk(out)) >= mark, 1800, f"{mark} episodes")
-            seen[mark] = rss_kib(world)
-        return {"rss_kib": seen}
+            agents |= set(children(proc.pid, "swarm-agent"))
+            stats = world_stats(out)
+            seen[mark] = {"rss_kib": rss_kib(world), "agent_restarts": len(agents) - robots,
+                          "time_s": time.monotonic(),
+                          **{k: stats.get(k, "-") for k in (
+                              "held_commands", "missed_neighbour_states", "unresponsive_events",
+                              "dropped_samples", "world_starts")}}
+        return {"soak": seen}
     return disturb
 
 
@@ -175,7 +195,7 @@ def main():
     sigint = case("sigint", sigint_after(n // 4))
     marks = sorted({m for m in (200, 1000, 2000, 5000, 10000) if m < args.long_episodes} |
                    {args.long_episodes})
-    memory = case("memory", rss_at(marks), episodes=args.long_episodes)
+    memory = case("memory", soak_at(marks), episodes=args.long_episodes)
     reference = os.path.join(tmp, "inproc")
     run(args.build, reference, args.loss_episodes, extra=("--transport", "inproc"))
     loss_rows = []
@@ -214,9 +234,15 @@ def main():
                     f"{m.get('world_restarts', '-')} | {m.get('agent_restarts', '-')} | "
                     f"{dds.get('hung_agents_killed', '-')} | {dds.get('unresponsive_events', '-')} | "
                     f"{dds.get('held_commands', '-')} | {m.get('interrupted', '-')} |")
-    rss = memory["rss_kib"]
+    soak = memory["soak"]
+    rss = {m: soak[m]["rss_kib"] for m in marks}
     mm = memory["metrics"]
-    soak = ", ".join(f"{rss[m] / 1024:.1f} MiB at {m}" for m in marks)
+    t0 = soak[marks[0]]["time_s"]
+    soak_rows = [f"| {m} | {soak[m]['time_s'] - t0:.0f} s | {rss[m] / 1024:.1f} MiB | "
+                 f"{rss[m] / rss[marks[0]]:.2f} | {soak[m]['agent_restarts']} | "
+                 f"{soak[m]['world_starts']} | {soak[m]['held_commands']} | "
+                 f"{soak[m]['missed_neighbour_states']} | {soak[m]['unresponsive_events']} | "
+                 f"{soak[m]['dropped_samples']} |" for m in marks]
     text = "\n".join([
         "# Fault benchmark (`bench/swarm/faults.py`)",
         "",
@@ -229,12 +255,16 @@ def main():
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         *rows,
         "",
-        f"Soak, {args.long_episodes} episodes undisturbed: world resident memory {soak} episodes "
-        f"(last / 200: {rss[args.long_episodes] / rss[200]:.2f}); exit {memory['exit']}, "
-        f"{memory['wall']:.0f} s, restarts {mm.get('restarts', '-')}, held commands "
-        f"{mm.get('dds', {}).get('held_commands', '-')}, missed neighbour states "
-        f"{mm.get('dds', {}).get('missed_neighbour_states', '-')}, dropped samples "
-        f"{mm.get('dds', {}).get('dropped_samples', '-')}.",
+        f"Soak, {args.long_episodes} episodes undisturbed (exit {memory['exit']}, "
+        f"{memory['wall']:.0f} s, restarts {mm.get('restarts', '-')}). Over time, at each "
+        "episode mark: the world's resident memory (and its ratio to the first mark), agent "
+        "restarts, world starts and the world's whole-run counters:",
+        "",
+        "| episodes | time since first mark | world RSS | RSS ratio | agent restarts | "
+        "world starts | held commands | missed neighbour states | unresponsive | "
+        "dropped samples |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+        *soak_rows,
         "",
         f"Packet loss (`runtime.test_loss_per_mille`, every process), {args.loss_episodes} "
         "episodes, against the same episodes in process:",
