@@ -1,12 +1,14 @@
 // Faults a real swarm meets, over loopback DDS (issue 8): a hung agent is detected, killed and
 // restarted while its robot is held safely; a killed world is restarted and the run still holds
 // every episode exactly once, byte for byte the undisturbed run; SIGINT leaves metrics.json of
-// the finished episodes, marked interrupted, over DDS and in process.
+// the finished episodes, marked interrupted, over DDS and in process; under packet loss a run
+// finishes and any divergence from its in-process twin is counted.
 #include <gtest/gtest.h>
 #include <signal.h>
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -125,6 +127,35 @@ TEST(SwarmFaults, SigintOverDdsLeavesMetricsOfTheFinishedEpisodes) {
 
 TEST(SwarmFaults, SigintInProcessLeavesMetricsOfTheFinishedEpisodes) {
   ExpectInterruptedRunKeepsItsEpisodes("inproc");
+}
+
+// Packet loss (Cyclone's XmitLossiness on every process): the run finishes, and it is either
+// byte for byte its in-process twin or the counters say why not (a repair slower than a timeout
+// leaves a held command or a missed neighbour state behind). Bench: docs/benchmarks_faults.md.
+TEST(SwarmFaults, UnderPacketLossTheRunFinishesAndEveryDivergenceIsCounted) {
+  const std::string dir = MakeTempDir("loss");
+  const ProcessResult twin = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/inproc",
+                                         "--progress", "off", "--transport", "inproc"},
+                                        seconds(60));
+  ASSERT_EQ(twin.exit_code, 0) << twin.output;
+  for (int per_mille : {10, 50}) {
+    const std::string config = dir + "/loss_" + std::to_string(per_mille) + ".yaml";
+    std::ofstream(config) << ReadFile(kSmall)
+                          << "\nruntime:\n  test_loss_per_mille: " << per_mille << "\n";
+    const std::string out = dir + "/dds_" + std::to_string(per_mille);
+    const ProcessResult r =
+        RunProcess({kSwarm, "run", config, "--out", out, "--progress", "off"}, seconds(180));
+    ASSERT_EQ(r.exit_code, 0) << per_mille << " per mille\n" << r.output;
+    EXPECT_EQ(EpisodeNumbers(out + "/episodes.csv"), Range(3)) << per_mille;
+    const nlohmann::json dds = ReadJson(out + "/metrics.json")["dds"];
+    const bool same =
+        ReadFile(out + "/trajectories.csv") == ReadFile(dir + "/inproc/trajectories.csv");
+    const int counted =
+        dds["held_commands"].get<int>() + dds["missed_neighbour_states"].get<int>();
+    EXPECT_TRUE(same || counted > 0) << per_mille << " per mille: the run parted from its twin "
+                                     << "and no counter says so: " << dds.dump();
+  }
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 }  // namespace
