@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -122,6 +123,18 @@ void WaitForText(const std::string& file, const std::string& text,
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "'" << text << "' never in " << file;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
+}
+
+RunIds WaitForRunIds(const std::string& run_dir, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  const std::regex line("world: domain (\\d+), run (\\d+),");
+  std::smatch ids;
+  std::string log;
+  while (!std::regex_search(log = ReadFile(run_dir + "/logs/world.log"), ids, line)) {
+    if (std::chrono::steady_clock::now() > deadline) return {};
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return {std::stoi(ids[1]), std::stoull(ids[2])};
 }
 
 }  // namespace swarm::integration

@@ -4,6 +4,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -50,5 +51,13 @@ std::string MakeTempDir(const std::string& tag);
 /// Waits until `file` holds `text`; a failed assertion after `timeout`.
 void WaitForText(const std::string& file, const std::string& text,
                  std::chrono::milliseconds timeout);
+
+/// The DDS domain and run id of a running run, from its world's log ("world: domain D, run R,").
+struct RunIds {
+  int domain{-1};
+  std::uint64_t run_id{0};
+};
+/// Waits until the world of the run in `run_dir` logged them; domain -1 after `timeout`.
+RunIds WaitForRunIds(const std::string& run_dir, std::chrono::milliseconds timeout);
 
 }  // namespace swarm::integration

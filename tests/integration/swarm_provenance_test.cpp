@@ -11,7 +11,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -99,14 +98,9 @@ TEST(SwarmProvenance, AStrangerWhoKnowsTheRunIdCannotEndStopOrSteerIt) {
   Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes", "12",
                  "--seed", "3"});
   const auto deadline = std::chrono::steady_clock::now() + seconds(60);
-  std::smatch ids;
-  std::string log;
-  const std::regex line("world: domain (\\d+), run (\\d+),");
-  while (!std::regex_search(log = ReadFile(out + "/logs/world.log"), ids, line)) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "no world log";
-    std::this_thread::sleep_for(milliseconds(20));
-  }
-  Stranger stranger(std::stoi(ids[1]), std::stoull(ids[2]));
+  const RunIds ids = WaitForRunIds(out, seconds(60));
+  ASSERT_GE(ids.domain, 0) << "no world log";
+  Stranger stranger(ids.domain, ids.run_id);
   while (!stranger.Matched()) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the stranger never matched";
     std::this_thread::sleep_for(milliseconds(10));

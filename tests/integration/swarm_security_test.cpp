@@ -12,7 +12,6 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -199,16 +198,10 @@ TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
   // Long enough (about 15 s here) to outlast the three intruders (2 s each).
   Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes",
                  std::to_string(kEpisodes), "--seed", "3", "--secure"});
-  const auto deadline = std::chrono::steady_clock::now() + seconds(90);
-  std::smatch ids;
-  std::string log;
-  const std::regex line("world: domain (\\d+), run (\\d+),");
-  while (!std::regex_search(log = ReadFile(out + "/logs/world.log"), ids, line)) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "no world log";
-    std::this_thread::sleep_for(milliseconds(20));
-  }
-  const int domain = std::stoi(ids[1]);
-  const std::uint64_t run_id = std::stoull(ids[2]);
+  const RunIds ids = WaitForRunIds(out, seconds(90));
+  ASSERT_GE(ids.domain, 0) << "no world log";
+  const int domain = ids.domain;
+  const std::uint64_t run_id = ids.run_id;
 
   // 1. No credentials at all.
   const Attempt bare = Intrude(domain, run_id, std::nullopt, milliseconds(2000));
