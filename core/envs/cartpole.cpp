@@ -4,6 +4,9 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "core/envs/state_vector.hpp"
+#include "core/math/sampling.hpp"
+
 namespace swarm::core::envs {
 namespace {
 
@@ -19,18 +22,13 @@ constexpr double kTau = 0.02;
 constexpr double kThetaThreshold = 12 * 2 * std::numbers::pi / 360;
 constexpr double kXThreshold = 2.4;
 
-// U[lo, hi) from the top 53 bits of one draw.
-double Uniform(math::Rng& rng, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
-}
-
 }  // namespace
 
 Eigen::VectorXf CartPole::Reset(math::Rng& rng) {
-  state_.x = Uniform(rng, -0.05, 0.05);
-  state_.x_dot = Uniform(rng, -0.05, 0.05);
-  state_.theta = Uniform(rng, -0.05, 0.05);
-  state_.theta_dot = Uniform(rng, -0.05, 0.05);
+  state_.x = math::SampleUniform(-0.05, 0.05, rng);
+  state_.x_dot = math::SampleUniform(-0.05, 0.05, rng);
+  state_.theta = math::SampleUniform(-0.05, 0.05, rng);
+  state_.theta_dot = math::SampleUniform(-0.05, 0.05, rng);
   steps_ = 0;
   terminated_ = false;
   return Observation();
@@ -43,7 +41,8 @@ EnvStep CartPole::Step(int action) {
   const double costheta = std::cos(s.theta);
   const double sintheta = std::sin(s.theta);
   // envs.md "CartPole-v1", in Gymnasium's order of operations.
-  const double temp = (force + kPoleMassLength * (s.theta_dot * s.theta_dot) * sintheta) / kTotalMass;
+  const double temp =
+      (force + kPoleMassLength * (s.theta_dot * s.theta_dot) * sintheta) / kTotalMass;
   const double thetaacc = (kGravity * sintheta - costheta * temp) /
                           (kLength * (4.0 / 3.0 - kMassPole * (costheta * costheta) / kTotalMass));
   const double xacc = temp - kPoleMassLength * thetaacc * costheta / kTotalMass;
@@ -70,6 +69,15 @@ void CartPole::SetState(const CartPoleState& state, int steps) {
   state_ = state;
   steps_ = steps;
   terminated_ = false;
+}
+
+Eigen::VectorXd CartPole::StateVector() const {
+  return Eigen::Vector4d(state_.x, state_.x_dot, state_.theta, state_.theta_dot);
+}
+
+void CartPole::SetStateVector(const Eigen::Ref<const Eigen::VectorXd>& v, int steps) {
+  CheckStateSize(v, kStateDim, "CartPole");
+  SetState({v(0), v(1), v(2), v(3)}, steps);
 }
 
 Eigen::VectorXf CartPole::Observation() const {

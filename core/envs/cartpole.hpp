@@ -8,7 +8,8 @@
 /// not numpy's PCG64, so reset states differ from Gymnasium's for the same seed; SetState gives
 /// any recorded state.
 
-#include <cstdint>
+#include <array>
+#include <string_view>
 
 #include "core/envs/env_step.hpp"
 #include "core/math/rng.hpp"
@@ -28,6 +29,10 @@ class CartPole {
   static constexpr int kObsDim = 4;
   static constexpr int kNumActions = 2;  ///< 0 pushes with -10 N, 1 with +10 N
   static constexpr int kMaxSteps = 500;  ///< v1 time limit
+  static constexpr int kStateDim = 4;
+  /// The state's field names, in the order of StateVector (as in envs.md).
+  static constexpr std::array<std::string_view, kStateDim> kStateFields{"x", "x_dot", "theta",
+                                                                        "theta_dot"};
 
   /// A new episode from rng: every state entry ~ U[-0.05, 0.05). Returns the observation.
   Eigen::VectorXf Reset(math::Rng& rng);
@@ -39,6 +44,10 @@ class CartPole {
   CartPoleState State() const { return state_; }
   /// Sets the full state and the step count of the time limit (0 <= steps).
   void SetState(const CartPoleState& state, int steps = 0);
+  /// The state as kStateFields-ordered values (kStateDim x 1).
+  Eigen::VectorXd StateVector() const;
+  /// SetState from kStateFields-ordered values; v must have kStateDim entries.
+  void SetStateVector(const Eigen::Ref<const Eigen::VectorXd>& v, int steps = 0);
   int Steps() const { return steps_; }
   /// The state as float32 (Gymnasium's observation).
   Eigen::VectorXf Observation() const;

@@ -6,6 +6,10 @@
 
 namespace swarm::core::math {
 
+double SampleUniform(double lo, double hi, Rng& rng) {
+  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+}
+
 double SampleInverseGamma(double a, double b, Rng& rng) {
   if (!(std::isfinite(a) && a > 0.0) || !(std::isfinite(b) && b > 0.0)) {
     throw std::invalid_argument("SampleInverseGamma: shape a and scale b must be finite and > 0");

@@ -8,6 +8,10 @@
 
 namespace swarm::core::math {
 
+/// One draw of U[lo, hi) (requires lo < hi): lo + (hi - lo) u, with u the top 53 bits of one
+/// engine output scaled to [0, 1). Consumes exactly one engine output.
+double SampleUniform(double lo, double hi, Rng& rng);
+
 /// One draw of sigma^2 ~ InverseGamma(shape a, scale b), density
 /// p(s) = b^a / Gamma(a) s^(-a-1) exp(-b/s); drawn as 1 / Gamma(shape a, rate b).
 /// Mean b/(a-1) for a > 1. Requires a > 0 and b > 0 (throws std::invalid_argument otherwise).
