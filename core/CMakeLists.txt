@@ -7,6 +7,10 @@ bnl_folder_library(bnl_core_envs ${core}/envs DEPS bnl_core_math)
 # The classic-control envs replay Gymnasium episodes bit for bit: no fused multiply-adds
 # (../shared/specs/envs.md, "Bit-exactness" 3).
 target_compile_options(bnl_core_envs PRIVATE -ffp-contract=off)
+# GCC 12.2's SLP vectorizer drops the float32 rounding in a pair of stores like
+# `s = {double(float(p)), double(float(v))}` (seen in MountainCarContinuous, which stores its
+# state as float32; also at -O2). Without SLP vectorization the rounding is kept.
+target_compile_options(bnl_core_envs PRIVATE $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 bnl_folder_library(bnl_core_control ${core}/control DEPS Eigen3::Eigen bnl_core_math)
 bnl_folder_library(bnl_core_config ${core}/config DEPS bnl_core_control)
 bnl_folder_library(bnl_core_formation ${core}/formation DEPS bnl_core_config bnl_core_control bnl_core_math
