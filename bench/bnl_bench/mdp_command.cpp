@@ -33,6 +33,14 @@ core::math::CategoricalSupport SupportFor(const std::string& env) {
     // +1 per step for at most 500 steps: returns in [1, 99.3]; margin for reward noise.
     s.v_min = -10.0;
     s.v_max = 110.0;
+  } else if (env == "Acrobot-v1") {
+    // -1 per step (0 on the terminating one) for at most 500 steps: returns in [-99.3, 0].
+    s.v_min = -110.0;
+    s.v_max = 10.0;
+  } else if (env == "MountainCar-v0") {
+    // -1 per step for at most 200 steps: returns in [-86.6, -1].
+    s.v_min = -100.0;
+    s.v_max = 10.0;
   }
   return s;
 }

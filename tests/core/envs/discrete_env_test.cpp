@@ -1,0 +1,61 @@
+// The DiscreteEnv registry and dispatch: every registered id, its sizes, threshold and state.
+#include "core/envs/discrete_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace swarm::core::envs {
+namespace {
+
+struct Expected {
+  std::string name;
+  int obs_dim;
+  int num_actions;
+  double threshold;
+  std::vector<std::string_view> fields;
+};
+
+TEST(DiscreteEnvTest, RegistersTheGymnasiumIdsWithTheirSizes) {
+  const std::vector<Expected> all = {
+      {"CartPole-v1", 4, 2, 475.0, {"x", "x_dot", "theta", "theta_dot"}},
+      {"Acrobot-v1", 6, 3, -100.0, {"theta1", "theta2", "dtheta1", "dtheta2"}},
+      {"MountainCar-v0", 2, 3, -110.0, {"position", "velocity"}},
+  };
+  for (const Expected& e : all) {
+    std::optional<DiscreteEnv> env = MakeDiscreteEnv(e.name);
+    ASSERT_TRUE(env.has_value()) << e.name;
+    EXPECT_NE(std::string(DiscreteEnvNames()).find(e.name), std::string::npos);
+    EXPECT_EQ(ObsDim(*env), e.obs_dim) << e.name;
+    EXPECT_EQ(NumActions(*env), e.num_actions) << e.name;
+    EXPECT_EQ(RewardThreshold(*env), e.threshold) << e.name;
+    const std::span<const std::string_view> fields = StateFields(*env);
+    EXPECT_EQ(std::vector<std::string_view>(fields.begin(), fields.end()), e.fields) << e.name;
+
+    math::Rng rng(1);
+    EXPECT_EQ(Reset(*env, rng).size(), e.obs_dim);
+    const Eigen::VectorXd start = Eigen::VectorXd::LinSpaced(
+        static_cast<Eigen::Index>(e.fields.size()), -0.3, 0.02);
+    SetStateVector(*env, start);
+    EXPECT_EQ(StateVector(*env), start) << e.name;
+    EXPECT_EQ(Step(*env, 0).observation.size(), e.obs_dim);
+    EXPECT_THROW(Step(*env, e.num_actions), std::invalid_argument) << e.name;
+    EXPECT_THROW(SetStateVector(*env, Eigen::VectorXd::Zero(7)), std::invalid_argument);
+  }
+  EXPECT_FALSE(MakeDiscreteEnv("Pendulum-v1").has_value());
+  EXPECT_FALSE(MakeDiscreteEnv("cartpole-v1").has_value());
+}
+
+TEST(DiscreteEnvTest, SetStateVectorRestartsTheTimeLimit) {
+  DiscreteEnv env = *MakeDiscreteEnv("MountainCar-v0");
+  SetStateVector(env, Eigen::Vector2d(-0.5, 0.0));
+  for (int k = 1; k < 200; ++k) ASSERT_FALSE(Step(env, 1).truncated) << k;
+  EXPECT_TRUE(Step(env, 1).truncated);
+  SetStateVector(env, Eigen::Vector2d(-0.5, 0.0));
+  EXPECT_FALSE(Step(env, 1).truncated);
+}
+
+}  // namespace
+}  // namespace swarm::core::envs
