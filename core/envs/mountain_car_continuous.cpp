@@ -53,8 +53,7 @@ Eigen::VectorXd MountainCarContinuous::StateVector() const {
   return Eigen::Vector2d(state_.position, state_.velocity);
 }
 
-void MountainCarContinuous::SetStateVector(const Eigen::Ref<const Eigen::VectorXd>& v,
-                                           int steps) {
+void MountainCarContinuous::SetStateVector(const Eigen::Ref<const Eigen::VectorXd>& v, int steps) {
   CheckStateSize(v, kStateDim, "MountainCarContinuous");
   SetState({v(0), v(1)}, steps);
 }

@@ -12,11 +12,11 @@ namespace swarm::core::envs {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kG = 10.0;  // [m/s^2]
-constexpr double kM = 1.0;   // [kg]
-constexpr double kL = 1.0;   // [m]
-constexpr double kDt = 0.05;        // [s]
-constexpr double kMaxSpeed = 8.0;   // [rad/s]
+constexpr double kG = 10.0;        // [m/s^2]
+constexpr double kM = 1.0;         // [kg]
+constexpr double kL = 1.0;         // [m]
+constexpr double kDt = 0.05;       // [s]
+constexpr double kMaxSpeed = 8.0;  // [rad/s]
 
 }  // namespace
 

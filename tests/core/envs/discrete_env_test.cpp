@@ -36,8 +36,8 @@ TEST(DiscreteEnvTest, RegistersTheGymnasiumIdsWithTheirSizes) {
 
     math::Rng rng(1);
     EXPECT_EQ(Reset(*env, rng).size(), e.obs_dim);
-    const Eigen::VectorXd start = Eigen::VectorXd::LinSpaced(
-        static_cast<Eigen::Index>(e.fields.size()), -0.3, 0.02);
+    const Eigen::VectorXd start =
+        Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(e.fields.size()), -0.3, 0.02);
     SetStateVector(*env, start);
     EXPECT_EQ(StateVector(*env), start) << e.name;
     EXPECT_EQ(Step(*env, 0).observation.size(), e.obs_dim);

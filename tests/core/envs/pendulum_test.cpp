@@ -100,8 +100,7 @@ TEST(PendulumTest, NeverTerminatesAndTruncatesAt200) {
 TEST(PendulumTest, RejectsNonFiniteOrWronglySizedActions) {
   Pendulum env;
   EXPECT_THROW(env.Step(Torque(std::numeric_limits<double>::quiet_NaN())), std::invalid_argument);
-  EXPECT_THROW(env.Step(Torque(-std::numeric_limits<double>::infinity())),
-               std::invalid_argument);
+  EXPECT_THROW(env.Step(Torque(-std::numeric_limits<double>::infinity())), std::invalid_argument);
   EXPECT_THROW(env.Step(Eigen::VectorXd::Zero(0)), std::invalid_argument);
   EXPECT_THROW(Pendulum(PendulumConfig{0.0}), std::invalid_argument);
   EXPECT_THROW(Pendulum(PendulumConfig{-0.01}), std::invalid_argument);
