@@ -1,5 +1,5 @@
 // bnl-bench: the paper's experiments from the command line. Subcommands: bandit (paper §VII-A),
-// mdp (§VII-B), orca (the ORCA collision-avoidance benchmark).
+// mdp (§VII-B), orca (the ORCA collision-avoidance benchmark), rollout (replay an env episode).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include "bench/bnl_bench/bandit_command.hpp"
 #include "bench/bnl_bench/mdp_command.hpp"
 #include "bench/bnl_bench/orca_command.hpp"
+#include "bench/bnl_bench/rollout_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"bnl-bench: reproduce the BNL/IDS paper's experiments"};
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
   CLI::App* mdp_cmd = swarm::bench::AddMdpCommand(app, &mdp);
   swarm::bench::OrcaOptions orca;
   CLI::App* orca_cmd = swarm::bench::AddOrcaCommand(app, &orca);
+  swarm::bench::RolloutOptions rollout;
+  CLI::App* rollout_cmd = swarm::bench::AddRolloutCommand(app, &rollout);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -27,6 +30,7 @@ int main(int argc, char** argv) {
     if (bandit_cmd->parsed()) return swarm::bench::RunBanditCommand(bandit);
     if (mdp_cmd->parsed()) return swarm::bench::RunMdpCommand(mdp);
     if (orca_cmd->parsed()) return swarm::bench::RunOrcaCommand(orca);
+    if (rollout_cmd->parsed()) return swarm::bench::RunRolloutCommand(rollout);
   } catch (const swarm::bench::UsageError& e) {
     std::cerr << "bnl-bench: " << e.what() << "\n";
     return 2;
