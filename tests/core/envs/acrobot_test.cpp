@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 
@@ -144,7 +146,8 @@ TEST(AcrobotTest, ResetDrawsSmallFloat32States) {
       const double x = a.StateVector()(i);
       EXPECT_GE(x, -0.1);
       EXPECT_LT(x, 0.1);
-      EXPECT_EQ(x, static_cast<double>(static_cast<float>(x)));
+      // A float32 value: the low 29 of the 52 mantissa bits are zero (|x| is a normal float).
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(x) & ((std::uint64_t{1} << 29) - 1), 0u) << x;
     }
   }
 }
