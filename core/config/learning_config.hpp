@@ -1,7 +1,7 @@
 #pragma once
 /// Configuration of the learned formation policy (paper §VI, §VII-D) and of its central learner:
 /// observation, network, learner schedule, exploration, checkpoints. YAML section `learning`;
-/// every scalar field is declared once in LearningFields() (key, unit, range, meaning).
+/// every field's key, unit, range and meaning are declared once in learning_schema.hpp.
 
 #include <cstdint>
 #include <optional>
@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "core/config/config_issue.hpp"
-#include "core/config/field_spec.hpp"
 
 namespace swarm::core::config {
 
@@ -81,10 +80,7 @@ struct LearningConfig {
   int async_publish_every_steps{200};
 };
 
-/// The table of LearningConfig's scalar fields (everything but the enums and hidden_sizes).
-const std::vector<FieldSpec<LearningConfig>>& LearningFields();
-
-/// All problems, paths "learning.*".
+/// All problems, paths "learning.*": the schema's ranges, then the cross-field rules.
 ConfigIssues Validate(const LearningConfig& config);
 
 }  // namespace swarm::core::config

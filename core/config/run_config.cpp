@@ -1,20 +1,14 @@
 #include "core/config/run_config.hpp"
 
-#include <cmath>
 #include <string>
+
+#include "core/config/field_check.hpp"
+#include "core/config/run_schema.hpp"
 
 namespace swarm::core::config {
 
-namespace {
-
-constexpr PolicyKind kAllPolicies[] = {PolicyKind::kConsensus, PolicyKind::kScripted,
-                                       PolicyKind::kOrca,      PolicyKind::kBnlIds,
-                                       PolicyKind::kBnlTs,     PolicyKind::kDqn};
-
-}  // namespace
-
 std::optional<PolicyKind> PolicyKindFromName(std::string_view name) {
-  for (PolicyKind k : kAllPolicies) {
+  for (PolicyKind k : kPolicyKinds) {
     if (PolicyKindName(k) == name) return k;
   }
   return std::nullopt;
@@ -75,37 +69,26 @@ std::string_view NetworkIsolationName(NetworkIsolation isolation) {
 
 ConfigIssues Validate(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
-  auto require = [&issues](bool ok, const char* field, const std::string& message) {
-    if (!ok) issues.push_back({field, message});
-  };
-  require(c.run.episodes > 0 && c.run.episodes <= kMaxEpisodes, "run.episodes",
-          "must be in 1.." + std::to_string(kMaxEpisodes));
-  const ConfigIssues learning = Validate(c.learning);
-  issues.insert(issues.end(), learning.begin(), learning.end());
-  const RuntimeConfig& r = c.runtime;
-  require(std::isfinite(r.tick_hz) && r.tick_hz > 0.0 && r.tick_hz <= kMaxTickHz,
-          "runtime.tick_hz", "must be in (0, 100000]");
-  require(r.command_timeout_ms > 0 && r.command_timeout_ms <= kMaxTimeoutMs,
-          "runtime.command_timeout_ms", "must be in 1..3600000");
-  require(r.neighbour_timeout_ms > 0 && r.neighbour_timeout_ms <= kMaxTimeoutMs,
-          "runtime.neighbour_timeout_ms", "must be in 1..3600000");
+  for (const ConfigIssues& more :
+       {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
+        CheckFields(c.security, "security.")}) {
+    issues.insert(issues.end(), more.begin(), more.end());
+  }
   // An agent must give up on a neighbour before the world gives up on the agent.
-  require(r.neighbour_timeout_ms < r.command_timeout_ms, "runtime.neighbour_timeout_ms",
-          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")");
-  require(std::isfinite(r.discovery_timeout_s) && r.discovery_timeout_s > 0.0 &&
-              r.discovery_timeout_s <= kMaxDiscoveryTimeoutS,
-          "runtime.discovery_timeout_s", "must be in (0, 3600]");
-  require(r.test_loss_per_mille >= 0 && r.test_loss_per_mille <= 1000,
-          "runtime.test_loss_per_mille", "must be in 0..1000");
-  if (r.domain_id) {
-    require(*r.domain_id >= 0 && *r.domain_id <= 230, "runtime.domain_id",
-            "must be auto or in 0..230");
+  const RuntimeConfig& r = c.runtime;
+  if (r.neighbour_timeout_ms >= r.command_timeout_ms) {
+    issues.push_back(
+        {"runtime.neighbour_timeout_ms",
+         "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")"});
   }
   const int participants = ParticipantCount(c.scenario);
-  require(participants <= kMaxParticipants, "scenario.formations",
-          std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
-              " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
-              std::to_string(kMaxParticipants) + " unicast discovery allows");
+  if (participants > kMaxParticipants) {
+    issues.push_back(
+        {"scenario.formations",
+         std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
+             " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
+             std::to_string(kMaxParticipants) + " unicast discovery allows"});
+  }
   return issues;
 }
 

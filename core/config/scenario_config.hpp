@@ -2,7 +2,7 @@
 /// Scenario configuration: everything the world and the agents need to know about a task.
 ///
 /// Plain structs with in-class defaults (STYLE.md principle 2). The YAML keys are exactly the
-/// member names (orchestrator/config_loader.hpp), so units are in the names. Frames: the world
+/// member names (scenario_schema.hpp, docs/config.md), so units are in the names. Frames: the world
 /// frame has its origin at the arena centre, x to the right, y up; headings in rad from +x.
 
 #include <Eigen/Core>

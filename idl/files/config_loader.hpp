@@ -2,7 +2,9 @@
 /// Loads a run config from YAML (yaml-cpp) strictly: every key must be known, every value of the
 /// right type, and the result must pass core::config::Validate. Missing keys take the in-class
 /// defaults except the required ones: `scenario`, `scenario.formations` and each formation's
-/// `robots`. The YAML keys are the struct member names of core/config/*.hpp.
+/// `robots`. The YAML keys are the struct member names of core/config/*.hpp. Reading and dumping
+/// walk the one schema of core/config/run_schema.hpp (docs/config.md lists every key), so a
+/// field cannot be read but not written, or the other way round.
 
 #include <filesystem>
 #include <stdexcept>
@@ -35,8 +37,13 @@ core::config::RunConfig LoadRunConfig(const std::filesystem::path& path);
 /// Same from YAML text; `file` is only used in messages.
 core::config::RunConfig ParseRunConfig(const std::string& yaml_text, const std::string& file);
 
+/// ParseRunConfig without Validate: YAML syntax, known and required keys and value types only
+/// (idl/files/config_reader.cpp). Throws ConfigError like ParseRunConfig.
+core::config::RunConfig ReadRunConfig(const std::string& yaml_text, const std::string& file);
+
 /// The resolved config as YAML (all keys, defaults filled in); ParseRunConfig(DumpRunConfig(c))
-/// gives back c. Doubles are written with 17 significant digits.
+/// gives back c for every c that passes Validate (idl/files/config_writer.cpp). Doubles are
+/// written as the shortest text that reads back exactly.
 std::string DumpRunConfig(const core::config::RunConfig& config);
 
 }  // namespace swarm::runfiles
