@@ -98,6 +98,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App* validate = app.add_subcommand("validate", "check a run config and exit");
   validate->add_option("config", o.config, "run config (YAML)")->required();
 
+  CLI::App* reference = app.add_subcommand(
+      "config-reference", "print the run config reference (docs/config.md) from the schema");
+
   try {
     app.parse(argc, argv);
     if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
@@ -107,9 +110,10 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  cmd.verb = validate->parsed() ? CliCommand::Verb::kValidate
-             : eval->parsed()   ? CliCommand::Verb::kEval
-                                : CliCommand::Verb::kRun;
+  cmd.verb = validate->parsed()    ? CliCommand::Verb::kValidate
+             : reference->parsed() ? CliCommand::Verb::kConfigReference
+             : eval->parsed()      ? CliCommand::Verb::kEval
+                                   : CliCommand::Verb::kRun;
   return cmd;
 }
 

@@ -6,6 +6,7 @@
 ///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
 ///             [--episodes N] [--seed N] [--progress ...]
 ///   swarm validate CONFIG
+///   swarm config-reference      (prints docs/config.md, generated from the config schema)
 ///
 /// Every value is checked before anything is created or started; a bad one exits 2 with one line
 /// naming the option and the problem. --out names a folder that is created if missing; an
@@ -39,7 +40,7 @@ struct RunOptions {
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval };
+  enum class Verb { kRun, kValidate, kEval, kConfigReference };
   Verb verb{Verb::kRun};
   RunOptions options;
 };

@@ -1,4 +1,5 @@
-// swarm: the orchestrator CLI. `swarm validate CONFIG` checks a config; `swarm run CONFIG --out
+// swarm: the orchestrator CLI. `swarm validate CONFIG` checks a config; `swarm config-reference`
+// prints the config reference (docs/config.md) generated from the schema; `swarm run CONFIG --out
 // DIR` resolves it, writes the run folder and runs it in process or over DDS (one process per
 // robot, plus the learner for a learned policy); `swarm run --resume RUN_DIR` continues a
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
@@ -15,6 +16,7 @@
 #include <iostream>
 #include <variant>
 
+#include "core/config/config_reference.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "idl/files/config_loader.hpp"
 #include "learner/checkpoint.hpp"
@@ -149,6 +151,10 @@ int main(int argc, char** argv) {
   if (const int* code = std::get_if<int>(&parsed)) return *code;
   const orch::CliCommand& cmd = std::get<orch::CliCommand>(parsed);
   try {
+    if (cmd.verb == orch::CliCommand::Verb::kConfigReference) {
+      std::cout << swarm::core::config::ConfigReferenceMarkdown();
+      return 0;
+    }
     if (cmd.verb == orch::CliCommand::Verb::kValidate) {
       rf::LoadRunConfig(cmd.options.config);
       std::cout << cmd.options.config.string() << ": ok\n";
