@@ -74,9 +74,12 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   if (!large) {
     // A lost packet is repaired after the writer's next heartbeat and the reader's NACK delay
     // (100 ms each by default): 1 % loss cut a lockstep run from 2877 to 27 ticks/s and
-    // neighbour states came too late; at 10 ms each it ran at 150-171 ticks/s and 3 of 4 runs
-    // were byte for byte the lossless one (docs/benchmarks_faults.md).
-    xml += "<HeartbeatInterval>10ms</HeartbeatInterval><NackDelay>10ms</NackDelay>";
+    // neighbour states came too late; at 10 ms each it ran at 150-171 ticks/s. Capping the
+    // heartbeat back-off (Cyclone doubles the interval while a reader stays silent, up to 8 s)
+    // at 20 ms took it to 250-275 ticks/s (docs/benchmarks_faults.md).
+    xml +=
+        "<HeartbeatInterval min=\"5ms\" minsched=\"10ms\" max=\"20ms\">10ms</HeartbeatInterval>"
+        "<NackDelay>10ms</NackDelay>";
   } else {
     // Without multicast the built-in writers heartbeat every peer; packets grow like N^2 and a
     // full delivery queue silently drops discovery samples (DDS.md, measured at N = 100).

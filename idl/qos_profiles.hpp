@@ -2,6 +2,7 @@
 /// QoS of every swarm topic (DESIGN.md section 3), spelled out in one place. Readers and writers
 /// of a topic use the same profile, so requested/offered QoS always match.
 
+#include <chrono>
 #include <cstdint>
 
 #include "idl/entities.hpp"
@@ -10,6 +11,12 @@
 
 namespace swarm::wire {
 
+
+/// The lockstep samples of a tick (world_state, agent_state, command) are written again every
+/// kResendAfter while their answer is missing (world_sim/world_node.hpp, "Resend"): under packet
+/// loss Cyclone 0.10 sometimes repaired a lost sample only when its writer wrote again. Typical
+/// repairs take 10-40 ms here with the small-run heartbeat settings (idl/cyclone_config.cpp).
+inline constexpr auto kResendAfter = std::chrono::milliseconds(50);
 
 /// swarm/world_state: reliable, volatile, keep-last 2 (one tick in flight plus the next).
 Qos WorldStateQos();

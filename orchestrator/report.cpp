@@ -47,6 +47,7 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
         {"missed_neighbour_states", r.dds->missed_neighbour_states},
         {"unresponsive_events", r.dds->unresponsive_events},
         {"dropped_samples", r.dds->dropped_samples},
+        {"world_state_resends", r.dds->world_state_resends},
         {"safe_hold_robots", r.dds->safe_hold_robots},
         {"hung_agents_killed", r.dds->hung_agents_killed},
         {"network_isolation", r.dds->network_isolation},

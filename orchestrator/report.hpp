@@ -25,6 +25,7 @@ struct DdsFigures {
   /// safe hold at the end, and hung agents the orchestrator killed so they would be restarted.
   std::uint64_t unresponsive_events{0};
   std::uint64_t dropped_samples{0};  ///< refused as malformed or foreign (idl/provenance.hpp)
+  std::uint64_t world_state_resends{0};  ///< see idl/files/run_stats.hpp
   std::vector<int> safe_hold_robots;
   int hung_agents_killed{0};
   std::string network_isolation;  ///< "private network namespace", or where and why not

@@ -299,6 +299,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.missed_neighbour_states = stats.missed_neighbour_states;
   dds.unresponsive_events = stats.unresponsive_events;
   dds.dropped_samples = stats.dropped_samples;
+  dds.world_state_resends = stats.world_state_resends;
   dds.safe_hold_robots = stats.unresponsive_at_end;
   dds.hung_agents_killed = hung_killed;
   dds.mode = stats.mode;

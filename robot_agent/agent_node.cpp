@@ -147,14 +147,18 @@ bool AwaitReadiness(const AgentEndpoints& ep, wire::RunControlWatch& control,
 }
 
 // In-neighbours' agent_state(episode, tick), gathered until all arrived or the timeout passed.
+// Every wire::kResendAfter of waiting calls resend() (this agent's own state goes out again: a
+// neighbour may be waiting for it just as long).
+template <typename Resend>
 std::vector<cf::AgentState> GatherNeighbours(const AgentEndpoints& ep,
                                              const std::vector<int>& in_neighbours,
                                              std::uint64_t run_id, int episode, int tick,
-                                             std::chrono::milliseconds timeout) {
+                                             std::chrono::milliseconds timeout, Resend&& resend) {
   std::vector<cf::AgentState> states;
   if (!ep.agent_state_in) return states;
   std::vector<bool> have(in_neighbours.size(), false);
   const auto deadline = Clock::now() + timeout;
+  auto resend_at = Clock::now() + wire::kResendAfter;
   for (;;) {
     ep.agent_state_in->TakeAll([&](const swarm_wire_AgentState& m) {
       // States of earlier ticks are late leftovers of a timed-out tick: drop them.
@@ -169,7 +173,11 @@ std::vector<cf::AgentState> GatherNeighbours(const AgentEndpoints& ep,
     if (states.size() == in_neighbours.size()) return states;
     const auto now = Clock::now();
     if (now >= deadline) return states;
-    ep.neighbour_waitset.Wait(deadline - now);
+    if (now >= resend_at) {
+      resend();
+      resend_at = now + wire::kResendAfter;
+    }
+    ep.neighbour_waitset.Wait(std::min(deadline, resend_at) - now);
   }
 }
 
@@ -341,9 +349,20 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
   std::uint64_t commands = 0;
   std::vector<cf::WorldSnapshot> snapshots;
   std::vector<int> awaited;
+  // This agent's answer to the newest tick, written again while no newer tick comes (the resend
+  // rule of world_node.hpp); the copy reports no refused samples, so nothing counts twice.
+  std::optional<swarm_wire_AgentState> sent_state;
+  std::optional<swarm_wire_Command> sent_command;
+  std::uint64_t resends = 0;
+  const auto resend = [&] {
+    if (sent_state) ep.agent_state_out->Write(*sent_state);
+    if (sent_command) ep.command.Write(*sent_command);
+    ++resends;
+  };
   for (;;) {
-    ep.control_waitset.Wait(std::chrono::seconds(1));
+    const bool woke = ep.control_waitset.Wait(wire::kResendAfter);
     if (control.StopReceived()) break;
+    if (!woke && sent_command) resend();
     snapshots.clear();
     bool run_end = false;
     ep.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
@@ -374,14 +393,20 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
     // Only the newest world_state needs a command; older ones (after a stall) are skipped.
     if (snapshots.empty() || snapshots.back().end != cf::EpisodeEnd::kNone) continue;
     const cf::WorldSnapshot& snapshot = snapshots.back();
-    if (snapshot.episode == last_episode && snapshot.tick == last_tick) continue;
+    if (snapshot.episode == last_episode && snapshot.tick == last_tick) {
+      resend();  // the world wrote this tick again: some answer of it did not arrive
+      continue;
+    }
     if (link && snapshot.episode != last_episode) link->AwaitModelFor(snapshot.episode, ep);
     last_episode = snapshot.episode;
     last_tick = snapshot.tick;
 
+    sent_command.reset();
+    sent_state.reset();
     if (ep.agent_state_out) {
-      ep.agent_state_out->Write(wire::ToWire(AgentStateFromSnapshot(snapshot, options.robot_id),
-                                             options.run_id, snapshot.episode));
+      sent_state = wire::ToWire(AgentStateFromSnapshot(snapshot, options.robot_id),
+                                options.run_id, snapshot.episode);
+      ep.agent_state_out->Write(*sent_state);
     }
     // A neighbour the world flags held is not answering: nobody waits for its state.
     awaited.clear();
@@ -391,12 +416,14 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
     }
     const std::vector<cf::AgentState> neighbours = GatherNeighbours(
         ep, awaited, options.run_id, snapshot.episode, snapshot.tick,
-        snapshot.tick == 0 ? first_tick_timeout : neighbour_timeout);
+        snapshot.tick == 0 ? first_tick_timeout : neighbour_timeout, resend);
     cf::Command command = agent.Act(snapshot, neighbours);
     const std::uint64_t dropped = world_filter.Dropped() + control.Refused();
     command.dropped_samples = static_cast<std::uint32_t>(dropped - dropped_reported);
     dropped_reported = dropped;
-    ep.command.Write(wire::ToWire(command, options.run_id, snapshot.episode));
+    sent_command = wire::ToWire(command, options.run_id, snapshot.episode);
+    ep.command.Write(*sent_command);
+    sent_command->dropped_samples = 0;
     ++commands;
     if (link) link->Collect(snapshot.episode, /*episode_over=*/false);
   }
@@ -404,10 +431,12 @@ int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& 
     link->Drain();
     link->Report();
   }
-  spdlog::info("agent {}: done, {} commands, {} missing neighbour states, {} world_state samples "
-               "refused ({} malformed, {} from another writer), {} run_control samples refused",
-               options.robot_id, commands, agent.MissingNeighbours(), world_filter.Dropped(),
-               world_filter.Malformed(), world_filter.Foreign(), control.Refused());
+  spdlog::info("agent {}: done, {} commands ({} resends), {} missing neighbour states, {} "
+               "world_state samples refused ({} malformed, {} from another writer), {} "
+               "run_control samples refused",
+               options.robot_id, commands, resends, agent.MissingNeighbours(),
+               world_filter.Dropped(), world_filter.Malformed(), world_filter.Foreign(),
+               control.Refused());
   return 0;
 }
 

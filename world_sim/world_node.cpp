@@ -301,12 +301,18 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
                         : sync_learning && snapshot.tick == 0 ? model_timeout
                                                               : command_timeout;
       const auto deadline = realtime && !first_after_recovery ? next_tick : published + wait;
+      auto resend_at = published + wire::kResendAfter;
       for (;;) {
         inbox.Drain(ep);
         if (inbox.AllReceived(live) || control.StopReceived()) break;
         const auto now = Clock::now();
         if (now >= deadline) break;
-        ep.waitset.Wait(deadline - now);
+        if (now >= resend_at) {
+          ep.world_state.Write(msg.msg());
+          ++stats.world_state_resends;
+          resend_at = now + wire::kResendAfter;
+        }
+        ep.waitset.Wait(std::min(deadline, resend_at) - now);
       }
       const double latency =
           std::chrono::duration<double, std::micro>(Clock::now() - published).count();

@@ -16,6 +16,12 @@
 /// command(k) of every live robot; a missing one is held (World::Step: safe hold) and counted,
 /// never waited on forever.
 ///
+/// Resend: while a live robot's command(k) is missing, world_state(k) is written again every
+/// 50 ms. Under packet loss Cyclone 0.10 sometimes left a lost sample unrepaired until the writer
+/// wrote again (seen at 1 % loss: an agent got world_state(k) and (k+1) together, 1 s late, so
+/// tick k was held); a fresh write repairs it. Agents answer a (episode, tick) once, so a resend
+/// changes no result (robot_agent/agent_node.hpp resends its own samples the same way).
+///
 /// Liveness: a robot that sent nothing at all (no command, not even a late one) for 2 ticks in a
 /// row is unresponsive: the barrier stops waiting for it, it stays in safe hold and world_state
 /// flags it `held`, so its neighbours do not wait for its agent_state either and the orchestrator
@@ -27,7 +33,9 @@
 /// with `recover`, the world continues at the first episode missing from episodes.csv, drops the
 /// partial rows of later ones, keeps the counters of logs/world_stats.json and skips the
 /// readiness announcements (the agents made them to the world that died); an episode cut short by
-/// a crash or STOP is played again (episodes are seeded) or not at all. Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
+/// a crash or STOP is played again (episodes are seeded) or not at all.
+///
+/// Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
 /// arrived by the next tick time are used. With a learned policy in sync mode the tick-0 commands
 /// of an episode may wait up to learning.sync_timeout_s: the agents first wait for the model
 /// version of the episode (learner/learner.hpp).

@@ -43,6 +43,9 @@ struct WorldRunStats {
   /// Samples refused as malformed or as from a writer not entitled to them (idl/provenance.hpp),
   /// by the world and, as their commands report, by the agents.
   std::uint64_t dropped_samples{0};
+  /// world_state samples written again because a live agent had not answered within
+  /// kResendAfter (world_node.hpp: a lost sample Cyclone was not repairing).
+  std::uint64_t world_state_resends{0};
   std::vector<int> unresponsive_at_end;
 };
 

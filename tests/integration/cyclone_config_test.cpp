@@ -56,7 +56,7 @@ TEST(CycloneConfig, LossInjectionIsOneInternalTestElement) {
   const std::string small = MakeCycloneConfig({.participants = 6, .loss_per_mille = 50});
   EXPECT_TRUE(Has(small, "<Test><XmitLossiness>50</XmitLossiness></Test></Internal>"));
   // Fast repair of lost packets.
-  EXPECT_TRUE(Has(small, "<HeartbeatInterval>10ms</HeartbeatInterval>"));
+  EXPECT_TRUE(Has(small, "max=\"20ms\">10ms</HeartbeatInterval>"));
   EXPECT_TRUE(Has(small, "<NackDelay>10ms</NackDelay>"));
   const std::string large = MakeCycloneConfig({.participants = 66, .loss_per_mille = 10});
   EXPECT_TRUE(Has(large, "<Test><XmitLossiness>10</XmitLossiness></Test></Internal>"));

@@ -1,8 +1,8 @@
 // Faults a real swarm meets, over loopback DDS (issue 8): a hung agent is detected, killed and
 // restarted while its robot is held safely; a killed world is restarted and the run still holds
 // every episode exactly once, byte for byte the undisturbed run; SIGINT leaves metrics.json of
-// the finished episodes, marked interrupted, over DDS and in process; under packet loss a run
-// finishes and any divergence from its in-process twin is counted.
+// the finished episodes, marked interrupted, over DDS and in process; under 1 % packet loss a
+// run is its in-process twin, and at 5 % any divergence from it is counted.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -129,9 +129,9 @@ TEST(SwarmFaults, SigintInProcessLeavesMetricsOfTheFinishedEpisodes) {
   ExpectInterruptedRunKeepsItsEpisodes("inproc");
 }
 
-// Packet loss (Cyclone's XmitLossiness on every process): the run finishes, and it is either
-// byte for byte its in-process twin or the counters say why not (a repair slower than a timeout
-// leaves a held command or a missed neighbour state behind). Bench: docs/benchmarks_faults.md.
+// Packet loss (Cyclone's XmitLossiness on every process): the run finishes. At 1 % it is byte
+// for byte its in-process twin with nothing held or missed (the resend rule of world_node.hpp);
+// at 5 % it is that twin, or the counters say why not. Bench: docs/benchmarks_faults.md.
 TEST(SwarmFaults, UnderPacketLossTheRunFinishesAndEveryDivergenceIsCounted) {
   const std::string dir = MakeTempDir("loss");
   const ProcessResult twin = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/inproc",
@@ -152,6 +152,10 @@ TEST(SwarmFaults, UnderPacketLossTheRunFinishesAndEveryDivergenceIsCounted) {
         ReadFile(out + "/trajectories.csv") == ReadFile(dir + "/inproc/trajectories.csv");
     const int counted =
         dds["held_commands"].get<int>() + dds["missed_neighbour_states"].get<int>();
+    if (per_mille == 10) {
+      EXPECT_TRUE(same) << dds.dump();
+      EXPECT_EQ(counted, 0) << dds.dump();
+    }
     EXPECT_TRUE(same || counted > 0) << per_mille << " per mille: the run parted from its twin "
                                      << "and no counter says so: " << dds.dump();
   }

@@ -95,7 +95,7 @@ TEST(SwarmProvenance, AStrangerWhoKnowsTheRunIdCannotEndStopOrSteerIt) {
   const std::string config = dir + "/shared.yaml";
   std::ofstream(config) << ReadFile(kSmall) << "\nruntime:\n  network_isolation: off\n";
   const std::string out = dir + "/dds";
-  Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes", "12",
+  Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes", "40",
                  "--seed", "3"});
   const auto deadline = std::chrono::steady_clock::now() + seconds(60);
   const RunIds ids = WaitForRunIds(out, seconds(60));
@@ -118,13 +118,13 @@ TEST(SwarmProvenance, AStrangerWhoKnowsTheRunIdCannotEndStopOrSteerIt) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(rounds, 10);
   const nlohmann::json m = ReadJson(out + "/metrics.json");
-  EXPECT_EQ(m["episodes"], 12);
+  EXPECT_EQ(m["episodes"], 40);
   EXPECT_EQ(m["agent_restarts"], 0);  // no agent crashed on the malformed samples
   EXPECT_GT(m["dds"]["dropped_samples"].get<int>(), 0);
   // Not steered: every episode ends at the goal, as in process (a robot driven round in
   // circles at full speed would not get there).
   const ProcessResult ref = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/inproc",
-                                        "--progress", "off", "--episodes", "12", "--seed", "3",
+                                        "--progress", "off", "--episodes", "40", "--seed", "3",
                                         "--transport", "inproc"},
                                        seconds(60));
   ASSERT_EQ(ref.exit_code, 0) << ref.output;

@@ -243,10 +243,8 @@ TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
   // ... and refuses its commands for robot 1: they are not from robot 1's writer.
   EXPECT_GT(m["dds"]["dropped_samples"].get<int>(), 0);
   EXPECT_EQ(m["dds"]["held_commands"], 0);
-  // The plugins report the foreign identity where the run keeps its logs: the world's handshake
-  // with it failed on the certificate.
-  const std::string world_log = ReadFile(out + "/logs/world.log");
-  EXPECT_NE(world_log.find("handshake"), std::string::npos) << world_log.substr(0, 3000);
+  // The plugins report the foreign identity where the run keeps its logs (whichever process's
+  // handshake with it failed first), and metrics.json counts those reports.
   EXPECT_GT(m["dds"]["security_handshake_failures"].get<int>(), 0);
   // Nothing of it reached the robots: the run is byte for byte its in-process twin.
   const ProcessResult twin =
