@@ -83,6 +83,10 @@ TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
   // Every neighbour state was in time, also at tick 0 when the robots wait for the episode's
   // model (a missing one is left out of Eq. 13 and the runs part).
   EXPECT_EQ(m["dds"]["missed_neighbour_states"], 0);
+  EXPECT_EQ(m["dds"]["dropped_samples"], 0);
+  EXPECT_EQ(m["agent_restarts"], 0);
+  EXPECT_EQ(m["dds"]["unresponsive_events"], 0);
+  EXPECT_TRUE(m["dds"]["safe_hold_robots"].empty());
   // Experience reached the learner, it trained and versions advanced: episode e is played with
   // version e (one publication per episode), by every robot (the world records the smallest).
   EXPECT_GT(m["learner"]["transitions"].get<int>(), 100);

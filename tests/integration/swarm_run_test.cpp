@@ -97,6 +97,11 @@ TEST(SwarmDds, TrajectoriesByteIdenticalToInproc) {
         << "a timed-out command breaks equivalence; the machine is overloaded";
     EXPECT_EQ(m["dds"]["missed_neighbour_states"], 0)
         << "a neighbour state that came too late breaks equivalence";
+    // The other honest counters: nothing refused, restarted, unresponsive or held at the end.
+    EXPECT_EQ(m["dds"]["dropped_samples"], 0);
+    EXPECT_EQ(m["agent_restarts"], 0);
+    EXPECT_EQ(m["dds"]["unresponsive_events"], 0);
+    EXPECT_TRUE(m["dds"]["safe_hold_robots"].empty());
     const std::string ta = ReadFile(dds + "/trajectories.csv");
     const std::string tb = ReadFile(inproc + "/trajectories.csv");
     EXPECT_GT(ta.size(), 100u);
