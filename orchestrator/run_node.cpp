@@ -6,8 +6,8 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
-#include <string>
 #include <optional>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -168,7 +168,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   cyclone.participants = LaunchedParticipants(config);
   cyclone.loss_per_mille = config.runtime.test_loss_per_mille;
   const int learner = LearnerIndex(config);
-  const int robots = core::config::RobotCount(config.scenario);
+  // The run's processes by role (= process name), and what each may do under DDS Security.
+  const std::vector<wire::ProcessGrant> grants =
+      wire::RunGrants(core::config::RobotCount(config.scenario), learner >= 0);
   // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
   std::optional<RunCredentials> credentials;
   const auto security_started = Clock::now();
@@ -176,8 +178,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
     // A resumed run gets new identities: the old ones belong to the run id that ended.
     std::filesystem::remove_all(job.out_dir / "security");
     std::filesystem::create_directories(job.out_dir / "logs");
-    credentials.emplace(job.out_dir / "security", claim.DomainId(),
-                        wire::RunGrants(robots, learner >= 0),
+    credentials.emplace(job.out_dir / "security", claim.DomainId(), grants,
                         job.out_dir / "logs" / "openssl.log");
   }
   const double security_setup_s =
@@ -202,12 +203,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   params.domain_id = claim.DomainId();
   params.run_id = run_id;
   params.launch_unix_ns = launch_ns;
-  params.cyclone_xml["world"] = xml_for("world");
-  for (int id = 0; id < robots; ++id) {
-    const std::string name = "agent_" + std::to_string(id);
-    params.cyclone_xml[name] = xml_for(name);
+  for (const wire::ProcessGrant& g : grants) {
+    if (g.role != "orchestrator") params.cyclone_xml[g.role] = xml_for(g.role);
   }
-  if (learner >= 0) params.cyclone_xml["learner"] = xml_for("learner");
   params.first_episode = job.first_episode;
   params.resume = job.resume;
   if (job.eval) params.serve_checkpoint = job.checkpoint_file;

@@ -44,7 +44,7 @@ struct TopicGrant {
 /// What one process may do, under the certificate subject `subject` (e.g.
 /// "O=bnl-swarm,CN=world": the subject as written in the permissions document).
 struct ProcessGrant {
-  std::string role;  ///< "orchestrator", "world", "agent_<i>", "learner"
+  std::string role;  ///< "orchestrator", "world", "agent_<i>", "learner": the process names
   std::string subject;
   std::vector<TopicGrant> publish;
   std::vector<TopicGrant> subscribe;
