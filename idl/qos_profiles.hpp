@@ -11,7 +11,6 @@
 
 namespace swarm::wire {
 
-
 /// The lockstep samples of a tick (world_state, agent_state, command) are written again every
 /// kResendAfter while their answer is missing (world_sim/world_node.hpp, "Resend"): under packet
 /// loss Cyclone 0.10 sometimes repaired a lost sample only when its writer wrote again. Typical

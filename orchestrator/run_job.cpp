@@ -112,10 +112,6 @@ RunJob PrepareEval(const RunOptions& o) {
   return job;
 }
 
-}  // namespace
-
-namespace {
-
 // DDS Security protects DDS traffic; an in-process run has none, and would silently not be what
 // the config asked for.
 RunJob RefuseInprocSecurity(RunJob job) {

@@ -173,16 +173,16 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
       wire::RunGrants(core::config::RobotCount(config.scenario), learner >= 0);
   // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
   std::optional<RunCredentials> credentials;
-  const auto security_started = Clock::now();
+  double security_setup_s = 0.0;
   if (config.security.enabled) {
+    const auto security_started = Clock::now();
     // A resumed run gets new identities: the old ones belong to the run id that ended.
     std::filesystem::remove_all(job.out_dir / "security");
     std::filesystem::create_directories(job.out_dir / "logs");
     credentials.emplace(job.out_dir / "security", claim.DomainId(), grants,
                         job.out_dir / "logs" / "openssl.log");
+    security_setup_s = std::chrono::duration<double>(Clock::now() - security_started).count();
   }
-  const double security_setup_s =
-      std::chrono::duration<double>(Clock::now() - security_started).count();
   const auto xml_for = [&](const std::string& role) {
     wire::CycloneConfigParams p = cyclone;
     if (credentials) p.security = credentials->For(role);

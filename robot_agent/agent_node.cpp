@@ -299,7 +299,6 @@ class LearningLink {
 
 }  // namespace
 
-
 int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& options) {
   const cf::ScenarioLayout layout = cf::BuildLayout(config.scenario);
   RobotAgent agent(config.scenario, options.robot_id,

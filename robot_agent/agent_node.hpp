@@ -16,12 +16,11 @@
 ///
 /// Neighbour exchange: one DDS partition per robot (wire::RobotPartition). Each agent writes its
 /// agent_state and its commands in its own partition and reads the agent_state partitions of its
-/// in-neighbours N_i only. The
-/// restriction is applied at discovery time, so a writer sends only to the readers of its
-/// out-neighbours and an agent is never woken by a non-neighbour. A content filter would keep
-/// every agent_state flowing to every agent (Cyclone 0.10 filters in the receiving reader),
-/// i.e. N^2 samples per tick, and a keyed-topic-per-robot design would multiply the endpoints
-/// that discovery has to announce.
+/// in-neighbours N_i only. The restriction is applied at discovery time, so a writer sends only
+/// to the readers of its out-neighbours and an agent is never woken by a non-neighbour. A
+/// content filter would keep every agent_state flowing to every agent (Cyclone 0.10 filters in
+/// the receiving reader), i.e. N^2 samples per tick, and a keyed-topic-per-robot design would
+/// multiply the endpoints that discovery has to announce.
 
 #include <cstdint>
 #include <filesystem>

@@ -73,7 +73,7 @@ void VisitFields(S& c, V& v) {
   v.Struct(c.run, Plain("run", "what to run: episodes, seed, policy"));
   v.Struct(c.learning, Plain("learning", "the learned policy and its central learner"));
   v.Struct(c.runtime, Plain("runtime", "DDS runtime (ignored by --transport inproc)"));
-  v.Struct(c.security, Plain("security", "DDS Security"));
+  v.Struct(c.security, Plain("security", "DDS Security (also --secure; --transport dds only)"));
 }
 
 }  // namespace swarm::core::config

@@ -94,8 +94,8 @@ TEST(SwarmSecurity, InprocRunRefusesSecure) {
 
 // What an intruder tried and what came of it.
 struct Attempt {
-  int writers_denied{0};       ///< endpoints its own access control refused to create
-  int writers_matched{0};      ///< of the ones created, those that reached a run process
+  int endpoints_denied{0};     ///< endpoints its own access control refused to create
+  int writers_matched{0};      ///< of the writers created, those that reached a run process
   int world_states_read{0};    ///< world_state samples of the run it received
   int samples_written{0};
 };
@@ -126,7 +126,7 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
     try {
       return create();
     } catch (const std::runtime_error&) {
-      ++a.writers_denied;
+      ++a.endpoints_denied;
       return nullptr;
     }
   };
@@ -153,10 +153,15 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
   std::vector<swarm_wire_BodyState> bodies(kRobots);
   for (int i = 0; i < kRobots; ++i) bodies[static_cast<std::size_t>(i)].id = i;
   const auto deadline = std::chrono::steady_clock::now() + duration;
+  // The tick to steer: the newest one it could read (tick 0 of episode 0 if it reads nothing).
+  swarm_wire_Command turn{1, run_id, 0, 0, 0.5, 0.6, -1, 0, 0, 0};
   while (std::chrono::steady_clock::now() < deadline) {
     if (watch) {
       watch->TakeAll([&](const swarm_wire_WorldState& m) {
-        if (m.run_id == run_id) ++a.world_states_read;
+        if (m.run_id != run_id) return;
+        ++a.world_states_read;
+        turn.episode = m.episode;
+        turn.tick = m.tick;
       });
     }
     if (stop) {
@@ -171,7 +176,6 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
       end->Write(m);
       ++a.samples_written;
     }
-    const swarm_wire_Command turn{1, run_id, 0, 0, 0.5, 0.6, -1, 0, 0, 0};
     for (auto* w : {steer_other.get(), steer_own.get()}) {
       if (w != nullptr) {
         w->Write(turn);
@@ -227,14 +231,14 @@ TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Strangers: every sample written, nothing matched, nothing read.
   for (const Attempt* a : {&bare, &foreign}) {
-    EXPECT_EQ(a->writers_denied, 0);
+    EXPECT_EQ(a->endpoints_denied, 0);
     EXPECT_GT(a->samples_written, 20);
     EXPECT_EQ(a->writers_matched, 0);
     EXPECT_EQ(a->world_states_read, 0);
   }
   // The insider may read world_state and write robot 0's partition, nothing else: its own
   // access control refuses the STOP, RunEnd and robot-1-partition writers.
-  EXPECT_EQ(insider.writers_denied, 3);
+  EXPECT_EQ(insider.endpoints_denied, 3);
   EXPECT_GT(insider.world_states_read, 0);
   EXPECT_EQ(insider.writers_matched, 1);  // robot 0's partition: the world reads it ...
   const nlohmann::json m = ReadJson(out + "/metrics.json");
