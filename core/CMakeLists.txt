@@ -4,6 +4,10 @@ set(core ${PROJECT_SOURCE_DIR}/core)
 bnl_folder_library(bnl_core_math ${core}/math DEPS Eigen3::Eigen)
 bnl_folder_library(bnl_core_learning ${core}/learning DEPS bnl_core_math)
 bnl_folder_library(bnl_core_envs ${core}/envs DEPS bnl_core_math)
+# LunarLander-v2 (core/envs/lunar_lander.cpp) runs on Debian's Box2D 2.4; private: no Box2D
+# header leaves the envs library.
+find_package(box2d 2.4 REQUIRED CONFIG)
+target_link_libraries(bnl_core_envs PRIVATE box2d::box2d)
 # The classic-control envs replay Gymnasium episodes bit for bit: no fused multiply-adds
 # (../shared/specs/envs.md, "Bit-exactness" 3).
 target_compile_options(bnl_core_envs PRIVATE -ffp-contract=off)

@@ -41,6 +41,15 @@ core::math::CategoricalSupport SupportFor(const std::string& env) {
     // -1 per step for at most 200 steps: returns in [-86.6, -1].
     s.v_min = -100.0;
     s.v_max = 10.0;
+  } else if (env.find("DoorKey-") != std::string::npos) {
+    // One reward in (0, 1) at the goal: returns in [0, 1); margin for reward noise.
+    s.v_min = -1.0;
+    s.v_max = 2.0;
+  } else if (env == "LunarLander-v2") {
+    // Shaping differences sum to at most ~ +-250 plus the +-100 terminal; discounted returns
+    // stay within about +-300.
+    s.v_min = -300.0;
+    s.v_max = 300.0;
   }
   return s;
 }

@@ -1,5 +1,8 @@
 #include "core/envs/discrete_env.hpp"
 
+#include <array>
+#include <string>
+
 namespace swarm::core::envs {
 namespace {
 
@@ -12,6 +15,13 @@ template <>
 constexpr double kThreshold<Acrobot> = -100.0;
 template <>
 constexpr double kThreshold<MountainCar> = -110.0;
+template <>
+constexpr double kThreshold<DoorKey> = 0.9;
+template <>
+constexpr double kThreshold<LunarLander> = 200.0;
+
+// DoorKey sizes MiniGrid registers.
+constexpr std::array<int, 4> kDoorKeySizes{5, 6, 8, 16};
 
 }  // namespace
 
@@ -19,10 +29,20 @@ std::optional<DiscreteEnv> MakeDiscreteEnv(std::string_view name) {
   if (name == "CartPole-v1") return CartPole{};
   if (name == "Acrobot-v1") return Acrobot{};
   if (name == "MountainCar-v0") return MountainCar{};
+  if (name == "LunarLander-v2") return LunarLander{};
+  for (int n : kDoorKeySizes) {
+    const std::string grid = std::to_string(n) + "x" + std::to_string(n);
+    if (name == "DoorKey-" + grid || name == "MiniGrid-DoorKey-" + grid + "-v0") {
+      return DoorKey(n);
+    }
+  }
   return std::nullopt;
 }
 
-std::string_view DiscreteEnvNames() { return "CartPole-v1, Acrobot-v1, MountainCar-v0"; }
+std::string_view DiscreteEnvNames() {
+  return "CartPole-v1, Acrobot-v1, MountainCar-v0, LunarLander-v2, DoorKey-5x5, DoorKey-6x6, "
+         "DoorKey-8x8, DoorKey-16x16 (also as MiniGrid-DoorKey-NxN-v0)";
+}
 
 int ObsDim(const DiscreteEnv& env) {
   return std::visit([](const auto& e) { return std::decay_t<decltype(e)>::kObsDim; }, env);

@@ -48,6 +48,31 @@ TEST(DiscreteEnvTest, RegistersTheGymnasiumIdsWithTheirSizes) {
   EXPECT_FALSE(MakeDiscreteEnv("cartpole-v1").has_value());
 }
 
+TEST(DiscreteEnvTest, RegistersDoorKeyAndLunarLander) {
+  for (const char* name : {"DoorKey-5x5", "MiniGrid-DoorKey-5x5-v0", "DoorKey-6x6", "DoorKey-8x8",
+                           "MiniGrid-DoorKey-16x16-v0", "LunarLander-v2"}) {
+    std::optional<DiscreteEnv> env = MakeDiscreteEnv(name);
+    ASSERT_TRUE(env.has_value()) << name;
+    const bool door_key = std::holds_alternative<DoorKey>(*env);
+    EXPECT_EQ(ObsDim(*env), door_key ? 15 : 8) << name;
+    EXPECT_EQ(NumActions(*env), door_key ? 7 : 4) << name;
+    EXPECT_EQ(RewardThreshold(*env), door_key ? 0.9 : 200.0) << name;
+    EXPECT_EQ(StateFields(*env).size(), door_key ? 10u : 36u) << name;
+    math::Rng rng(2);
+    EXPECT_EQ(Reset(*env, rng).size(), ObsDim(*env));
+    const Eigen::VectorXd state = StateVector(*env);
+    DiscreteEnv copy = *env;
+    SetStateVector(copy, state);
+    EXPECT_EQ(StateVector(copy), state) << name;
+    EXPECT_EQ(Step(copy, 0).observation.size(), ObsDim(*env));
+    EXPECT_THROW(Step(*env, NumActions(*env)), std::invalid_argument) << name;
+  }
+  EXPECT_EQ(std::get<DoorKey>(*MakeDiscreteEnv("DoorKey-8x8")).Size(), 8);
+  EXPECT_EQ(std::get<DoorKey>(*MakeDiscreteEnv("MiniGrid-DoorKey-16x16-v0")).Size(), 16);
+  EXPECT_FALSE(MakeDiscreteEnv("DoorKey-7x7").has_value());
+  EXPECT_FALSE(MakeDiscreteEnv("LunarLander-v3").has_value());
+}
+
 TEST(DiscreteEnvTest, SetStateVectorRestartsTheTimeLimit) {
   DiscreteEnv env = *MakeDiscreteEnv("MountainCar-v0");
   SetStateVector(env, Eigen::Vector2d(-0.5, 0.0));
