@@ -1,6 +1,7 @@
 #include "core/envs/door_key.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
