@@ -81,7 +81,9 @@ void SetMotion(const BodyState& s, bool awake, b2Body* body) {
 }
 
 // Sets game_over when anything touches the lander body, and each leg's ground contact on the
-// begin and end of its contacts (Gymnasium's ContactDetector).
+// begin and end of its contacts (Gymnasium's ContactDetector). A flag, not a count, as there: a
+// leg sliding onto the next terrain edge begins that contact before the old one ends (Box2D
+// puts new contacts first in its list), so the flag clears while the leg still touches.
 class ContactFlags : public b2ContactListener {
  public:
   b2Body* lander{nullptr};

@@ -20,7 +20,8 @@
 /// Reward: shaping = -100 |(s0, s1)| - 100 |(s2, s3)| - 100 |s4| + 10 s6 + 10 s7; reward = shaping
 /// - previous shaping - 0.3 (main engine fired) - 0.03 (side engine fired); -100 and terminated
 /// when the lander body touched the ground or |s0| >= 1; +100 and terminated when the lander
-/// body is asleep (Box2D's sleep rule; overrides the crash). Truncated at 1000 steps.
+/// body is asleep (Box2D's sleep rule; overrides the crash). Truncated at 1000 steps. A leg's
+/// contact flag is Gymnasium's: set on the begin, cleared on the end of any of its contacts.
 ///
 /// Randomness: Reset draws from the caller's Rng the 12 terrain heights ~ U[0, H/2), the initial
 /// push (two components ~ U[-1000, 1000) N, acting during the first world step) and a 53-bit
