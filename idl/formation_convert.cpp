@@ -101,7 +101,8 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             command.action_index,
                             command.policy_version,
                             command.missing_neighbours,
-                            command.dropped_samples};
+                            command.dropped_samples,
+                            command.zeta};
 }
 
 cf::Command FromWire(const swarm_wire_Command& msg) {
@@ -114,6 +115,7 @@ cf::Command FromWire(const swarm_wire_Command& msg) {
   c.policy_version = msg.policy_version;
   c.missing_neighbours = msg.missing_neighbours;
   c.dropped_samples = msg.dropped_samples;
+  c.zeta = msg.zeta;
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "idl/files/config_loader.hpp"
+#include "orchestrator/replay_page.hpp"
 
 namespace swarm::orchestrator {
 
@@ -104,6 +105,15 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App* reference = app.add_subcommand(
       "config-reference", "print the run config reference (docs/config.md) from the schema");
 
+  CLI::App* replay = app.add_subcommand(
+      "replay", "(re)write RUN_DIR/replay.html, the run's animated replay page");
+  replay->add_option("run_dir", o.out_dir, "a finished run folder")->required();
+  replay
+      ->add_option("--episodes", o.episodes,
+                   "episodes on the page, the first N finished ones (default " +
+                       std::to_string(kDefaultReplayEpisodes) + ")")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
     if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
@@ -116,6 +126,7 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   cmd.verb = validate->parsed()    ? CliCommand::Verb::kValidate
              : reference->parsed() ? CliCommand::Verb::kConfigReference
              : eval->parsed()      ? CliCommand::Verb::kEval
+             : replay->parsed()    ? CliCommand::Verb::kReplay
                                    : CliCommand::Verb::kRun;
   return cmd;
 }

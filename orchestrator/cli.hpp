@@ -7,6 +7,7 @@
 ///             [--episodes N] [--seed N] [--progress ...]
 ///   swarm validate CONFIG
 ///   swarm config-reference      (prints docs/config.md, generated from the config schema)
+///   swarm replay RUN_DIR [--episodes N]   (rewrites RUN_DIR/replay.html, orchestrator/replay_page.hpp)
 ///
 /// Every value is checked before anything is created or started; a bad one exits 2 with one line
 /// naming the option and the problem. --out names a folder that is created if missing; an
@@ -28,11 +29,11 @@ enum class Transport { kDds, kInproc };
 
 struct RunOptions {
   std::filesystem::path config;
-  std::filesystem::path out_dir;
+  std::filesystem::path out_dir;  ///< run/eval: --out; replay: RUN_DIR
   bool force{false};  ///< run/eval: --out may hold an earlier run, whose results are replaced
   Transport transport{Transport::kDds};
   std::optional<std::string> policy;  ///< overrides run.policy
-  std::optional<int> episodes;        ///< overrides run.episodes
+  std::optional<int> episodes;        ///< overrides run.episodes; replay: episodes on the page
   std::optional<std::uint64_t> seed;  ///< overrides run.seed
   bool secure{false};                 ///< --secure: turns security.enabled on
   std::string progress{"auto"};       ///< live progress line: auto (if a terminal), on, off
@@ -41,7 +42,7 @@ struct RunOptions {
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval, kConfigReference };
+  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReplay };
   Verb verb{Verb::kRun};
   RunOptions options;
 };

@@ -71,6 +71,7 @@ InprocResult RunInproc(const core::config::RunConfig& config,
     std::filesystem::create_directories(*out_dir / "logs");
     if (options.write_trajectories) files.trajectories = *out_dir / "trajectories.csv";
     if (options.write_episodes) files.episodes = *out_dir / "episodes.csv";
+    if (options.write_trajectories && learned) files.decisions = *out_dir / "decisions.csv";
     files.append = options.append;
     episode_times.emplace(*out_dir / "logs" / "episode_times.csv", world_sim::kEpisodeTimesHeader,
                           options.append);
@@ -106,6 +107,7 @@ InprocResult RunInproc(const core::config::RunConfig& config,
         for (int j : agents[i].InNeighbours()) inbox.push_back(states[j]);
         commands[i] = agents[i].Act(snapshot, inbox);
       }
+      recorder.RecordCommands(commands);
       world.Step(commands);
       recorder.Record(world.Snapshot());
     }

@@ -21,7 +21,9 @@
 namespace swarm::orchestrator {
 
 struct InprocOptions {
-  bool write_trajectories{true};  ///< trajectories.csv (also skips keeping the rows in memory)
+  /// trajectories.csv, and decisions.csv for a learned policy (false also skips keeping the rows
+  /// in memory)
+  bool write_trajectories{true};
   bool write_episodes{true};      ///< episodes.csv
   std::uint64_t run_id{0};
   /// Evaluation of a frozen learned policy: one snapshot per model (as the learner would have
@@ -53,8 +55,8 @@ struct InprocResult {
 };
 
 /// Runs config.run.episodes episodes with config.run.seed and config.run.policy. If out_dir is
-/// given it must exist (or be creatable) and receives trajectories.csv, episodes.csv and
-/// logs/episode_times.csv, streamed episode by episode (world_sim/result_files.hpp).
+/// given it must exist (or be creatable) and receives trajectories.csv, episodes.csv,
+/// decisions.csv (learned policies) and logs/episode_times.csv, streamed episode by episode (world_sim/result_files.hpp).
 /// Throws std::invalid_argument for an invalid config or frozen models that do not fit,
 /// std::runtime_error for I/O failures.
 InprocResult RunInproc(const core::config::RunConfig& config,

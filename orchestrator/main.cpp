@@ -3,8 +3,9 @@
 // DIR` resolves it, writes the run folder and runs it in process or over DDS (one process per
 // robot, plus the learner for a learned policy); `swarm run --resume RUN_DIR` continues a
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
-// frozen policy. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
-// before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
+// frozen policy; `swarm replay RUN_DIR` rewrites a run folder's replay.html. A run holds the
+// lock of its folder (orchestrator/run_folder_lock.hpp) from before it reads or writes anything
+// there until it exits. Exit codes: 0 ok, 1 runtime failure,
 // 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force),
 // 3 discovery timeout, 130 interrupted.
 #include <unistd.h>
@@ -23,6 +24,7 @@
 #include "orchestrator/cli.hpp"
 #include "orchestrator/inproc_runner.hpp"
 #include "orchestrator/progress.hpp"
+#include "orchestrator/replay_page.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_folder_lock.hpp"
 #include "orchestrator/run_job.hpp"
@@ -100,6 +102,16 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
   return r;
 }
 
+// The run folder's replay.html (orchestrator/replay_page.hpp). A run's results stand without it:
+// a failure is reported, not fatal.
+void WriteReplay(const fs::path& run_dir, int episodes) {
+  try {
+    orch::WriteReplayPage(run_dir, episodes);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: replay.html not written: " << e.what() << "\n";
+  }
+}
+
 int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
   // Nothing has started yet; from here on the run folder exists, and the lock comes before
   // anything else is written into it.
@@ -134,6 +146,7 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
     return 130;
   }
   orch::PlotTrajectories(ExeDir(), job.out_dir);
+  WriteReplay(job.out_dir, orch::kDefaultReplayEpisodes);
   std::cout << "swarm: " << report.metrics.episodes << " episodes, " << report.metrics.ticks
             << " ticks at " << static_cast<long>(report.ticks_per_second) << " ticks/s ("
             << report.transport << ", " << report.processes << " processes, " << report.restarts
@@ -155,6 +168,15 @@ int main(int argc, char** argv) {
       std::cout << swarm::core::config::ConfigReferenceMarkdown();
       return 0;
     }
+    if (cmd.verb == orch::CliCommand::Verb::kReplay) {
+      orch::RunFolderLock lock;  // not while a run writes the folder
+      lock.Take(cmd.options.out_dir, /*create=*/false);
+      const orch::ReplayPageSummary page = orch::WriteReplayPage(
+          cmd.options.out_dir, cmd.options.episodes.value_or(orch::kDefaultReplayEpisodes));
+      std::cout << "swarm: " << page.path.string() << " (showing " << page.shown << " of "
+                << page.total << " episodes)\n";
+      return 0;
+    }
     if (cmd.verb == orch::CliCommand::Verb::kValidate) {
       rf::LoadRunConfig(cmd.options.config);
       std::cout << cmd.options.config.string() << ": ok\n";
@@ -164,6 +186,9 @@ int main(int argc, char** argv) {
     orch::RunFolderLock lock;
     lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);
     return Run(orch::PrepareJob(cmd), &lock, signals);
+  } catch (const orch::ReplayInputError& e) {
+    std::cerr << "swarm replay: " << e.what() << "\n";
+    return 2;
   } catch (const orch::RunFolderBusy& e) {
     std::cerr << e.what() << "\n";
     return 2;

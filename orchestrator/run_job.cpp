@@ -20,7 +20,8 @@ namespace {
 // included).
 constexpr const char* kRunOutputs[] = {"config.yaml",      "metrics.json", "episodes.csv",
                                        "trajectories.csv", "logs",         "plots",
-                                       "checkpoints",      "security"};
+                                       "checkpoints",      "security",
+                                       "decisions.csv",    "replay.html"};
 
 runfiles::ConfigError OutError(const std::string& message) {
   return runfiles::ConfigError("command line", "--out", message);

@@ -129,6 +129,10 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
                        &obs_);
   d.action_index = actor_.Act(obs_, rng);
   d.correction = actions_.Correction(d.action_index);
+  // Before Complete() of the next tick updates the posterior: zeta as the decision saw it.
+  // NaN (a model without posteriors) stays NaN.
+  const double zeta2 = actor_.LastZeta2(d.action_index);
+  d.zeta = std::isnan(zeta2) ? zeta2 : std::sqrt(std::max(0.0, zeta2));
   ++stats_.decisions;
   if (!frozen_) {
     learning::Transition t;

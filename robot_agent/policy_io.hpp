@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 
 #include "core/config/scenario_config.hpp"
 #include "core/control/unicycle.hpp"
@@ -27,6 +28,8 @@ struct PolicyDecision {
   core::control::UnicycleCommand correction;  ///< [dv [m/s], dpsi [rad]]
   int action_index{-1};                       ///< discrete action chosen, -1 if none
   std::uint32_t policy_version{0};
+  /// zeta of the chosen action (core/formation/types.hpp Command::zeta), NaN if none.
+  double zeta{std::numeric_limits<double>::quiet_NaN()};
 };
 
 }  // namespace swarm::robot_agent

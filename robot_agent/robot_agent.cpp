@@ -90,6 +90,7 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   command.heading_change_rad = executed.dpsi_rad;
   command.action_index = decision.action_index;
   command.policy_version = decision.policy_version;
+  command.zeta = decision.zeta;
   command.missing_neighbours = static_cast<std::uint32_t>(missing_neighbours_ - missing_before);
   return command;
 }

@@ -72,6 +72,7 @@ int NextEpisodeOnDisk(const fs::path& run_dir, int first_episode) {
 void TruncateResults(const fs::path& run_dir, int first_episode) {
   TruncateCsv(run_dir / "episodes.csv", first_episode);
   TruncateCsv(run_dir / "trajectories.csv", first_episode);
+  TruncateCsv(run_dir / "decisions.csv", first_episode);
   TruncateCsv(run_dir / "logs" / "episode_times.csv", first_episode);
 }
 

@@ -32,8 +32,8 @@ class CsvAppender {
 /// the file is missing or has no rows. Throws std::runtime_error for a malformed file.
 int NextEpisodeOnDisk(const std::filesystem::path& run_dir, int first_episode);
 
-/// Drops the rows of episodes >= first_episode from episodes.csv, trajectories.csv and
-/// logs/episode_times.csv of `run_dir` (missing files are skipped). Throws std::runtime_error on
+/// Drops the rows of episodes >= first_episode from episodes.csv, trajectories.csv,
+/// decisions.csv and logs/episode_times.csv of `run_dir` (missing files are skipped). Throws std::runtime_error on
 /// I/O failure.
 void TruncateResults(const std::filesystem::path& run_dir, int first_episode);
 

@@ -1,6 +1,7 @@
 #include "world_sim/run_recorder.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -69,6 +70,13 @@ std::string EpisodeRow(const cf::EpisodeResult& e) {
   return row;
 }
 
+std::string DecisionRow(int episode, const cf::Command& c) {
+  std::string row = std::to_string(episode) + ',' + std::to_string(c.tick) + ',' +
+                    std::to_string(c.robot_id) + ',' + std::to_string(c.action_index) + ',';
+  if (!std::isnan(c.zeta)) AppendNumber(&row, c.zeta);
+  return row;
+}
+
 std::string EpisodeTimeRow(int episode, double wall_seconds) {
   std::string row = std::to_string(episode) + ',';
   AppendNumber(&row, wall_seconds);
@@ -116,12 +124,14 @@ RunRecorder::RunRecorder(const core::config::ScenarioConfig& scenario, const Rec
     : accumulator_(cf::BuildLayout(scenario), scenario.dt_s) {
   if (files.trajectories) trajectories_.emplace(*files.trajectories, kTrajectoriesHeader, files.append);
   if (files.episodes) episodes_.emplace(*files.episodes, kEpisodesHeader, files.append);
+  if (files.decisions) decisions_.emplace(*files.decisions, kDecisionsHeader, files.append);
 }
 
 void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
   if (snapshot.tick == 0) {
     EndEpisode();
     accumulator_.Reset(snapshot.episode);
+    accumulator_episode_ = snapshot.episode;
     episode_open_ = true;
   } else if (!episode_open_ || snapshot.tick != last_tick_ + 1) {
     throw std::invalid_argument("RunRecorder::Record: snapshot ticks must be consecutive from 0");
@@ -137,11 +147,25 @@ void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
   if (snapshot.end != cf::EpisodeEnd::kNone) Close();
 }
 
+void RunRecorder::RecordCommands(std::span<const cf::Command> commands) {
+  if (!decisions_) return;
+  if (!episode_open_) throw std::invalid_argument("RunRecorder::RecordCommands: no open episode");
+  for (const cf::Command& c : commands) {
+    if (c.tick != last_tick_) {
+      throw std::invalid_argument("RunRecorder::RecordCommands: command for tick " +
+                                  std::to_string(c.tick) + ", snapshot tick is " +
+                                  std::to_string(last_tick_));
+    }
+    decision_rows_ += DecisionRow(accumulator_episode_, c);
+    decision_rows_ += '\n';
+  }
+}
+
 void RunRecorder::EndEpisode() {
   if (episode_open_) Close();
 }
 
-// Trajectory rows first, then the episode row: the episode row commits the episode
+// Trajectory and decision rows first, then the episode row: the episode row commits the episode
 // (result_files.hpp).
 void RunRecorder::Close() {
   last_ = accumulator_.Result();
@@ -149,6 +173,8 @@ void RunRecorder::Close() {
   episode_open_ = false;
   if (trajectories_) trajectories_->Append(trajectory_rows_);
   trajectory_rows_.clear();
+  if (decisions_) decisions_->Append(decision_rows_);
+  decision_rows_.clear();
   if (episodes_) episodes_->Append(EpisodeRow(last_) + '\n');
 }
 

@@ -1,11 +1,12 @@
 #pragma once
 /// Collects a run's snapshots into trajectory rows and per-episode results and streams them into
-/// the run folder files trajectories.csv and episodes.csv (DESIGN.md §5), episode by episode.
-/// Works from snapshots only, so the in-process runner and the DDS world produce byte-identical
-/// files.
+/// the run folder files trajectories.csv and episodes.csv (DESIGN.md §5), and the applied
+/// commands into decisions.csv, episode by episode. Works from snapshots and commands only, so
+/// the in-process runner and the DDS world produce byte-identical files.
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ inline constexpr const char* kEpisodesHeader =
     "episode,end,ticks,time_to_goal_s,mean_formation_error_m,final_formation_error_m,"
     "min_separation_m,collisions,held_commands,mean_return,policy_version";
 
+/// Header of decisions.csv (learned policies only): for every command the world applied, the
+/// discrete action the robot's agent chose at that tick and the epistemic uncertainty zeta of
+/// that choice (core/formation/types.hpp Command::zeta; empty when NaN). Ticks with a missing
+/// (held) command have no row.
+inline constexpr const char* kDecisionsHeader = "episode,tick,robot_id,action,zeta";
+
 /// One trajectories.csv line (without newline) per body of a snapshot; kind is "robot" or
 /// "obstacle", numbers in the shortest form that reads back exactly (std::to_chars), so identical
 /// doubles give identical text.
@@ -39,6 +46,8 @@ inline constexpr const char* kEpisodeTimesHeader = "episode,wall_seconds";
 
 /// One episodes.csv line (without newline), numbers as in TrajectoryRow.
 std::string EpisodeRow(const core::formation::EpisodeResult& e);
+/// One decisions.csv line (without newline) for command `c` of episode `episode`.
+std::string DecisionRow(int episode, const core::formation::Command& c);
 /// One logs/episode_times.csv line (without newline).
 std::string EpisodeTimeRow(int episode, double wall_seconds);
 
@@ -52,6 +61,7 @@ struct RecorderFiles {
   std::optional<std::filesystem::path> trajectories;  ///< trajectories.csv
   std::optional<std::filesystem::path> episodes;      ///< episodes.csv
   bool append{false};                                 ///< extend existing files (resume, recovery)
+  std::optional<std::filesystem::path> decisions{};   ///< decisions.csv (learned policies)
 };
 
 class RunRecorder {
@@ -65,6 +75,12 @@ class RunRecorder {
   /// and a closed episode's rows go to the files at once (flushed). Throws std::invalid_argument
   /// if ticks of one episode are not consecutive, std::runtime_error if a file write fails.
   void Record(const core::formation::WorldSnapshot& snapshot);
+
+  /// The commands applied at the tick of the last recorded snapshot (call before that step's
+  /// snapshot is recorded), in robot id order; their rows go to decisions.csv with the episode's
+  /// other rows. Throws std::invalid_argument if no episode is open or a command is for another
+  /// tick. Without a decisions file it does nothing.
+  void RecordCommands(std::span<const core::formation::Command> commands);
 
   /// Closes the current episode if it has not ended (e.g. a run stopped early); no-op otherwise.
   void EndEpisode();
@@ -83,9 +99,12 @@ class RunRecorder {
   core::formation::EpisodeResult last_;
   bool episode_open_{false};
   int last_tick_{-1};
+  int accumulator_episode_{0};  ///< episode number of the open episode
   std::string trajectory_rows_;  ///< the open episode's rows, each ending in '\n'
+  std::string decision_rows_;    ///< likewise for decisions.csv
   std::optional<CsvAppender> trajectories_;
   std::optional<CsvAppender> episodes_;
+  std::optional<CsvAppender> decisions_;
 };
 
 }  // namespace swarm::world_sim

@@ -258,8 +258,12 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     stats.peak_command_writers = std::max(stats.peak_command_writers, ep.commands.Matched());
   };
   note_matches();
-  RunRecorder recorder(config.scenario, {options.out_dir / "trajectories.csv",
-                                         options.out_dir / "episodes.csv", append});
+  RecorderFiles files{options.out_dir / "trajectories.csv", options.out_dir / "episodes.csv",
+                      append};
+  if (core::config::IsLearned(config.run.policy)) {
+    files.decisions = options.out_dir / "decisions.csv";
+  }
+  RunRecorder recorder(config.scenario, files);
   CsvAppender episode_times(options.out_dir / "logs" / "episode_times.csv", kEpisodeTimesHeader,
                             append);
   core::math::LogHistogram latency_us(1.0, 1e9, 50);
@@ -324,6 +328,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
       }
       const std::vector<cf::Command> commands = inbox.Commands();
       for (const cf::Command& c : commands) stats.missed_neighbour_states += c.missing_neighbours;
+      recorder.RecordCommands(commands);
       const StepReport report = world.Step(commands);
       stats.held_commands += static_cast<std::uint64_t>(report.held_commands);
       ++ticks;

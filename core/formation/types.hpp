@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace swarm::core::formation {
@@ -72,6 +73,11 @@ struct Command {
   /// Samples the agent refused (malformed, or from a writer not entitled to them) since its
   /// previous command (idl/provenance.hpp); the world sums them into metrics.json.
   std::uint32_t dropped_samples{0};
+  /// Epistemic uncertainty zeta of the chosen action: the square root of its scaled epistemic
+  /// variance (Eq. 7) at this observation, from the model's posterior. NaN when there was no
+  /// learned decision (a non-learned policy, no model yet, an arrived robot, or a model without
+  /// posteriors such as DQN). Recorded in decisions.csv (world_sim/run_recorder.hpp).
+  double zeta{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// What a robot publishes to its graph neighbours at tick k (topic swarm/agent_state): its p and

@@ -1,6 +1,7 @@
 #include "core/learning/q_actor.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -127,6 +128,19 @@ int QActor::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math::Rng& rng) {
     return chosen;
   }
   return Argmax(last_.value);
+}
+
+double QActor::LastZeta2(int action) {
+  if (!HasModel() || posteriors_.empty()) return std::numeric_limits<double>::quiet_NaN();
+  if (action < 0 || action >= network_->NumActions()) {
+    throw std::out_of_range("QActor::LastZeta2: action out of range");
+  }
+  if (NeedsPosteriors(exploration_)) return last_.zeta2[action];
+  double unused_mean = 0.0;
+  double zeta2 = 0.0;
+  posteriors_[static_cast<std::size_t>(action)].PredictScaled(phi_, &unused_mean, &zeta2,
+                                                              &ws_.solve);
+  return zeta2;
 }
 
 void QActor::UpdatePosterior(const Transition& t) {

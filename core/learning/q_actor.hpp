@@ -62,6 +62,13 @@ class QActor {
   /// No-op for a model without posteriors. Requires a model.
   void UpdatePosterior(const Transition& t);
 
+  /// Scaled epistemic variance zeta^2 (Eq. 7) of `action` at the observation of the last Act(),
+  /// whatever the rule (IDS and Thompson computed it in Act; greedy and epsilon-greedy get one
+  /// O(d^2) solve here). NaN without a model or for a model without posteriors (DQN). Call it
+  /// right after Act: UpdatePosterior reuses the feature buffer. Throws std::out_of_range for an
+  /// action outside [0, |A|).
+  double LastZeta2(int action);
+
   const ActDiagnostics& LastDecision() const { return last_; }
   /// Rank-one updates absorbed since the last Install.
   std::int64_t LocalUpdates() const { return local_updates_; }

@@ -16,6 +16,7 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   c.policy_version = 12;
   c.missing_neighbours = 2;
   c.dropped_samples = 4;
+  c.zeta = 0.1 + 0.7;
   const swarm_wire_Command m = ToWire(c, 99, 5);
   EXPECT_EQ(m.run_id, 99u);
   EXPECT_EQ(m.episode, 5);
@@ -28,6 +29,7 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   EXPECT_EQ(back.policy_version, 12u);
   EXPECT_EQ(back.missing_neighbours, 2u);
   EXPECT_EQ(back.dropped_samples, 4u);
+  EXPECT_EQ(back.zeta, c.zeta);
 }
 
 }  // namespace

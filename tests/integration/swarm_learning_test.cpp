@@ -106,6 +106,9 @@ TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
   EXPECT_GT(ta.size(), 1000u);
   EXPECT_TRUE(ta == ReadFile(dir + "/inproc/trajectories.csv"));
   EXPECT_EQ(ReadFile(dir + "/dds/episodes.csv"), ReadFile(dir + "/inproc/episodes.csv"));
+  // The agents' decisions (action, zeta) cross DDS unchanged.
+  EXPECT_FALSE(ReadFile(dir + "/dds/decisions.csv").empty());
+  EXPECT_TRUE(ReadFile(dir + "/dds/decisions.csv") == ReadFile(dir + "/inproc/decisions.csv"));
   EXPECT_TRUE(ReadFile(dir + "/dds/checkpoints/policy.ckpt") ==
               ReadFile(dir + "/inproc/checkpoints/policy.ckpt"));
   fs::remove_all(dir);
@@ -202,6 +205,8 @@ TEST(SwarmLearning, ResumeContinuesARunAndEvalRunsTheFrozenPolicy) {
   EXPECT_EQ(m["processes"], 6);  // the learner serves the checkpoint
   EXPECT_TRUE(ReadFile(dir + "/eval-dds/trajectories.csv") ==
               ReadFile(dir + "/eval-inproc/trajectories.csv"));
+  EXPECT_TRUE(ReadFile(dir + "/eval-dds/decisions.csv") ==
+              ReadFile(dir + "/eval-inproc/decisions.csv"));
   EXPECT_EQ(Column(dir + "/eval-dds/episodes.csv", 10),
             (std::vector<std::string>{"6", "6", "6"}));  // the version the checkpoint holds
   fs::remove_all(dir);

@@ -143,5 +143,49 @@ TEST(RunRecorderTest, RejectsGapsInTicks) {
   EXPECT_THROW(rec.Record(s), std::invalid_argument);
 }
 
+// decisions.csv: one row per applied command with the action and zeta (empty when NaN),
+// committed with the episode, cut on recovery like the other files.
+TEST(RunRecorderTest, RecordsDecisionsWithTheirEpisode) {
+  const core::config::ScenarioConfig sc = Scenario();
+  World w(sc, 1);
+  const std::filesystem::path dir = FreshDir("test_run_recorder_decisions");
+  RecorderFiles files{dir / "trajectories.csv", dir / "episodes.csv", false};
+  files.decisions = dir / "decisions.csv";
+  int rows_episode0 = 0;
+  {
+    RunRecorder rec(sc, files);
+    int rows = 0;
+    for (int e = 0; e < 2; ++e) {
+      w.ResetEpisode(e);
+      rec.Record(w.Snapshot());
+      while (!w.EpisodeDone()) {
+        std::vector<cf::Command> c{{0, w.Snapshot().tick, 0.1, 0.0, 3, 0},
+                                   {1, w.Snapshot().tick, 0.1, 0.0, 4, 0}};
+        c[0].zeta = 0.25;  // c[1] keeps NaN: no learned decision
+        rec.RecordCommands(c);
+        w.Step(c);
+        rec.Record(w.Snapshot());
+      }
+      // Rows reach the file only when the episode ends: one per robot per step.
+      rows += 2 * rec.LastEpisode().ticks;
+      if (e == 0) rows_episode0 = rows;
+      const std::string text = Slurp(dir / "decisions.csv");
+      EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + rows);
+    }
+    std::vector<cf::Command> stale{{0, 0, 0.1, 0.0, 3, 0}};
+    w.ResetEpisode(2);
+    rec.Record(w.Snapshot());
+    w.Step(stale);
+    rec.Record(w.Snapshot());
+    EXPECT_THROW(rec.RecordCommands(stale), std::invalid_argument);  // tick 0 command at tick 1
+  }
+  const std::string text = Slurp(dir / "decisions.csv");
+  EXPECT_EQ(text.rfind(std::string(kDecisionsHeader) + "\n0,0,0,3,0.25\n0,0,1,4,\n", 0), 0u);
+  TruncateResults(dir, 1);
+  const std::string cut = Slurp(dir / "decisions.csv");
+  EXPECT_EQ(cut.find("\n1,"), std::string::npos);
+  EXPECT_EQ(std::count(cut.begin(), cut.end(), '\n'), 1 + rows_episode0);
+}
+
 }  // namespace
 }  // namespace swarm::world_sim
