@@ -54,17 +54,19 @@ find_package(spdlog REQUIRED)
 # Helper: one static library from every .cpp in a folder (folders own one concept each, so adding a
 # file never needs an edit here). DEPS are linked PUBLIC; a folder with headers only becomes an
 # INTERFACE library.
+# The include path and the warning flags are for this build only (BUILD_INTERFACE), so that the
+# core libraries can be exported (cmake/install.cmake).
 function(bnl_folder_library name dir)
   cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER sources EXCLUDE REGEX ".*/main\\.cpp$")
   if(sources)
     add_library(${name} STATIC ${sources})
-    target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE bnl_warnings)
+    target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE $<BUILD_INTERFACE:bnl_warnings>)
   else()
     add_library(${name} INTERFACE)
-    target_include_directories(${name} INTERFACE ${PROJECT_SOURCE_DIR})
+    target_include_directories(${name} INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
     target_link_libraries(${name} INTERFACE ${ARG_DEPS})
   endif()
 endfunction()
@@ -108,3 +110,7 @@ if(BNL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Install rules and the exported CMake package (cmake --install), and the .deb (cpack -G DEB).
+include(cmake/install.cmake)
+include(cmake/package.cmake)

@@ -29,6 +29,9 @@ bnl_test_folder(orchestrator DEPS bnl_orchestrator)
 bnl_test_folder(idl/files DEPS bnl_run_files)
 bnl_test_folder(idl DEPS bnl_wire)
 
+# The installed package, the .deb and tools/reproduce.sh.
+add_subdirectory(package)
+
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)

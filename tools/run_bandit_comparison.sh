@@ -8,9 +8,12 @@
 #
 # Usage: tools/run_bandit_comparison.sh [--quick] [--out DIR] [--seeds N] [--sweep-seeds N]
 #                                       [--threads N] [--no-sweeps] [--figures DIR]
+#                                       [--parts "main fig3 fig4"] [--steps N]
 #   --quick        3 seeds for the comparison, 2 for the sweeps (a few minutes)
 #   --out          results folder (default: out/bandit)
 #   --figures      where the PNGs go (default: the results folder)
+#   --parts        which of steps 1-3 to run (default all three; --no-sweeps = --parts main)
+#   --steps        decisions per run (default: bnl-bench's, 4000)
 # Environment: BNL_BUILD_DIR (default: build) holds bin/bnl-bench; it is configured and built
 # if missing. Run from the repository root (the dataset path is relative to it).
 set -euo pipefail
@@ -21,7 +24,8 @@ out="out/bandit"
 seeds=20
 sweep_seeds=5
 threads=2
-sweeps=1
+parts="main fig3 fig4"
+steps=()
 figures=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
@@ -30,7 +34,9 @@ while [[ $# -gt 0 ]]; do
     --seeds) seeds="$2"; shift 2 ;;
     --sweep-seeds) sweep_seeds="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
-    --no-sweeps) sweeps=0; shift ;;
+    --no-sweeps) parts="main"; shift ;;
+    --parts) parts="$2"; shift 2 ;;
+    --steps) steps=(--steps "$2"); shift 2 ;;
     --figures) figures="$2"; shift 2 ;;
     *) echo "run_bandit_comparison.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -46,19 +52,24 @@ fi
 run() {  # run DIR SEEDS ARGS...
   local dir="$1" n="$2"
   shift 2
-  "$bench" bandit --seeds "$n" --threads "$threads" --out "$out/$dir" "$@"
+  "$bench" bandit --seeds "$n" --threads "$threads" --out "$out/$dir" "${steps[@]}" "$@"
 }
+wanted() { [[ " $parts " == *" $1 "* ]]; }
 
-for algo in bnl-ids bnl-ts boot-ts bnn-ts greedy uniform; do
-  run "main/$algo" "$seeds" --algo "$algo"
-done
+if wanted main; then
+  for algo in bnl-ids bnl-ts boot-ts bnn-ts greedy uniform; do
+    run "main/$algo" "$seeds" --algo "$algo"
+  done
+fi
 
-if [[ $sweeps -eq 1 ]]; then
+if wanted fig3; then
   for k in 10 25 50 100 200; do
     for algo in bnl-ids bnl-ts boot-ts bnn-ts; do
       run "fig3/${algo}_k$k" "$sweep_seeds" --algo "$algo" --nn-update-interval "$k"
     done
   done
+fi
+if wanted fig4; then
   for m in 1 5 10 25 50; do
     run "fig4/blr_m$m" "$sweep_seeds" --algo bnl-ids --blr-update-interval "$m"
   done

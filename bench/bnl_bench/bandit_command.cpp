@@ -22,13 +22,29 @@ namespace {
 namespace fs = std::filesystem;
 namespace learning = core::learning;
 
-std::string ReadDatasetText(const std::string& path) {
-  const fs::path p(path);
+// The dataset file: `path` itself, else (a relative path missing from the CWD) the same path
+// in the source tree of this build (<build>/bin/../..) or under the install prefix's
+// share/bnl-swarm/ (cmake/install.cmake installs data/mushroom there). Empty when none exists.
+fs::path FindDataset(const fs::path& path) {
   std::error_code ec;
-  if (!fs::exists(p, ec)) {
+  if (fs::exists(path, ec)) return path;
+  if (path.is_absolute()) return {};
+  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
+  if (ec) return {};
+  for (const fs::path& c : {exe_dir / ".." / ".." / path,
+                            exe_dir / ".." / "share" / "bnl-swarm" / path}) {
+    if (fs::exists(c, ec)) return c;
+  }
+  return {};
+}
+
+std::string ReadDatasetText(const std::string& path) {
+  const fs::path p = FindDataset(path);
+  std::error_code ec;
+  if (p.empty()) {
     throw UsageError("dataset not found: '" + path + "' (relative paths are resolved against " +
                      "the current directory " + fs::current_path().string() +
-                     "); run from the repository root or pass --dataset PATH");
+                     ", then the source tree or the installed share/bnl-swarm); pass --dataset PATH");
   }
   if (fs::is_directory(p, ec)) throw UsageError("dataset '" + path + "' is a directory");
   std::ifstream in(p, std::ios::binary);
@@ -134,7 +150,9 @@ CLI::App* AddBanditCommand(CLI::App& app, BanditOptions* o) {
   cmd->add_option("--seeds", o->seeds, "number of seeds (runs)")->capture_default_str();
   cmd->add_option("--seed-offset", o->seed_offset, "first seed (tune on 1000+, report 0..)")
       ->capture_default_str();
-  cmd->add_option("--dataset", o->dataset, "UCI agaricus-lepiota.data (relative to the CWD)")
+  cmd->add_option("--dataset", o->dataset,
+                  "UCI agaricus-lepiota.data (relative: to the CWD, else the source tree or "
+                  "share/bnl-swarm)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (created)")->required();
   cmd->add_option("--nn-update-interval", o->nn_update_interval, "network retrain every K steps")
