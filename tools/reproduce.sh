@@ -4,12 +4,13 @@
 #
 # Usage: tools/reproduce.sh FIGURE [--quick] [--out DIR]
 #   fig2   Mushroom bandit (§VII-A): cumulative regret of BNL-IDS, BNL-TS, Boot-TS, BNN-TS,
-#          greedy and uniform. Full: 20 seeds x 4000 steps (about 1 h on 2 cores).
+#          greedy and uniform. Full: 20 seeds x 4000 steps (a few minutes on 2 cores).
 #          --quick: 3 seeds x 2000 steps.
 #   fig3   Mushroom: final regret and wall time against the network update interval K
-#          (10 ... 200) for the four Bayesian methods. Full: 5 seeds. --quick: 2 seeds x 1000 steps.
+#          (10 ... 200) for the four Bayesian methods. Full: 5 seeds x 4000 steps (about 10 min).
+#          --quick: 2 seeds x 1000 steps.
 #   fig4   Mushroom: BNL-IDS against the posterior update interval M and the IDS lambda.
-#          Full: 5 seeds. --quick: 2 seeds x 1000 steps.
+#          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
 #   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet, issue 7 brings them.
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): not reproducible
 #          yet, issue 7 brings them.
@@ -27,7 +28,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 figures="fig2 fig3 fig4 fig5 fig6 fig7"
 
-usage() { sed -n '2,25p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
 bad() {
   echo "reproduce.sh: $1 (figures: ${figures// /, }; see --help)" >&2
   exit 2
