@@ -11,14 +11,17 @@ trap 'rm -rf "$tmp"' EXIT
 fail() { echo "install_test: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$tmp/prefix" --component development >"$tmp/install.log"
+# lib/, or lib/<multiarch>/ when the build was configured with the prefix /usr.
+libdir=$(dirname "$(find "$tmp/prefix" -name libbnl_core_math.a -print -quit)")
 for f in include/bnl_swarm/core/math/bayes_linreg.hpp include/bnl_swarm/core/formation/scenario.hpp \
-         lib/libbnl_core_math.a lib/libbnl_core_formation.a \
-         lib/cmake/bnl_swarm/bnl_swarmConfig.cmake lib/cmake/bnl_swarm/bnl_swarmConfigVersion.cmake \
-         lib/cmake/bnl_swarm/bnl_swarmTargets.cmake; do
+         "${libdir#"$tmp/prefix/"}"/libbnl_core_formation.a \
+         "${libdir#"$tmp/prefix/"}"/cmake/bnl_swarm/bnl_swarmConfig.cmake \
+         "${libdir#"$tmp/prefix/"}"/cmake/bnl_swarm/bnl_swarmConfigVersion.cmake \
+         "${libdir#"$tmp/prefix/"}"/cmake/bnl_swarm/bnl_swarmTargets.cmake; do
   [[ -f "$tmp/prefix/$f" ]] || fail "missing $f in the installed prefix"
 done
 # The exported package must not point back into the build or source tree.
-if grep -rl -e "$src" -e "$build" "$tmp/prefix/lib/cmake" >/dev/null; then
+if grep -rl -e "$src" -e "$build" "$libdir/cmake" >/dev/null; then
   fail "the installed CMake package refers to the source or build tree"
 fi
 
