@@ -97,6 +97,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(idl)
+add_subdirectory(cli)
 add_subdirectory(world_sim)
 add_subdirectory(robot_agent)
 add_subdirectory(learner)

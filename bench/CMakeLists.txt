@@ -13,5 +13,5 @@ file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bnl_bench/*.
 if(cli_sources)
   add_executable(bnl-bench ${cli_sources})
   target_link_libraries(bnl-bench PRIVATE bnl_core_learning bnl_core_envs bnl_core_control
-    bnl_core_math CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads bnl_warnings)
+    bnl_core_math bnl_cli CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads bnl_warnings)
 endif()

@@ -5,9 +5,11 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <exception>
 #include <iostream>
 
+#include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
 #include "learner/learner_node.hpp"
 
@@ -28,7 +30,8 @@ int main(int argc, char** argv) {
                "continue from <out>/checkpoints/learner.ckpt when it exists");
   app.add_option("--serve", options.serve,
                  "publish the models of this policy checkpoint and learn nothing (swarm eval)");
-  CLI11_PARSE(app, argc, argv);
+  swarm::cli::Decorate(&app, "swarm-learner", swarm::cli::ExitStatusFooter());
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-learner", argc, argv)) return *code;
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::learner::RunLearnerNode(config, options);

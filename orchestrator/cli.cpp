@@ -2,10 +2,13 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <iostream>
+#include <vector>
 #include <cstdint>
 #include <limits>
 #include <string>
 
+#include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
 
 namespace swarm::orchestrator {
@@ -45,15 +48,31 @@ constexpr const char* kForceHelp =
     "CSV files, logs/, plots/ and checkpoints/ are removed first (other files stay); a folder "
     "in use by another run is still refused";
 
+// The policy names of core/config/run_config.hpp, one per entry.
+std::vector<std::string> PolicyNames() {
+  std::vector<std::string> names;
+  const std::string all(core::config::PolicyKindNames());
+  for (std::size_t at = 0; at < all.size();) {
+    const std::size_t comma = all.find(',', at);
+    const std::size_t stop = comma == std::string::npos ? all.size() : comma;
+    names.push_back(all.substr(at, stop - at));
+    at = stop == all.size() ? stop : all.find_first_not_of(' ', stop + 1);
+  }
+  return names;
+}
+
 void AddRunOptions(CLI::App* cmd, RunOptions* o) {
-  cmd->add_option("--transport", o->transport, "dds (one process per robot) or inproc")
-      ->transform(
-          CLI::CheckedTransformer(std::map<std::string, Transport>{{"dds", Transport::kDds},
-                                                                   {"inproc", Transport::kInproc}},
-                                  CLI::ignore_case));
-  cmd->add_option("--episodes", o->episodes, "episode count override");
-  cmd->add_option("--progress", o->progress, "live progress line: auto | on | off")
-      ->check(CLI::IsMember({"auto", "on", "off"}));
+  cli::Choice(cmd->add_option_function<std::string>(
+                  "--transport",
+                  [o](const std::string& v) {
+                    o->transport = v == "inproc" ? Transport::kInproc : Transport::kDds;
+                  },
+                  "dds: one process per robot over loopback DDS; inproc: one process"),
+              {"dds", "inproc"}, "dds");
+  cmd->add_option("--episodes", o->episodes, "episodes to play (default: the config's run.episodes)");
+  cli::Choice(cmd->add_option("--progress", o->progress,
+                              "live progress line on stderr (auto: when it is a terminal)"),
+              {"auto", "on", "off"}, "auto");
   cmd->add_flag("--secure", o->secure,
                 "DDS Security: a per-run CA, one identity per process, signed permissions, "
                 "encrypted traffic (as security.enabled: true; --transport dds only)");
@@ -64,10 +83,6 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
 std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App app{"swarm: run bnl-swarm formation scenarios (world + robot agents over DDS)"};
   app.require_subcommand(1);
-  // One line per usage error, naming the option and the problem.
-  app.failure_message([](const CLI::App*, const CLI::Error& e) {
-    return "swarm: " + std::string(e.what()) + " (see --help)\n";
-  });
   CliCommand cmd;
   RunOptions& o = cmd.options;
 
@@ -82,39 +97,49 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   config->excludes(resume);
   out->excludes(resume);
   force->excludes(resume);
-  run->add_option("--policy", o.policy,
-                  "policy override: consensus | scripted | orca | bnl-ids | bnl-ts | dqn");
-  run->add_option("--seed", o.seed, "master seed override")->transform(WholeNumber64());
+  cli::Choice(run->add_option("--policy", o.policy, "policy the robots run"), PolicyNames(),
+              "the config's run.policy");
+  run->add_option("--seed", o.seed, "master seed (default: the config's run.seed)")
+      ->transform(WholeNumber64());
   AddRunOptions(run, &o);
 
   CLI::App* eval = app.add_subcommand("eval", "evaluate a frozen learned policy");
   eval->add_option("config", o.config, "run config (YAML)")->required();
-  eval->add_option("--checkpoint", o.checkpoint, "policy or training checkpoint")->required();
+  eval->add_option("--checkpoint", o.checkpoint,
+                   "policy or training checkpoint (its policy replaces run.policy)")
+      ->required();
   eval->add_option("--out", o.out_dir, "run folder to write (created if missing)")
       ->required()
       ->check(NamesAFolder());
   eval->add_flag("--force", o.force, kForceHelp);
-  eval->add_option("--seed", o.seed, "master seed override (use one the policy never saw)")
+  eval->add_option("--seed", o.seed,
+                   "master seed (default: the config's run.seed; use one the policy never saw)")
       ->transform(WholeNumber64());
   AddRunOptions(eval, &o);
 
   CLI::App* validate = app.add_subcommand("validate", "check a run config and exit");
   validate->add_option("config", o.config, "run config (YAML)")->required();
+  validate->add_flag("--explain", o.explain,
+                     "print the resolved config (every field; '# default' marks those the file "
+                     "leaves out) and a one-line summary");
+
+  CLI::App* report =
+      app.add_subcommand("report", "print the end-of-run summary of a finished run folder");
+  report->add_option("run_dir", o.run_dir, "run folder written by swarm run or swarm eval")
+      ->required();
 
   CLI::App* reference = app.add_subcommand(
       "config-reference", "print the run config reference (docs/config.md) from the schema");
 
-  try {
-    app.parse(argc, argv);
-    if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
-      throw CLI::ValidationError("run", "needs CONFIG and --out DIR, or --resume RUN_DIR");
-    }
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+  cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
+  if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
+  if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
+    std::cerr << "swarm: run needs CONFIG and --out DIR, or --resume RUN_DIR (see swarm run --help)\n";
+    return cli::kExitBadInput;
   }
   cmd.verb = validate->parsed()    ? CliCommand::Verb::kValidate
              : reference->parsed() ? CliCommand::Verb::kConfigReference
+             : report->parsed()    ? CliCommand::Verb::kReport
              : eval->parsed()      ? CliCommand::Verb::kEval
                                    : CliCommand::Verb::kRun;
   return cmd;

@@ -5,8 +5,15 @@
 ///   swarm run --resume RUN_DIR [--transport dds|inproc] [--episodes N] [--progress ...]
 ///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
 ///             [--episodes N] [--seed N] [--progress ...]
-///   swarm validate CONFIG
+///   swarm validate CONFIG [--explain]   (--explain: the resolved config, defaults marked)
+///   swarm report RUN_DIR        (the end-of-run summary of a finished run folder)
 ///   swarm config-reference      (prints docs/config.md, generated from the config schema)
+///   swarm --version
+///
+/// `swarm` alone or with an unknown command lists the commands; an unknown command or option is
+/// named with the closest known one ("did you mean", cli/command_line.hpp). Exit statuses are in
+/// every --help footer: 0 ok, 1 run failure, 2 bad input, 3 DDS discovery timed out, 130
+/// interrupted.
 ///
 /// Every value is checked before anything is created or started; a bad one exits 2 with one line
 /// naming the option and the problem. --out names a folder that is created if missing; an
@@ -38,16 +45,19 @@ struct RunOptions {
   std::string progress{"auto"};       ///< live progress line: auto (if a terminal), on, off
   std::filesystem::path resume;       ///< run: continue this run folder from its checkpoint
   std::filesystem::path checkpoint;   ///< eval: the frozen policy
+  bool explain{false};                ///< validate: print the resolved config, defaults marked
+  std::filesystem::path run_dir;      ///< report: the finished run folder
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval, kConfigReference };
+  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReport };
   Verb verb{Verb::kRun};
   RunOptions options;
 };
 
-/// Parses the command line. Returns the exit code instead when nothing is to be run (--help:
-/// 0, usage error: 2, with CLI11's message printed on one line of stderr).
+/// Parses the command line. Returns the exit code instead when nothing is to be run (--help,
+/// --version: 0; usage error: 2, its message printed on stderr: one line, or for a missing or
+/// unknown command that line and the list of commands).
 std::variant<CliCommand, int> ParseCli(int argc, char** argv);
 
 /// Applies the command-line overrides to a loaded config and validates the result. Throws

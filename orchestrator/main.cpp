@@ -3,10 +3,13 @@
 // DIR` resolves it, writes the run folder and runs it in process or over DDS (one process per
 // robot, plus the learner for a learned policy); `swarm run --resume RUN_DIR` continues a
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
-// frozen policy. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
-// before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
-// 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force),
-// 3 discovery timeout, 130 interrupted.
+// frozen policy; both end with the summary table of orchestrator/run_summary.hpp, which
+// `swarm report RUN_DIR` prints for a finished run folder. `swarm validate CONFIG --explain`
+// prints the resolved config with its defaults marked. A run holds the lock of its folder
+// (orchestrator/run_folder_lock.hpp) from before it reads or writes anything there until it
+// exits. Exit codes: 0 ok, 1 runtime failure, 2 bad config, checkpoint, usage or run folder (in
+// use, or not empty without --force; not a finished run for report), 3 discovery timeout,
+// 130 interrupted.
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +17,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <string>
 #include <variant>
 
 #include "core/config/config_reference.hpp"
@@ -21,12 +26,14 @@
 #include "idl/files/config_loader.hpp"
 #include "learner/checkpoint.hpp"
 #include "orchestrator/cli.hpp"
+#include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
 #include "orchestrator/progress.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_folder_lock.hpp"
 #include "orchestrator/run_job.hpp"
 #include "orchestrator/run_node.hpp"
+#include "orchestrator/run_summary.hpp"
 #include "orchestrator/supervisor.hpp"
 #include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
@@ -108,7 +115,8 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   if (job.force) orch::RemoveRunOutputs(job.out_dir);
   fs::create_directories(job.out_dir / "logs");
   fs::create_directories(job.out_dir / "plots");
-  std::ofstream(job.out_dir / "config.yaml") << rf::DumpRunConfig(job.config);
+  const std::string config_yaml = rf::DumpRunConfig(job.config);
+  std::ofstream(job.out_dir / "config.yaml") << config_yaml;
   // A resumed run drops the rows of episodes played after its checkpoint: they are played again.
   if (job.resume) swarm::world_sim::TruncateResults(job.out_dir, job.first_episode);
 
@@ -127,18 +135,18 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
       fs::exists(episodes) ? swarm::world_sim::ReadEpisodesCsv(episodes)
                            : std::vector<swarm::core::formation::EpisodeResult>{});
   report.policy = swarm::core::config::PolicyKindName(job.config.run.policy);
+  report.provenance = orch::MakeProvenance(job.config, report.transport, config_yaml);
   orch::WriteMetricsJson(report, job.out_dir / "metrics.json");
+  std::cout << orch::FormatRunSummary(orch::MetricsJson(report));
   if (report.interrupted) {
-    std::cout << "swarm: interrupted after " << report.metrics.episodes
-              << " finished episodes; metrics.json covers them -> " << job.out_dir.string() << "\n";
+    std::cout << "swarm: interrupted; metrics.json covers the finished episodes -> "
+              << job.out_dir.string() << "\n";
     return 130;
   }
   orch::PlotTrajectories(ExeDir(), job.out_dir);
-  std::cout << "swarm: " << report.metrics.episodes << " episodes, " << report.metrics.ticks
-            << " ticks at " << static_cast<long>(report.ticks_per_second) << " ticks/s ("
-            << report.transport << ", " << report.processes << " processes, " << report.restarts
-            << " restarts), success " << report.metrics.success_rate << ", formation error "
-            << report.metrics.mean_formation_error_m << " m -> " << job.out_dir.string() << "\n";
+  std::cout << "swarm: " << report.metrics.ticks << " ticks in " << report.processes
+            << (report.processes == 1 ? " process" : " processes") << " -> "
+            << job.out_dir.string() << "\n";
   return 0;
 }
 
@@ -156,14 +164,26 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd.verb == orch::CliCommand::Verb::kValidate) {
-      rf::LoadRunConfig(cmd.options.config);
+      const swarm::core::config::RunConfig config = rf::LoadRunConfig(cmd.options.config);
+      if (cmd.options.explain) {
+        std::ifstream in(cmd.options.config);
+        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        std::cout << orch::ExplainConfig(config, text);
+      }
       std::cout << cmd.options.config.string() << ": ok\n";
+      return 0;
+    }
+    if (cmd.verb == orch::CliCommand::Verb::kReport) {
+      std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(cmd.options.run_dir));
       return 0;
     }
     // A folder in use is refused before anything in it is read (a lock file exists) or written.
     orch::RunFolderLock lock;
     lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);
     return Run(orch::PrepareJob(cmd), &lock, signals);
+  } catch (const orch::NotAFinishedRun& e) {
+    std::cerr << "swarm report: " << e.what() << "\n";
+    return 2;
   } catch (const orch::RunFolderBusy& e) {
     std::cerr << e.what() << "\n";
     return 2;

@@ -11,7 +11,7 @@
 
 namespace swarm::orchestrator {
 
-void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
+nlohmann::json MetricsJson(const RunReport& r) {
   nlohmann::json j = runfiles::RunMetricsToJson(r.metrics);
   j["ticks_per_second"] = r.ticks_per_second;
   j["transport"] = r.transport;
@@ -23,6 +23,15 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
   j["world_restarts"] = r.world_restarts;
   j["agent_restarts"] = r.restarts - r.learner_restarts - r.world_restarts;
   j["interrupted"] = r.interrupted;
+  const Provenance& p = r.provenance;
+  j["provenance"] = {{"scenario", p.scenario},
+                     {"policy", p.policy},
+                     {"seed", p.seed},
+                     {"episodes", p.episodes},
+                     {"transport", p.transport},
+                     {"version", p.version},
+                     {"git_describe", p.git_describe.empty() ? nlohmann::json() : nlohmann::json(p.git_describe)},
+                     {"config_fnv1a64", p.config_fnv1a64}};
   if (r.learner) {
     j["learner"] = {{"transitions", r.learner->stats.transitions},
                     {"train_steps", r.learner->stats.train_steps},
@@ -59,8 +68,12 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
         {"peak_command_writers", r.dds->peak_command_writers},
     };
   }
+  return j;
+}
+
+void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
   std::ofstream out(path);
-  out << j.dump(2) << "\n";
+  out << MetricsJson(r).dump(2) << "\n";
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 

@@ -3,12 +3,14 @@
 /// trajectory plot of the run folder.
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/formation/metrics.hpp"
 #include "learner/learner_report.hpp"
+#include "orchestrator/provenance.hpp"
 
 namespace swarm::orchestrator {
 
@@ -54,9 +56,13 @@ struct RunReport {
   std::optional<learner::LearnerReport> learner;
   int learner_restarts{0};
   std::optional<DdsFigures> dds;
+  Provenance provenance;
 };
 
-/// Writes metrics.json. Throws std::runtime_error if the file cannot be written.
+/// The metrics.json object (every key: docs/run_folder.md).
+nlohmann::json MetricsJson(const RunReport& report);
+
+/// Writes MetricsJson(report). Throws std::runtime_error if the file cannot be written.
 void WriteMetricsJson(const RunReport& report, const std::filesystem::path& path);
 
 /// Draws out_dir/plots/trajectories.png with tools/plot_trajectories.py when /usr/bin/python3

@@ -4,9 +4,11 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <exception>
 #include <iostream>
 
+#include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
 #include "robot_agent/agent_node.hpp"
 
@@ -26,7 +28,8 @@ int main(int argc, char** argv) {
   app.add_flag("--rejoin", options.rejoin, "join a run that is already ticking (after a restart)");
   app.add_flag("--frozen", options.frozen,
                "evaluate a frozen learned policy: greedy, no experience (swarm eval)");
-  CLI11_PARSE(app, argc, argv);
+  swarm::cli::Decorate(&app, "swarm-agent", swarm::cli::ExitStatusFooter());
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-agent", argc, argv)) return *code;
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::robot_agent::RunAgentNode(config, options);

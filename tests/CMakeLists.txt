@@ -28,6 +28,7 @@ bnl_test_folder(learner DEPS bnl_learner)
 bnl_test_folder(orchestrator DEPS bnl_orchestrator)
 bnl_test_folder(idl/files DEPS bnl_run_files)
 bnl_test_folder(idl DEPS bnl_wire)
+bnl_test_folder(cli DEPS bnl_cli)
 
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)

@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Plots and tables for the Mushroom bandit comparison (paper Figs. 2-4).
 
-Reads the run folders written by tools/run_bandit_comparison.sh (each holds the summary.json and
+Given one `bnl-bench bandit` run folder (summary.json, regret.csv and, when present,
+regret_per_seed.csv), draws that run's cumulative regret (mean +- std, one thin line per seed) to
+RUN/plots/regret.png. Given a comparison folder, reads the run folders written by tools/run_bandit_comparison.sh (each holds the summary.json and
 regret.csv of one `bnl-bench bandit` call):
   RESULTS/main/<algo>/            Fig. 2 and the summary and paired-comparison tables
   RESULTS/fig3/<algo>_k<K>/       Fig. 3: wall time and final regret vs network update interval K
@@ -16,10 +18,12 @@ import math
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit("plot_bandit.py: matplotlib is missing; install python3-matplotlib and use /usr/bin/python3")
 
 ORDER = ["bnl-ids", "bnl-ts", "boot-ts", "bnn-ts", "greedy", "uniform"]
 BAYESIAN = ["bnl-ids", "bnl-ts", "boot-ts", "bnn-ts"]
@@ -187,13 +191,63 @@ def fig4(results, figures, lines):
     lines.append("")
 
 
+def load_per_seed(folder):
+    """Per-seed cumulative pseudo-regret columns of regret_per_seed.csv ({} if it is missing)."""
+    path = os.path.join(folder, "regret_per_seed.csv")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        return {}
+    seeds = [k for k in rows[0] if k.startswith("seed_")]
+    return {k[len("seed_"):]: [float(r[k]) for r in rows] for k in seeds}
+
+
+def single_run(folder):
+    """The regret plot of one bnl-bench bandit run folder; returns the PNG's path."""
+    summary = load_summary(folder)
+    steps, mean, std = load_regret(folder)
+    if not steps:
+        sys.exit(f"plot_bandit.py: {os.path.join(folder, 'regret.csv')} has no rows")
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    line, = ax.plot(steps, mean, label=f"{summary['algo']}: mean ± std")
+    ax.fill_between(steps, [m - s for m, s in zip(mean, std)], [m + s for m, s in zip(mean, std)],
+                    alpha=0.2, color=line.get_color())
+    per_seed = load_per_seed(folder)
+    for i, (seed, values) in enumerate(per_seed.items()):
+        ax.plot(steps[:len(values)], values, color=line.get_color(), lw=0.6, alpha=0.4,
+                label="one seed each" if i == 0 else None)
+    ax.set_xlabel("step")
+    ax.set_ylabel("cumulative pseudo-regret")
+    ax.set_title(f"Mushroom bandit, {summary['algo']}: {summary['seeds']} seeds, "
+                 f"{summary['steps']} steps (final {summary['final_mean']:.1f} ± "
+                 f"{summary['final_std']:.1f})")
+    ax.legend(loc="upper left")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    os.makedirs(os.path.join(folder, "plots"), exist_ok=True)
+    out = os.path.join(folder, "plots", "regret.png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("results", help="folder written by run_bandit_comparison.sh")
+    parser.add_argument("results", help="a bnl-bench bandit run folder, or a folder written by "
+                        "run_bandit_comparison.sh")
     parser.add_argument("--figures", default=None, help="where PNGs go (default: RESULTS)")
     args = parser.parse_args()
     if not os.path.isdir(args.results):
         sys.exit(f"plot_bandit.py: no results folder '{args.results}'")
+    if os.path.exists(os.path.join(args.results, "summary.json")) and \
+            os.path.exists(os.path.join(args.results, "regret.csv")):
+        print(single_run(args.results))
+        return
+    if not any(os.path.isdir(os.path.join(args.results, d)) for d in ("main", "fig3", "fig4")):
+        sys.exit(f"plot_bandit.py: '{args.results}' holds no bandit results (no summary.json and "
+                 "regret.csv, and no main/, fig3/ or fig4/)")
     figures = args.figures or args.results
     os.makedirs(figures, exist_ok=True)
     lines = []

@@ -1,4 +1,4 @@
 # world_sim: the authoritative world (bodies, kinematics, FCL collisions, episodes, reward Eq. 16).
 bnl_process_folder(world_sim EXE swarm-world
   LOGIC_DEPS bnl_core_formation fcl
-  NODE_DEPS bnl_wire bnl_run_files CLI11::CLI11 spdlog::spdlog)
+  NODE_DEPS bnl_wire bnl_run_files bnl_cli CLI11::CLI11 spdlog::spdlog)

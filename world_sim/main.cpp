@@ -3,10 +3,12 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <cstdint>
 #include <exception>
 #include <iostream>
 
+#include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
 #include "world_sim/world_node.hpp"
 
@@ -30,7 +32,8 @@ int main(int argc, char** argv) {
   app.add_flag("--append", options.append, "append to trajectories.csv and episodes.csv (resume)");
   app.add_flag("--recover", options.recover,
                "restarted after a crash: continue at the first episode missing on disk");
-  CLI11_PARSE(app, argc, argv);
+  swarm::cli::Decorate(&app, "swarm-world", swarm::cli::ExitStatusFooter());
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-world", argc, argv)) return *code;
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::world_sim::RunWorldNode(config, options);

@@ -14,6 +14,8 @@
 #include "bench/bnl_bench/bandit_report.hpp"
 #include "bench/bnl_bench/bandit_run.hpp"
 #include "bench/bnl_bench/parallel_seeds.hpp"
+#include "bench/bnl_bench/plot.hpp"
+#include "cli/command_line.hpp"
 #include "core/envs/mushroom.hpp"
 
 namespace swarm::bench {
@@ -151,9 +153,11 @@ CLI::App* AddBanditCommand(CLI::App& app, BanditOptions* o) {
                   "inverse-time decay rate per step, restarted each retrain (0 = constant)");
   cmd->add_option("--initial-pulls", o->initial_pulls,
                   "round-robin pulls per action before the agent decides (default: library)");
-  cmd->add_option("--optimizer", o->optimizer, "adam | rmsprop (every network)")
-      ->capture_default_str();
-  cmd->add_option("--progress", o->progress, "auto | on | off")->capture_default_str();
+  cli::Choice(cmd->add_option("--optimizer", o->optimizer, "optimizer of every network"),
+              {"adam", "rmsprop"}, o->optimizer);
+  cli::Choice(cmd->add_option("--progress", o->progress,
+                              "progress line on stderr (auto: when it is a terminal)"),
+              {"auto", "on", "off"}, o->progress);
   return cmd;
 }
 
@@ -169,6 +173,8 @@ int RunBanditCommand(const BanditOptions& o) {
   const nlohmann::json summary = MakeSummary(runs, o.algo.c_str(), o.steps, Settings(o, config));
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteRegretCsv(runs, fs::path(o.out) / "regret.csv");
+  WriteRegretPerSeedCsv(runs, fs::path(o.out) / "regret_per_seed.csv");
+  PlotRun("plot_bandit.py", fs::path(o.out));
   std::printf(
       "%-8s seeds=%d steps=%d final pseudo-regret %.1f +- %.1f, realised %.1f +- %.1f, "
       "wall %.3f s/run, collapsed %d\n",

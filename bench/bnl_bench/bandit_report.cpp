@@ -79,6 +79,24 @@ void WriteRegretCsv(const std::vector<BanditRun>& runs, const std::filesystem::p
   if (!out) throw std::runtime_error("error while writing " + path.string());
 }
 
+void WriteRegretPerSeedCsv(const std::vector<BanditRun>& runs, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << "step";
+  for (const BanditRun& r : runs) out << ",seed_" << r.seed << ",realised_seed_" << r.seed;
+  out << '\n';
+  out.precision(10);
+  const std::size_t steps = runs.front().cumulative_pseudo_regret.size();
+  for (std::size_t t = 0; t < steps; ++t) {
+    out << t + 1;
+    for (const BanditRun& r : runs) {
+      out << ',' << r.cumulative_pseudo_regret[t] << ',' << r.cumulative_realised_regret[t];
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error("error while writing " + path.string());
+}
+
 void WriteJson(const nlohmann::json& json, const std::filesystem::path& path) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path.string());

@@ -26,6 +26,10 @@ nlohmann::json MakeSummary(const std::vector<BanditRun>& runs, const char* algo,
 /// realised_mean, realised_std.
 void WriteRegretCsv(const std::vector<BanditRun>& runs, const std::filesystem::path& path);
 
+/// regret_per_seed.csv: step (1-based), then per run in seed order seed_<s> (cumulative
+/// pseudo-regret of seed s) and realised_seed_<s> (cumulative realised regret).
+void WriteRegretPerSeedCsv(const std::vector<BanditRun>& runs, const std::filesystem::path& path);
+
 /// Writes `json` (pretty-printed) to path. Throws std::runtime_error if the file cannot be written.
 void WriteJson(const nlohmann::json& json, const std::filesystem::path& path);
 

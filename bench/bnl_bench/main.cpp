@@ -1,14 +1,18 @@
 // bnl-bench: the paper's experiments from the command line. Subcommands: bandit (paper §VII-A),
 // mdp (§VII-B), orca (the ORCA collision-avoidance benchmark), rollout (replay an env episode).
+// `bnl-bench` alone or with an unknown command lists the commands (cli/command_line.hpp).
+// Exit status: 0 ok, 1 run failure, 2 bad input, 130 interrupted.
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "bench/bnl_bench/bandit_command.hpp"
 #include "bench/bnl_bench/mdp_command.hpp"
 #include "bench/bnl_bench/orca_command.hpp"
 #include "bench/bnl_bench/rollout_command.hpp"
+#include "cli/command_line.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"bnl-bench: reproduce the BNL/IDS paper's experiments"};
@@ -21,11 +25,8 @@ int main(int argc, char** argv) {
   CLI::App* orca_cmd = swarm::bench::AddOrcaCommand(app, &orca);
   swarm::bench::RolloutOptions rollout;
   CLI::App* rollout_cmd = swarm::bench::AddRolloutCommand(app, &rollout);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
-  }
+  swarm::cli::Decorate(&app, "bnl-bench", swarm::cli::ExitStatusFooter());
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "bnl-bench", argc, argv)) return *code;
   try {
     if (bandit_cmd->parsed()) return swarm::bench::RunBanditCommand(bandit);
     if (mdp_cmd->parsed()) return swarm::bench::RunMdpCommand(mdp);

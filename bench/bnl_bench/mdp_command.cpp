@@ -12,6 +12,7 @@
 #include "bench/bnl_bench/mdp_run.hpp"
 #include "bench/bnl_bench/parallel_seeds.hpp"
 #include "bench/bnl_bench/plot.hpp"
+#include "cli/command_line.hpp"
 #include "core/envs/discrete_env.hpp"
 
 namespace swarm::bench {
@@ -212,9 +213,9 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
       ->capture_default_str();
   cmd->add_flag("--reward-noise", o->reward_noise,
                 "train on rewards with heteroscedastic noise, variance 0.1 |r| (§VII-B)");
-  cmd->add_option("--progress", o->progress, "auto | on | off")
-      ->check(CLI::IsMember({"auto", "on", "off"}))
-      ->capture_default_str();
+  cli::Choice(cmd->add_option("--progress", o->progress,
+                              "progress line on stderr (auto: when it is a terminal)"),
+              {"auto", "on", "off"}, o->progress);
   cmd->add_option("--lr", o->lr, "initial learning rate (decays 100x over the run; default 2e-3)");
   cmd->add_option("--target-update-interval", o->target_update_interval,
                   "steps between target syncs and posterior refits (default 500)");

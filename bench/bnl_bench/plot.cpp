@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <fstream>
 #include <vector>
 
 extern char** environ;
@@ -51,11 +52,15 @@ bool PlotRun(const std::string& script, const fs::path& out_dir) {
   if (!fs::exists(python) || found.empty()) {
     std::fprintf(stderr, "bnl-bench: no plot (%s or tools/%s missing)\n", python.c_str(),
                  script.c_str());
+    std::ofstream(log, std::ios::app) << "plot skipped: " << python.string() << " or tools/"
+                                      << script << " missing\n";
     return false;
   }
   if (RunLogged({python.string(), "-c", "import matplotlib"}, log) != 0) {
     std::fprintf(stderr, "bnl-bench: no plot (matplotlib is not importable by %s)\n",
                  python.c_str());
+    std::ofstream(log, std::ios::app) << "plot skipped: matplotlib is not importable by "
+                                      << python.string() << "\n";
     return false;
   }
   if (RunLogged({python.string(), fs::canonical(found).string(), out_dir.string()}, log) != 0) {

@@ -46,4 +46,10 @@ core::config::RunConfig ReadRunConfig(const std::string& yaml_text, const std::s
 /// written as the shortest text that reads back exactly.
 std::string DumpRunConfig(const core::config::RunConfig& config);
 
+/// DumpRunConfig of `config` as read from the YAML text `source_yaml` (in block style), with
+/// "# default" after every value the text leaves out (`swarm validate --explain`). Throws
+/// YAML::Exception if `source_yaml` is not YAML (it has been read successfully before).
+std::string DumpRunConfigMarkingDefaults(const core::config::RunConfig& config,
+                                         const std::string& source_yaml);
+
 }  // namespace swarm::runfiles

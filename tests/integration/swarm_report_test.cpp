@@ -1,0 +1,95 @@
+// The end of a run as a user meets it (issue 10): `swarm run` ends with the summary table, says
+// plainly when consensus alone collided every episode, and `swarm report RUN_DIR` prints the same
+// table later; metrics.json carries the run's provenance, its config hash checked here against
+// the config.yaml on disk.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli/version.hpp"
+#include "process_runner.hpp"
+
+namespace swarm::integration {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::seconds;
+
+const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
+const std::string kSide = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_side.yaml";
+
+bool Has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) as 16 hex digits.
+std::string Fnv1a64(const std::string& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : bytes) h = (h ^ c) * 0x100000001b3ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+TEST(SwarmReport, ConsensusRunEndsWithTheTableAndTheAvoidanceNoteAndReportRepeatsIt) {
+  const std::string out = MakeTempDir("report") + "/run";
+  const ProcessResult r =
+      RunProcess({kSwarm, "run", kSide, "--out", out, "--episodes", "3", "--seed", "11",
+                  "--transport", "inproc", "--progress", "off"},
+                 seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(Has(r.output, "3 episodes of formation_side, policy consensus, seed 11, over inproc\n"))
+      << r.output;
+  EXPECT_TRUE(Has(r.output, "  success            0.0 %  (0 of 3)\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "  collision        100.0 %  (3 of 3)\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "  timeout            0.0 %  (0 of 3)\n")) << r.output;
+  EXPECT_TRUE(Has(r.output, "  ticks/s          ")) << r.output;
+  EXPECT_TRUE(Has(r.output, "consensus policy (Eq. 13)")) << r.output;
+  EXPECT_TRUE(Has(r.output, "--checkpoint models/bnl_ids_formation.ckpt")) << r.output;
+  EXPECT_FALSE(Has(r.output, "restarts")) << r.output;
+
+  // The same table from the folder (everything the run printed before its last line).
+  const ProcessResult report = RunProcess({kSwarm, "report", out}, seconds(20));
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const std::size_t last_line = r.output.rfind("swarm: ");
+  ASSERT_NE(last_line, std::string::npos) << r.output;
+  EXPECT_EQ(report.output, r.output.substr(0, last_line));
+
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  const nlohmann::json& p = m["provenance"];
+  EXPECT_EQ(p["scenario"], "formation_side");
+  EXPECT_EQ(p["policy"], "consensus");
+  EXPECT_EQ(p["seed"], 11u);
+  EXPECT_EQ(p["episodes"], 3);
+  EXPECT_EQ(p["transport"], "inproc");
+  EXPECT_EQ(p["version"], cli::kProjectVersion);
+  if (std::string(cli::kGitDescribe).empty()) {
+    EXPECT_TRUE(p["git_describe"].is_null());
+  } else {
+    EXPECT_EQ(p["git_describe"], cli::kGitDescribe);
+  }
+  EXPECT_EQ(p["config_fnv1a64"], Fnv1a64(ReadFile(out + "/config.yaml")));
+  fs::remove_all(fs::path(out).parent_path());
+}
+
+TEST(SwarmReport, AFolderWithoutAFinishedRunIsRefusedWithOneLine) {
+  const std::string dir = MakeTempDir("report-empty");
+  for (const std::string& folder : {dir, dir + "/missing"}) {
+    const ProcessResult r = RunProcess({kSwarm, "report", folder}, seconds(20));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+    EXPECT_TRUE(Has(r.output, "swarm report: '" + folder + "'")) << r.output;
+  }
+  EXPECT_TRUE(Has(RunProcess({kSwarm, "report", dir}, seconds(20)).output,
+                  "not a finished run folder"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace swarm::integration
