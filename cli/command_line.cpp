@@ -34,7 +34,8 @@ std::vector<const CLI::App*> Subcommands(const CLI::App& app) {
 }
 
 const CLI::Option* FindOption(const CLI::App& scope, const std::string& name) {
-  for (const CLI::App* a = &scope; a != nullptr; a = a->get_fallthrough() ? a->get_parent() : nullptr) {
+  for (const CLI::App* a = &scope; a != nullptr;
+       a = a->get_fallthrough() ? a->get_parent() : nullptr) {
     for (const CLI::Option* o : a->get_options()) {
       if (o->nonpositional() && o->check_name(name)) return o;
     }
@@ -55,7 +56,8 @@ std::string CommandPath(const CLI::App& scope, const std::string& program) {
   return scope.get_parent() == nullptr ? program : program + " " + scope.get_name();
 }
 
-std::string UnknownCommand(const CLI::App& app, const std::string& program, const std::string& word) {
+std::string UnknownCommand(const CLI::App& app, const std::string& program,
+                           const std::string& word) {
   std::vector<std::string> names;
   for (const CLI::App* s : Subcommands(app)) names.push_back(s->get_name());
   std::string message = program + ": unknown command '" + word + "'";
@@ -172,7 +174,8 @@ std::optional<std::string> CheckWords(const CLI::App& app, const std::string& pr
   return std::nullopt;
 }
 
-std::optional<int> Parse(CLI::App* app, const std::string& program, int argc, const char* const* argv) {
+std::optional<int> Parse(CLI::App* app, const std::string& program, int argc,
+                         const char* const* argv) {
   if (const std::optional<std::string> refused = CheckWords(*app, program, argc, argv)) {
     std::cerr << *refused;
     return kExitBadInput;

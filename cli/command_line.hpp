@@ -50,6 +50,7 @@ std::optional<std::string> CheckWords(const CLI::App& app, const std::string& pr
 /// CheckWords, then CLI11's parse. Returns nullopt when the command is to run, else the exit
 /// status: kExitOk after --help or --version, kExitBadInput after a usage error (its message
 /// printed on stderr).
-std::optional<int> Parse(CLI::App* app, const std::string& program, int argc, const char* const* argv);
+std::optional<int> Parse(CLI::App* app, const std::string& program, int argc,
+                         const char* const* argv);
 
 }  // namespace swarm::cli

@@ -23,7 +23,8 @@ std::size_t EditDistance(std::string_view a, std::string_view b) {
   return d[n][m];
 }
 
-std::optional<std::string> Closest(std::string_view word, const std::vector<std::string>& candidates) {
+std::optional<std::string> Closest(std::string_view word,
+                                   const std::vector<std::string>& candidates) {
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;

@@ -15,6 +15,7 @@ std::size_t EditDistance(std::string_view a, std::string_view b);
 
 /// The candidate nearest to `word` when it is near enough to be a typo of it: at most
 /// max(2, |word| / 3) edits away (the first of equally near ones); nullopt otherwise.
-std::optional<std::string> Closest(std::string_view word, const std::vector<std::string>& candidates);
+std::optional<std::string> Closest(std::string_view word,
+                                   const std::vector<std::string>& candidates);
 
 }  // namespace swarm::cli

@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
   app.add_option("--serve", options.serve,
                  "publish the models of this policy checkpoint and learn nothing (swarm eval)");
   swarm::cli::Decorate(&app, "swarm-learner", swarm::cli::ExitStatusFooter());
-  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-learner", argc, argv)) return *code;
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-learner", argc, argv)) {
+    return *code;
+  }
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::learner::RunLearnerNode(config, options);

@@ -69,7 +69,8 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
                   },
                   "dds: one process per robot over loopback DDS; inproc: one process"),
               {"dds", "inproc"}, "dds");
-  cmd->add_option("--episodes", o->episodes, "episodes to play (default: the config's run.episodes)");
+  cmd->add_option("--episodes", o->episodes,
+                  "episodes to play (default: the config's run.episodes)");
   cli::Choice(cmd->add_option("--progress", o->progress,
                               "live progress line on stderr (auto: when it is a terminal)"),
               {"auto", "on", "off"}, "auto");
@@ -134,7 +135,8 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
   if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
   if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
-    std::cerr << "swarm: run needs CONFIG and --out DIR, or --resume RUN_DIR (see swarm run --help)\n";
+    std::cerr << "swarm: run needs CONFIG and --out DIR, or --resume RUN_DIR "
+                 "(see swarm run --help)\n";
     return cli::kExitBadInput;
   }
   cmd.verb = validate->parsed()    ? CliCommand::Verb::kValidate

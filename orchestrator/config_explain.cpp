@@ -29,12 +29,14 @@ std::string Graphs(const core::config::ScenarioConfig& scenario) {
 }
 
 std::string Obstacles(const core::config::ScenarioConfig& scenario) {
-  std::string out = Counted(static_cast<std::size_t>(scenario.obstacles.count), "obstacle", "obstacles");
+  std::string out =
+      Counted(static_cast<std::size_t>(scenario.obstacles.count), "obstacle", "obstacles");
   if (!scenario.obstacle_mix.empty()) {
     return out + " (a mix of " + std::to_string(scenario.obstacle_mix.size()) + " patterns)";
   }
   if (scenario.obstacles.count == 0) return out;
-  return out + " (" + std::string(core::config::ObstaclePatternName(scenario.obstacles.pattern)) + ")";
+  return out + " (" + std::string(core::config::ObstaclePatternName(scenario.obstacles.pattern)) +
+         ")";
 }
 
 }  // namespace
@@ -43,8 +45,9 @@ std::string ConfigSummaryLine(const core::config::RunConfig& config) {
   const core::config::ScenarioConfig& s = config.scenario;
   return Counted(static_cast<std::size_t>(core::config::RobotCount(s)), "robot", "robots") +
          " in " + Counted(s.formations.size(), "formation", "formations") + " (" + Graphs(s) +
-         "), " + Obstacles(s) + ", " + Counted(s.static_boxes.size(), "static box", "static boxes") +
-         "; " + Counted(static_cast<std::size_t>(config.run.episodes), "episode", "episodes") +
+         "), " + Obstacles(s) + ", " +
+         Counted(s.static_boxes.size(), "static box", "static boxes") + "; " +
+         Counted(static_cast<std::size_t>(config.run.episodes), "episode", "episodes") +
          " of policy " + std::string(core::config::PolicyKindName(config.run.policy)) + ", seed " +
          std::to_string(config.run.seed);
 }

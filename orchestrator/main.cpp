@@ -167,7 +167,8 @@ int main(int argc, char** argv) {
       const swarm::core::config::RunConfig config = rf::LoadRunConfig(cmd.options.config);
       if (cmd.options.explain) {
         std::ifstream in(cmd.options.config);
-        const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        const std::string text{std::istreambuf_iterator<char>(in),
+                               std::istreambuf_iterator<char>()};
         std::cout << orch::ExplainConfig(config, text);
       }
       std::cout << cmd.options.config.string() << ": ok\n";

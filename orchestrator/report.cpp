@@ -30,7 +30,8 @@ nlohmann::json MetricsJson(const RunReport& r) {
                      {"episodes", p.episodes},
                      {"transport", p.transport},
                      {"version", p.version},
-                     {"git_describe", p.git_describe.empty() ? nlohmann::json() : nlohmann::json(p.git_describe)},
+                     {"git_describe",
+                      p.git_describe.empty() ? nlohmann::json() : nlohmann::json(p.git_describe)},
                      {"config_fnv1a64", p.config_fnv1a64}};
   if (r.learner) {
     j["learner"] = {{"transitions", r.learner->stats.transitions},

@@ -73,9 +73,11 @@ std::string FormatRunSummary(const nlohmann::json& j) {
                                       std::to_string(j.value("agent_restarts", 0)) + ", learner " +
                                       std::to_string(j.value("learner_restarts", 0)) + ")");
   }
-  const std::uint64_t held = std::max<std::uint64_t>(m.held_commands, Count(j, "dds", "held_commands"));
+  const std::uint64_t held =
+      std::max<std::uint64_t>(m.held_commands, Count(j, "dds", "held_commands"));
   if (held > 0) rows.emplace_back("held commands", std::to_string(held));
-  const std::uint64_t dropped = Count(j, "dds", "dropped_samples") + Count(j, "learner", "dropped_samples");
+  const std::uint64_t dropped =
+      Count(j, "dds", "dropped_samples") + Count(j, "learner", "dropped_samples");
   if (dropped > 0) rows.emplace_back("dropped samples", std::to_string(dropped));
 
   std::ostringstream out;
@@ -88,7 +90,8 @@ std::string FormatRunSummary(const nlohmann::json& j) {
   }
   const nlohmann::json p = j.contains("provenance") ? j["provenance"] : nlohmann::json::object();
   const std::string policy = StringOr(p, "policy", StringOr(j, "policy", ""));
-  if (policy == "consensus" && m.episodes > 0 && std::lround(m.collision_rate * m.episodes) == m.episodes) {
+  if (policy == "consensus" && m.episodes > 0 &&
+      std::lround(m.collision_rate * m.episodes) == m.episodes) {
     out << "note: every episode collided. The consensus policy (Eq. 13) only keeps the formation "
            "and does not avoid obstacles; the policies that do are --policy scripted, --policy "
            "orca, and bnl-ids: swarm eval CONFIG --checkpoint models/bnl_ids_formation.ckpt "

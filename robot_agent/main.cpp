@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
   app.add_flag("--frozen", options.frozen,
                "evaluate a frozen learned policy: greedy, no experience (swarm eval)");
   swarm::cli::Decorate(&app, "swarm-agent", swarm::cli::ExitStatusFooter());
-  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-agent", argc, argv)) return *code;
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-agent", argc, argv)) {
+    return *code;
+  }
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::robot_agent::RunAgentNode(config, options);

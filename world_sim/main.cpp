@@ -33,7 +33,9 @@ int main(int argc, char** argv) {
   app.add_flag("--recover", options.recover,
                "restarted after a crash: continue at the first episode missing on disk");
   swarm::cli::Decorate(&app, "swarm-world", swarm::cli::ExitStatusFooter());
-  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-world", argc, argv)) return *code;
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-world", argc, argv)) {
+    return *code;
+  }
   try {
     const swarm::core::config::RunConfig config = swarm::runfiles::LoadRunConfig(config_path);
     return swarm::world_sim::RunWorldNode(config, options);

@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   swarm::bench::RolloutOptions rollout;
   CLI::App* rollout_cmd = swarm::bench::AddRolloutCommand(app, &rollout);
   swarm::cli::Decorate(&app, "bnl-bench", swarm::cli::ExitStatusFooter());
-  if (const std::optional<int> code = swarm::cli::Parse(&app, "bnl-bench", argc, argv)) return *code;
+  if (const std::optional<int> code = swarm::cli::Parse(&app, "bnl-bench", argc, argv)) {
+    return *code;
+  }
   try {
     if (bandit_cmd->parsed()) return swarm::bench::RunBanditCommand(bandit);
     if (mdp_cmd->parsed()) return swarm::bench::RunMdpCommand(mdp);

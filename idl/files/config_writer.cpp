@@ -1,6 +1,6 @@
 // DumpRunConfig: RunConfig -> YAML by walking the schema (core/config/run_schema.hpp), so every
-// field the reader knows is written (DumpRunConfigMarkingDefaults: the same walk, beside the file's
-// own YAML, marking what the file left out). Numbers are written as their shortest exact text; vectors,
+// field the reader knows is written (DumpRunConfigMarkingDefaults: the same walk, beside the
+// file's own YAML, marking what the file left out). Numbers are written as their shortest exact text; vectors,
 // number lists, empty lists and the entries of `flow` lists on one line each; strings quoted.
 #include <yaml-cpp/yaml.h>
 

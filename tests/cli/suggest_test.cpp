@@ -10,16 +10,17 @@ TEST(EditDistance, CountsInsertionsDeletionsSubstitutionsAndAdjacentSwaps) {
   EXPECT_EQ(EditDistance("", ""), 0u);
   EXPECT_EQ(EditDistance("run", "run"), 0u);
   EXPECT_EQ(EditDistance("", "run"), 3u);
-  EXPECT_EQ(EditDistance("rn", "run"), 1u);           // insertion
-  EXPECT_EQ(EditDistance("runn", "run"), 1u);         // deletion
-  EXPECT_EQ(EditDistance("ran", "run"), 1u);          // substitution
+  EXPECT_EQ(EditDistance("rn", "run"), 1u);                 // insertion
+  EXPECT_EQ(EditDistance("runn", "run"), 1u);               // deletion
+  EXPECT_EQ(EditDistance("ran", "run"), 1u);                // substitution
   EXPECT_EQ(EditDistance("--episdoes", "--episodes"), 1u);  // swap of two neighbours
   EXPECT_EQ(EditDistance("kitten", "sitting"), 3u);
   EXPECT_EQ(EditDistance("eval", "validate"), EditDistance("validate", "eval"));
 }
 
 TEST(Closest, SuggestsOnlyANearEnoughCandidate) {
-  const std::vector<std::string> commands = {"run", "eval", "validate", "report", "config-reference"};
+  const std::vector<std::string> commands = {"run", "eval", "validate", "report",
+                                             "config-reference"};
   EXPECT_EQ(Closest("rn", commands), "run");
   EXPECT_EQ(Closest("valdiate", commands), "validate");
   EXPECT_EQ(Closest("reprot", commands), "report");

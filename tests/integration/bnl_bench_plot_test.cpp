@@ -38,8 +38,9 @@ std::vector<std::vector<std::string>> Csv(const std::string& path) {
 }
 
 std::vector<std::string> BanditArgs(const std::string& out) {
-  return {kBench, "bandit", "--algo", "greedy", "--steps", "60", "--seeds", "3", "--seed-offset",
-          "5", "--threads", "2", "--dataset", kDataset, "--out", out, "--progress", "off"};
+  return {kBench,      "bandit", "--algo",        "greedy", "--steps",    "60",
+          "--seeds",   "3",      "--seed-offset", "5",      "--threads",  "2",
+          "--dataset", kDataset, "--out",         out,      "--progress", "off"};
 }
 
 TEST(BnlBenchPlot, BanditWritesPerSeedRegretWhoseMeanIsTheRegretCurve) {
@@ -50,15 +51,16 @@ TEST(BnlBenchPlot, BanditWritesPerSeedRegretWhoseMeanIsTheRegretCurve) {
   const auto mean = Csv(out + "/regret.csv");
   ASSERT_EQ(per_seed.size(), 61u);
   ASSERT_EQ(mean.size(), 61u);
-  EXPECT_EQ(per_seed[0], (std::vector<std::string>{"step", "seed_5", "realised_seed_5", "seed_6",
-                                                   "realised_seed_6", "seed_7", "realised_seed_7"}));
+  EXPECT_EQ(per_seed[0],
+            (std::vector<std::string>{"step", "seed_5", "realised_seed_5", "seed_6",
+                                      "realised_seed_6", "seed_7", "realised_seed_7"}));
   for (std::size_t t = 1; t < per_seed.size(); ++t) {
     ASSERT_EQ(per_seed[t].size(), 7u);
     EXPECT_EQ(per_seed[t][0], mean[t][0]);
-    const double pseudo = (std::stod(per_seed[t][1]) + std::stod(per_seed[t][3]) +
-                           std::stod(per_seed[t][5])) / 3.0;
-    const double realised = (std::stod(per_seed[t][2]) + std::stod(per_seed[t][4]) +
-                             std::stod(per_seed[t][6])) / 3.0;
+    const double pseudo =
+        (std::stod(per_seed[t][1]) + std::stod(per_seed[t][3]) + std::stod(per_seed[t][5])) / 3.0;
+    const double realised =
+        (std::stod(per_seed[t][2]) + std::stod(per_seed[t][4]) + std::stod(per_seed[t][6])) / 3.0;
     EXPECT_NEAR(pseudo, std::stod(mean[t][1]), 1e-6 * (1.0 + std::abs(pseudo))) << "step " << t;
     EXPECT_NEAR(realised, std::stod(mean[t][3]), 1e-6 * (1.0 + std::abs(realised))) << "step " << t;
   }
@@ -76,7 +78,8 @@ TEST(BnlBenchPlot, WithoutMatplotlibTheRunSucceedsAndLogsThatThePlotWasSkipped) 
   const std::string dir = MakeTempDir("bandit-noplot");
   // A matplotlib that cannot be imported, found first on PYTHONPATH.
   fs::create_directories(dir + "/fake/matplotlib");
-  std::ofstream(dir + "/fake/matplotlib/__init__.py") << "raise ImportError('no matplotlib here')\n";
+  std::ofstream(dir + "/fake/matplotlib/__init__.py")
+      << "raise ImportError('no matplotlib here')\n";
   std::vector<std::string> argv = {"/usr/bin/env", "PYTHONPATH=" + dir + "/fake"};
   for (const std::string& a : BanditArgs(dir + "/run")) argv.push_back(a);
   const ProcessResult r = RunProcess(argv, seconds(120));

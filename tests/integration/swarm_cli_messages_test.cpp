@@ -118,18 +118,25 @@ TEST(CliMessages, HelpSaysWhichDefaultsComeFromTheConfig) {
 
 TEST(CliMessages, EveryHelpEndsWithTheExitStatuses) {
   const std::vector<std::pair<std::string, std::vector<std::string>>> helps = {
-      {"swarm", {"--help"}},          {"swarm", {"run", "--help"}},
-      {"swarm", {"eval", "--help"}},  {"swarm", {"validate", "--help"}},
-      {"swarm", {"report", "--help"}}, {"swarm", {"config-reference", "--help"}},
-      {"bnl-bench", {"--help"}},      {"bnl-bench", {"bandit", "--help"}},
-      {"bnl-bench", {"mdp", "--help"}}, {"bnl-bench", {"orca", "--help"}},
-      {"bnl-bench", {"rollout", "--help"}}, {"swarm-world", {"--help"}},
-      {"swarm-agent", {"--help"}},    {"swarm-learner", {"--help"}}};
+      {"swarm", {"--help"}},
+      {"swarm", {"run", "--help"}},
+      {"swarm", {"eval", "--help"}},
+      {"swarm", {"validate", "--help"}},
+      {"swarm", {"report", "--help"}},
+      {"swarm", {"config-reference", "--help"}},
+      {"bnl-bench", {"--help"}},
+      {"bnl-bench", {"bandit", "--help"}},
+      {"bnl-bench", {"mdp", "--help"}},
+      {"bnl-bench", {"orca", "--help"}},
+      {"bnl-bench", {"rollout", "--help"}},
+      {"swarm-world", {"--help"}},
+      {"swarm-agent", {"--help"}},
+      {"swarm-learner", {"--help"}}};
   for (const auto& [exe, args] : helps) {
     const ProcessResult r = Exec(exe, args);
     EXPECT_EQ(r.exit_code, 0) << exe << " " << args[0] << r.output;
-    for (const char* status : {"Exit status:", "0    ok", "1    run failure", "2    bad input",
-                               "130  interrupted"}) {
+    for (const char* status :
+         {"Exit status:", "0    ok", "1    run failure", "2    bad input", "130  interrupted"}) {
       EXPECT_TRUE(Has(r, status)) << exe << " " << args[0] << ": " << status << "\n" << r.output;
     }
   }
@@ -138,7 +145,8 @@ TEST(CliMessages, EveryHelpEndsWithTheExitStatuses) {
 
 TEST(CliMessages, EveryExecutableHasTheOneVersion) {
   std::string expected = cli::kProjectVersion;
-  if (!std::string(cli::kGitDescribe).empty()) expected += std::string(" (git ") + cli::kGitDescribe + ")";
+  if (!std::string(cli::kGitDescribe).empty())
+    expected += std::string(" (git ") + cli::kGitDescribe + ")";
   for (const char* exe : {"swarm", "bnl-bench", "swarm-world", "swarm-agent", "swarm-learner"}) {
     const ProcessResult r = Exec(exe, {"--version"});
     EXPECT_EQ(r.exit_code, 0) << exe << r.output;
@@ -153,11 +161,13 @@ TEST(CliMessages, BooleanLikeOptionsRefuseOtherWords) {
   const std::string out = MakeTempDir("cli-bool") + "/out";
   const std::string dataset = std::string(BNL_SOURCE_DIR) + "/data/mushroom/agaricus-lepiota.data";
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
-      {"bnl-bench", {"bandit", "--progress", "maybe", "--steps", "5", "--seeds", "1",
-                     "--dataset", dataset, "--out", out}},
+      {"bnl-bench",
+       {"bandit", "--progress", "maybe", "--steps", "5", "--seeds", "1", "--dataset", dataset,
+        "--out", out}},
       {"bnl-bench", {"mdp", "--progress", "maybe", "--steps", "5", "--seeds", "1", "--out", out}},
-      {"bnl-bench", {"bandit", "--optimizer", "sgd", "--steps", "5", "--seeds", "1",
-                     "--dataset", dataset, "--out", out}},
+      {"bnl-bench",
+       {"bandit", "--optimizer", "sgd", "--steps", "5", "--seeds", "1", "--dataset", dataset,
+        "--out", out}},
       {"bnl-bench", {"mdp", "--reward-noise=maybe", "--steps", "5", "--out", out}},
       {"bnl-bench", {"orca", "--scenario", "crossing", "--plain=maybe", "--out", out}},
       {"swarm", {"run", kSmall, "--out", out, "--progress", "maybe"}},

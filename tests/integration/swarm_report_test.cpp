@@ -39,12 +39,12 @@ std::string Fnv1a64(const std::string& bytes) {
 
 TEST(SwarmReport, ConsensusRunEndsWithTheTableAndTheAvoidanceNoteAndReportRepeatsIt) {
   const std::string out = MakeTempDir("report") + "/run";
-  const ProcessResult r =
-      RunProcess({kSwarm, "run", kSide, "--out", out, "--episodes", "3", "--seed", "11",
-                  "--transport", "inproc", "--progress", "off"},
-                 seconds(120));
+  const ProcessResult r = RunProcess({kSwarm, "run", kSide, "--out", out, "--episodes", "3",
+                                      "--seed", "11", "--transport", "inproc", "--progress", "off"},
+                                     seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(Has(r.output, "3 episodes of formation_side, policy consensus, seed 11, over inproc\n"))
+  EXPECT_TRUE(
+      Has(r.output, "3 episodes of formation_side, policy consensus, seed 11, over inproc\n"))
       << r.output;
   EXPECT_TRUE(Has(r.output, "  success            0.0 %  (0 of 3)\n")) << r.output;
   EXPECT_TRUE(Has(r.output, "  collision        100.0 %  (3 of 3)\n")) << r.output;
@@ -86,8 +86,8 @@ TEST(SwarmReport, AFolderWithoutAFinishedRunIsRefusedWithOneLine) {
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     EXPECT_TRUE(Has(r.output, "swarm report: '" + folder + "'")) << r.output;
   }
-  EXPECT_TRUE(Has(RunProcess({kSwarm, "report", dir}, seconds(20)).output,
-                  "not a finished run folder"));
+  EXPECT_TRUE(
+      Has(RunProcess({kSwarm, "report", dir}, seconds(20)).output, "not a finished run folder"));
   fs::remove_all(dir);
 }
 

@@ -20,23 +20,24 @@ namespace fs = std::filesystem;
 
 nlohmann::json Metrics(int episodes, int success, int collision, const std::string& policy) {
   const double n = episodes;
-  return {{"episodes", episodes},
-          {"success_rate", success / n},
-          {"collision_rate", collision / n},
-          {"timeout_rate", (episodes - success - collision) / n},
-          {"mean_time_to_goal_s", success > 0 ? nlohmann::json(31.25) : nlohmann::json()},
-          {"mean_formation_error_m", 0.0371},
-          {"min_separation_m", -0.05},
-          {"ticks", 1234},
-          {"held_commands", 0},
-          {"mean_return", -1.5},
-          {"ticks_per_second", 1291.6},
-          {"policy", policy},
-          {"transport", "dds"},
-          {"restarts", 0},
-          {"interrupted", false},
-          {"provenance",
-           {{"scenario", "formation_side"}, {"policy", policy}, {"seed", 7}, {"transport", "dds"}}}};
+  return {
+      {"episodes", episodes},
+      {"success_rate", success / n},
+      {"collision_rate", collision / n},
+      {"timeout_rate", (episodes - success - collision) / n},
+      {"mean_time_to_goal_s", success > 0 ? nlohmann::json(31.25) : nlohmann::json()},
+      {"mean_formation_error_m", 0.0371},
+      {"min_separation_m", -0.05},
+      {"ticks", 1234},
+      {"held_commands", 0},
+      {"mean_return", -1.5},
+      {"ticks_per_second", 1291.6},
+      {"policy", policy},
+      {"transport", "dds"},
+      {"restarts", 0},
+      {"interrupted", false},
+      {"provenance",
+       {{"scenario", "formation_side"}, {"policy", policy}, {"seed", 7}, {"transport", "dds"}}}};
 }
 
 bool Has(const std::string& text, const std::string& part) {
@@ -128,8 +129,9 @@ TEST(ConfigExplain, MarksExactlyTheFieldsTheFileLeavesOut) {
   EXPECT_TRUE(Has(text, "dt_s: 0.2  # default\n")) << text;
   EXPECT_TRUE(Has(text, "seed: 1  # default\n")) << text;
   EXPECT_TRUE(Has(text, "goal: 1  # default\n")) << text;  // the whole reward section
-  EXPECT_TRUE(Has(text, "# summary: 3 robots in 1 formation (ring graph), 0 obstacles, "
-                        "0 static boxes; 4 episodes of policy consensus, seed 1\n"))
+  EXPECT_TRUE(Has(text,
+                  "# summary: 3 robots in 1 formation (ring graph), 0 obstacles, "
+                  "0 static boxes; 4 episodes of policy consensus, seed 1\n"))
       << text;
   // The output is the resolved config: read back, it is the same config.
   EXPECT_EQ(runfiles::DumpRunConfig(runfiles::ParseRunConfig(text, "explained")),
