@@ -205,6 +205,7 @@ int main(int argc, char** argv) {
     return Run(orch::PrepareJob(cmd), &lock, signals);
   } catch (const orch::ReplayInputError& e) {
     std::cerr << "swarm replay: " << e.what() << "\n";
+    return 2;
   } catch (const orch::NotAFinishedRun& e) {
     std::cerr << "swarm report: " << e.what() << "\n";
     return 2;
