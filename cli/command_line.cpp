@@ -81,10 +81,9 @@ std::string ExitStatusFooter(const std::vector<std::string>& extra) {
       "Exit status:\n"
       "  0    ok\n"
       "  1    run failure (an error while running)\n"
-      "  2    bad input (usage, option value, config, checkpoint or folder)\n"
-      "  130  interrupted (SIGINT or SIGTERM)";
-  for (const std::string& line : extra) footer += "\n  " + line;
-  return footer + "\n";
+      "  2    bad input (usage, option value, config, checkpoint or folder)\n";
+  for (const std::string& line : extra) footer += "  " + line + "\n";  // codes between 2 and 130
+  return footer + "  130  interrupted (SIGINT or SIGTERM)\n";
 }
 
 CLI::Option* Choice(CLI::Option* option, const std::vector<std::string>& choices,

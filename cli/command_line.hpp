@@ -20,8 +20,8 @@ inline constexpr int kExitInterrupted = 130;
 /// "0.1.0 (git v0.1-3-gabc1234)", or "0.1.0" when no git describe was captured.
 std::string VersionText();
 
-/// The `--help` footer: exit statuses 0, 1, 2 and 130, then `extra` ones (e.g. "3 DDS
-/// discovery timed out"), one per line.
+/// The `--help` footer: exit statuses 0, 1, 2, the `extra` ones (e.g. "3    DDS
+/// discovery timed out"), one per line, then 130: in numeric order when extra lies in 3-129.
 std::string ExitStatusFooter(const std::vector<std::string>& extra = {});
 
 /// Restricts `option` to one of `choices`: its help reads "a | b" followed by the description
