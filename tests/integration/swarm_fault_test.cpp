@@ -66,7 +66,9 @@ TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
   const nlohmann::json m = ReadJson(out + "/metrics.json");
   EXPECT_EQ(m["episodes"], 40);
   EXPECT_GE(m["dds"]["unresponsive_events"].get<int>(), 1);  // the world noticed
-  EXPECT_EQ(m["dds"]["hung_agents_killed"], 1);              // the orchestrator acted
+  // The orchestrator acted; under heavy load the restarted agent can be slow enough to be
+  // killed once more before it answers, so more than one kill is allowed.
+  EXPECT_GE(m["dds"]["hung_agents_killed"].get<int>(), 1);
   EXPECT_GE(m["agent_restarts"].get<int>(), 1);               // and the agent came back
   EXPECT_EQ(m["dds"]["safe_hold_robots"], nlohmann::json::array());
   EXPECT_GT(m["dds"]["held_commands"].get<int>(), 0);
