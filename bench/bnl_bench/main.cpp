@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "bench/bnl_bench/bandit_command.hpp"
+#include "bench/bnl_bench/control_command.hpp"
 #include "bench/bnl_bench/mdp_command.hpp"
 #include "bench/bnl_bench/orca_command.hpp"
 #include "bench/bnl_bench/rollout_command.hpp"
@@ -19,6 +20,8 @@ int main(int argc, char** argv) {
   CLI::App* mdp_cmd = swarm::bench::AddMdpCommand(app, &mdp);
   swarm::bench::OrcaOptions orca;
   CLI::App* orca_cmd = swarm::bench::AddOrcaCommand(app, &orca);
+  swarm::bench::ControlOptions control;
+  CLI::App* control_cmd = swarm::bench::AddControlCommand(app, &control);
   swarm::bench::RolloutOptions rollout;
   CLI::App* rollout_cmd = swarm::bench::AddRolloutCommand(app, &rollout);
   try {
@@ -30,6 +33,7 @@ int main(int argc, char** argv) {
     if (bandit_cmd->parsed()) return swarm::bench::RunBanditCommand(bandit);
     if (mdp_cmd->parsed()) return swarm::bench::RunMdpCommand(mdp);
     if (orca_cmd->parsed()) return swarm::bench::RunOrcaCommand(orca);
+    if (control_cmd->parsed()) return swarm::bench::RunControlCommand(control);
     if (rollout_cmd->parsed()) return swarm::bench::RunRolloutCommand(rollout);
   } catch (const swarm::bench::UsageError& e) {
     std::cerr << "bnl-bench: " << e.what() << "\n";
