@@ -11,6 +11,8 @@
 #include "bench/bnl_bench/bandit_report.hpp"
 #include "bench/bnl_bench/control_run.hpp"
 #include "bench/bnl_bench/parallel_seeds.hpp"
+#include "bench/bnl_bench/plot.hpp"
+#include "cli/command_line.hpp"
 #include "core/envs/continuous_env.hpp"
 
 namespace swarm::bench {
@@ -142,9 +144,9 @@ CLI::App* AddControlCommand(CLI::App& app, ControlOptions* o) {
       ->capture_default_str();
   cmd->add_option("--eval-episodes", o->eval_episodes, "episodes per evaluation")
       ->capture_default_str();
-  cmd->add_option("--progress", o->progress, "auto | on | off")
-      ->check(CLI::IsMember({"auto", "on", "off"}))
-      ->capture_default_str();
+  cli::Choice(cmd->add_option("--progress", o->progress,
+                              "progress line on stderr (auto: when it is a terminal)"),
+              {"auto", "on", "off"}, o->progress);
   return cmd;
 }
 
@@ -173,6 +175,7 @@ int RunControlCommand(const ControlOptions& o) {
   const nlohmann::json summary = Summary(o, runs, Settings(o, config));
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurves(runs, fs::path(o.out) / "curves.csv");
+  PlotRun("plot_mdp.py", fs::path(o.out));  // the same curves.csv columns as bnl-bench mdp
   std::printf("%-6s %s seeds=%d steps=%d final return %.1f +- %.1f, %.0f steps/s\n",
               o.algo.c_str(), o.env.c_str(), o.seeds, o.steps,
               summary["final_mean"].get<double>(), summary["final_std"].get<double>(),

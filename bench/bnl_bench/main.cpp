@@ -1,5 +1,6 @@
 // bnl-bench: the paper's experiments from the command line. Subcommands: bandit (paper §VII-A),
-// mdp (§VII-B), orca (the ORCA collision-avoidance benchmark), rollout (replay an env episode).
+// mdp (§VII-B), control (DDPG / BDDPG, §V-C), orca (the ORCA collision-avoidance benchmark),
+// rollout (replay an env episode).
 // `bnl-bench` alone or with an unknown command lists the commands (cli/command_line.hpp).
 // Exit status: 0 ok, 1 run failure, 2 bad input, 130 interrupted.
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
-// `bnl-bench control` as a user runs it: a tiny DDPG and BDDPG run writes summary.json and
-// curves.csv with the `mdp` contract, and bad input gets one clear line, exit status 2 and no
+// `bnl-bench control` as a user runs it: a tiny DDPG and BDDPG run writes summary.json,
+// curves.csv and the return plot with the `mdp` contract, and bad input gets one clear line, exit status 2 and no
 // output folder.
 #include <gtest/gtest.h>
 
@@ -62,6 +62,8 @@ TEST(BnlBenchControl, TinyRunWritesSummaryAndCurves) {
     std::vector<int> steps;
     while (std::getline(csv, line)) steps.push_back(std::stoi(line.substr(0, line.find(','))));
     EXPECT_EQ(steps, (std::vector<int>{200, 400}));
+    // The return curve is drawn into the folder (tools/plot_mdp.py; CI's python3 has matplotlib).
+    EXPECT_GT(fs::file_size(out / "plots" / "returns.png"), 1000u);
     fs::remove_all(out.parent_path());
   }
 }
