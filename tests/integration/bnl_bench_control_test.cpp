@@ -1,6 +1,6 @@
 // `bnl-bench control` as a user runs it: a tiny DDPG and BDDPG run writes summary.json,
-// curves.csv and the return plot with the `mdp` contract, and bad input gets one clear line, exit status 2 and no
-// output folder.
+// curves.csv and the return plot with the `mdp` contract, and bad input gets one clear line,
+// exit status 2 and no output folder.
 #include <gtest/gtest.h>
 
 #include <algorithm>
