@@ -11,9 +11,10 @@
 #          --quick: 2 seeds x 1000 steps.
 #   fig4   Mushroom: BNL-IDS against the posterior update interval M and the IDS lambda.
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
-#   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet, issue 7 brings them.
+#   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet (the environments
+#          are there; Bootstrapped DQN/IDS and the script are not), issue 7 brings them.
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): not reproducible
-#          yet, issue 7 brings them.
+#          yet (DDPG/BDDPG are there; HalfCheetah and the script are not), issue 7 brings them.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
 #          DQN (3 seeds x 2000 episodes, several hours), evaluates them, the shipped policy
 #          (models/bnl_ids_formation.ckpt) and the consensus, scripted and ORCA baselines on 200
@@ -58,12 +59,12 @@ not_yet() {
   exit 3
 }
 case "$figure" in
-  fig5) not_yet "it needs LunarLander and MiniGrid DoorKey beside CartPole, Acrobot and \
-MountainCar, the reward-noise runs, and Bootstrapped DQN and Bootstrapped IDS beside BNL-IDS, \
-BNL-TS and DQN, with its comparison script; issue 7 brings them (docs/results/mdp.md has \
-CartPole so far)." ;;
-  fig6) not_yet "it needs DDPG and BDDPG on Pendulum, Sparse and More Sparse Pendulum and \
-HalfCheetah (bnl-bench control); issue 7 brings them." ;;
+  fig5) not_yet "the five environments and the reward-noise wrapper exist (bnl-bench mdp \
+--env CartPole-v1|Acrobot-v1|MountainCar-v0|LunarLander-v2|DoorKey-5x5 --reward-noise), but \
+Bootstrapped DQN and Bootstrapped IDS and the comparison script do not yet; issue 7 brings \
+them (docs/results/mdp.md has CartPole so far)." ;;
+  fig6) not_yet "DDPG and BDDPG run on the Pendulums (bnl-bench control, docs/results/control.md), \
+but HalfCheetah and the comparison script do not yet; issue 7 brings them." ;;
 esac
 
 out="$(realpath -m "${out:-$root/runs/$figure}")"
