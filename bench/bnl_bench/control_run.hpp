@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bnl_bench/eval_curve.hpp"
 #include "core/learning/ddpg_agent.hpp"
 
 namespace swarm::bench {
@@ -18,16 +19,9 @@ struct ControlRunSettings {
   int eval_episodes{5};      ///< deterministic-policy episodes per evaluation, >= 1
 };
 
-/// Mean undiscounted return of the noise-free policy at one point of training.
-struct ControlEvalPoint {
-  std::int64_t step{0};
-  double train_seconds{0.0};  ///< wall time spent training up to this step (evaluations excluded)
-  double mean_return{0.0};
-};
-
 struct ControlRun {
   std::uint64_t seed{0};
-  std::vector<ControlEvalPoint> evals;  ///< in step order; the last one is at `steps`
+  std::vector<EvalPoint> evals;  ///< in step order; the last one is at `steps`
   int training_episodes{0};
   double train_seconds{0.0};
   int nonfinite_steps{0};

@@ -9,6 +9,7 @@
 
 #include "bench/bnl_bench/bandit_command.hpp"
 #include "bench/bnl_bench/bandit_report.hpp"
+#include "bench/bnl_bench/eval_curve.hpp"
 #include "bench/bnl_bench/mdp_run.hpp"
 #include "bench/bnl_bench/parallel_seeds.hpp"
 #include "bench/bnl_bench/plot.hpp"
@@ -180,29 +181,6 @@ nlohmann::json Summary(const MdpOptions& o, const std::vector<MdpRun>& runs,
           {"config", settings}};
 }
 
-// curves.csv: one row per evaluation point; mean/std of the return over seeds, the mean training
-// wall time, then one return column per seed.
-void WriteCurves(const std::vector<MdpRun>& runs, const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << "step,mean,std,train_seconds_mean";
-  for (const MdpRun& r : runs) out << ",seed_" << r.seed;
-  out << "\n";
-  for (std::size_t i = 0; i < runs.front().evals.size(); ++i) {
-    std::vector<double> returns, seconds;
-    for (const MdpRun& r : runs) {
-      returns.push_back(r.evals[i].mean_return);
-      seconds.push_back(r.evals[i].train_seconds);
-    }
-    const MeanStd m = Summarise(returns);
-    out << runs.front().evals[i].step << "," << m.mean << "," << m.std << ","
-        << Summarise(seconds).mean;
-    for (double v : returns) out << "," << v;
-    out << "\n";
-  }
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
@@ -272,7 +250,7 @@ int RunMdpCommand(const MdpOptions& o) {
                      });
   const nlohmann::json summary = Summary(o, runs, Settings(o, config));
   WriteJson(summary, fs::path(o.out) / "summary.json");
-  WriteCurves(runs, fs::path(o.out) / "curves.csv");
+  WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");
   PlotRun("plot_mdp.py", fs::path(o.out));
   std::printf("%-8s %s seeds=%d steps=%d final return %.1f +- %.1f, solved %d/%d, %.0f steps/s\n",
               o.algo.c_str(), o.env.c_str(), o.seeds, o.steps, summary["final_mean"].get<double>(),

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bnl_bench/eval_curve.hpp"
 #include "core/learning/mdp_agent.hpp"
 
 namespace swarm::bench {
@@ -18,16 +19,9 @@ struct MdpRunSettings {
   bool reward_noise{false};  ///< train on heteroscedastic noisy rewards (§VII-B)
 };
 
-/// Mean undiscounted (noise-free) return of the greedy policy at one point of training.
-struct MdpEvalPoint {
-  std::int64_t step{0};
-  double train_seconds{0.0};  ///< wall time spent training up to this step (evaluations excluded)
-  double mean_return{0.0};
-};
-
 struct MdpRun {
   std::uint64_t seed{0};
-  std::vector<MdpEvalPoint> evals;  ///< in step order; the last one is at `steps`
+  std::vector<EvalPoint> evals;  ///< in step order; the last one is at `steps`
   int training_episodes{0};
   double train_seconds{0.0};
   int nonfinite_steps{0};
