@@ -7,7 +7,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -16,6 +15,7 @@
 #include "core/formation/layout.hpp"
 #include "idl/files/config_loader.hpp"
 #include "orchestrator/replay_page_template.hpp"
+#include "world_sim/csv_rows.hpp"
 #include "world_sim/run_recorder.hpp"
 
 namespace swarm::orchestrator {
@@ -71,28 +71,15 @@ int IntCell(const std::string& cell, const fs::path& file, int line) {
   return x;
 }
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::stringstream in(line);
-  while (std::getline(in, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
-// Streams a CSV with the exact header `header`, handing each data row (cells, line number) to
-// `row`; `row` returns false to stop early.
+// world_sim::ForEachCsvRow, its errors as ReplayInputError (exit 2 for `swarm replay`).
 template <typename RowFn>
 void ReadCsv(const fs::path& path, std::string_view header, RowFn row) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ReplayInputError("cannot read " + path.string());
-  std::string line;
-  if (!std::getline(in, line) || line != header) {
-    throw ReplayInputError(path.string() + ": header is not '" + std::string(header) + "'");
-  }
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    if (!row(SplitCsv(line), number)) return;
+  try {
+    world_sim::ForEachCsvRow(path, header, row);
+  } catch (const ReplayInputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw ReplayInputError(e.what());
   }
 }
 

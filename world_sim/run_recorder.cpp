@@ -3,13 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/formation/layout.hpp"
+#include "world_sim/csv_rows.hpp"
 
 namespace swarm::world_sim {
 
@@ -84,17 +83,8 @@ std::string EpisodeTimeRow(int episode, double wall_seconds) {
 }
 
 std::vector<cf::EpisodeResult> ReadEpisodesCsv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  std::string line;
-  if (!std::getline(in, line) || line != kEpisodesHeader) {
-    throw std::runtime_error(path.string() + ": not an episodes.csv (header differs)");
-  }
   std::vector<cf::EpisodeResult> out;
-  for (int number = 2; std::getline(in, line); ++number) {
-    std::vector<std::string> f;
-    std::stringstream cells(line);
-    for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+  ForEachCsvRow(path, kEpisodesHeader, [&](const std::vector<std::string>& f, int number) {
     try {
       if (f.size() != 11) throw std::invalid_argument("field count");
       cf::EpisodeResult e;
@@ -116,7 +106,8 @@ std::vector<cf::EpisodeResult> ReadEpisodesCsv(const std::filesystem::path& path
     } catch (const std::exception&) {
       throw std::runtime_error(path.string() + ":" + std::to_string(number) + ": malformed row");
     }
-  }
+    return true;
+  });
   return out;
 }
 

@@ -11,13 +11,6 @@
 namespace swarm::core::learning {
 namespace {
 
-std::vector<int> Sizes(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> s{in};
-  s.insert(s.end(), hidden.begin(), hidden.end());
-  s.push_back(out);
-  return s;
-}
-
 math::MlpInitConfig ActorInit() {
   math::MlpInitConfig init;
   init.output_weight_scale = 0.1;  // start near the box centre, tanh unsaturated
@@ -60,9 +53,10 @@ DdpgAgent::DdpgAgent(int obs_dim, int action_dim, double action_low, double acti
       action_dim_(action_dim),
       center_(0.5 * (action_high + action_low)),
       half_width_(0.5 * (action_high - action_low)),
-      actor_(Sizes(obs_dim, config.hidden_sizes, action_dim), ActorInit(), init_rng),
-      critic_(Sizes(obs_dim + action_dim, config.hidden_sizes, 1), math::MlpInitConfig{},
-              init_rng),
+      actor_(math::MlpLayerSizes(obs_dim, config.hidden_sizes, action_dim), ActorInit(),
+             init_rng),
+      critic_(math::MlpLayerSizes(obs_dim + action_dim, config.hidden_sizes, 1),
+              math::MlpInitConfig{}, init_rng),
       target_actor_(actor_),
       target_critic_(critic_),
       sampled_critic_(critic_),

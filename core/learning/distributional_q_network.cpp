@@ -11,10 +11,8 @@ std::vector<int> LayerSizes(int obs_dim, int num_actions, const QNetworkConfig& 
   if (obs_dim < 1 || num_actions < 1) {
     throw std::invalid_argument("DistributionalQNetwork: obs_dim and num_actions must be >= 1");
   }
-  std::vector<int> sizes{obs_dim};
-  sizes.insert(sizes.end(), c.hidden_sizes.begin(), c.hidden_sizes.end());
-  sizes.push_back(DistributionalQNetwork::OutputSize(num_actions, c.support.atoms));
-  return sizes;
+  return math::MlpLayerSizes(obs_dim, c.hidden_sizes,
+                             DistributionalQNetwork::OutputSize(num_actions, c.support.atoms));
 }
 
 const math::MlpParams& CheckedParams(const math::MlpParams& p, int num_actions,

@@ -13,10 +13,7 @@ namespace {
 // Validates the config first, so the network is never built from a bad one.
 std::vector<int> LayerSizes(int input_dim, int num_actions, const NetworkTrainingConfig& c) {
   Validate(c);
-  std::vector<int> sizes{input_dim};
-  sizes.insert(sizes.end(), c.hidden_sizes.begin(), c.hidden_sizes.end());
-  sizes.push_back(num_actions);
-  return sizes;
+  return math::MlpLayerSizes(input_dim, c.hidden_sizes, num_actions);
 }
 
 std::variant<math::Adam<float>, math::RmsProp<float>> MakeOptimizer(const NetworkTrainingConfig& c,

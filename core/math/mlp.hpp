@@ -79,6 +79,14 @@ struct MlpWorkspace {
   Eigen::Index BatchSize() const { return activations.empty() ? 0 : activations.back().cols(); }
 };
 
+/// Layer sizes {input, hidden..., output}, the shape Mlp's constructor takes.
+inline std::vector<int> MlpLayerSizes(int input, const std::vector<int>& hidden, int output) {
+  std::vector<int> sizes{input};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(output);
+  return sizes;
+}
+
 /// A ReLU MLP with linear output. See the file comment for shapes and layout.
 template <typename Scalar>
 class Mlp {
