@@ -8,6 +8,10 @@ bnl_folder_library(bnl_core_envs ${core}/envs DEPS bnl_core_math)
 # header leaves the envs library.
 find_package(box2d 2.4 REQUIRED CONFIG)
 target_link_libraries(bnl_core_envs PRIVATE box2d::box2d)
+# HalfCheetah-v4 (core/envs/half_cheetah.cpp) runs on Debian's MuJoCo 2.2 (libmujoco-dev, which
+# ships headers, libmujoco.so and this CMake config, no pkg-config file); private as Box2D.
+find_package(mujoco 2.2 REQUIRED CONFIG GLOBAL)  # GLOBAL: tests/core/envs reads the model too
+target_link_libraries(bnl_core_envs PRIVATE mujoco::mujoco)
 # The classic-control envs replay Gymnasium episodes bit for bit: no fused multiply-adds
 # (../shared/specs/envs.md, "Bit-exactness" 3).
 target_compile_options(bnl_core_envs PRIVATE -ffp-contract=off)

@@ -18,7 +18,8 @@ endfunction()
 
 bnl_test_folder(core/math DEPS bnl_core_math)
 bnl_test_folder(core/learning DEPS bnl_core_learning bnl_core_envs)
-bnl_test_folder(core/envs DEPS bnl_core_envs)
+# The HalfCheetah model tests read the compiled MuJoCo model's fields.
+bnl_test_folder(core/envs DEPS bnl_core_envs mujoco::mujoco)
 bnl_test_folder(core/control DEPS bnl_core_control)
 bnl_test_folder(core/config DEPS bnl_core_config)
 bnl_test_folder(core/formation DEPS bnl_core_formation)

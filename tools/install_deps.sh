@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libfcl-dev libccd-dev libbox2d-dev
+  libmujoco-dev libqhull-dev libgl-dev  # the last two: named by MuJoCo's CMake config
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib

@@ -7,11 +7,13 @@ std::optional<ContinuousEnv> MakeContinuousEnv(std::string_view name) {
   if (name == "Pendulum-v1") return Pendulum{};
   if (name == "SparsePendulum-v1") return Pendulum({kSparsePendulumRadius});
   if (name == "MoreSparsePendulum-v1") return Pendulum({kMoreSparsePendulumRadius});
+  if (name == "HalfCheetah-v4") return HalfCheetah{};
   return std::nullopt;
 }
 
 std::string_view ContinuousEnvNames() {
-  return "MountainCarContinuous-v0, Pendulum-v1, SparsePendulum-v1, MoreSparsePendulum-v1";
+  return "MountainCarContinuous-v0, Pendulum-v1, SparsePendulum-v1, MoreSparsePendulum-v1, "
+         "HalfCheetah-v4";
 }
 
 int ObsDim(const ContinuousEnv& env) {

@@ -3,7 +3,7 @@
 /// 10: one variant, one file per environment, one dispatch), the analogue of DiscreteEnv.
 /// Registered: MountainCarContinuous-v0 and Pendulum-v1 (Gymnasium ids), and the paper's sparse
 /// Pendulum variants (§VII-C) SparsePendulum-v1 (reward 1 within 0.01 rad of upright) and
-/// MoreSparsePendulum-v1 (0.001 rad).
+/// MoreSparsePendulum-v1 (0.001 rad), and HalfCheetah-v4 (MuJoCo; 6 actions, 17 observations).
 
 #include <Eigen/Core>
 #include <optional>
@@ -12,13 +12,14 @@
 #include <variant>
 
 #include "core/envs/env_step.hpp"
+#include "core/envs/half_cheetah.hpp"
 #include "core/envs/mountain_car_continuous.hpp"
 #include "core/envs/pendulum.hpp"
 #include "core/math/rng.hpp"
 
 namespace swarm::core::envs {
 
-using ContinuousEnv = std::variant<MountainCarContinuous, Pendulum>;
+using ContinuousEnv = std::variant<MountainCarContinuous, Pendulum, HalfCheetah>;
 
 /// The environment registered as `name`; nullopt if unknown.
 std::optional<ContinuousEnv> MakeContinuousEnv(std::string_view name);

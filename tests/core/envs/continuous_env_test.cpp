@@ -46,6 +46,31 @@ TEST(ContinuousEnvTest, RegistersEveryNameWithItsSizesAndBounds) {
   EXPECT_FALSE(MakeContinuousEnv("Pendulum-v0").has_value());
 }
 
+TEST(ContinuousEnvTest, RegistersHalfCheetahWithItsSizesBoundsAndState) {
+  std::optional<ContinuousEnv> env = MakeContinuousEnv("HalfCheetah-v4");
+  ASSERT_TRUE(env.has_value());
+  EXPECT_NE(std::string(ContinuousEnvNames()).find("HalfCheetah-v4"), std::string::npos);
+  EXPECT_EQ(ObsDim(*env), 17);
+  EXPECT_EQ(ActionDim(*env), 6);
+  EXPECT_EQ(ActionLow(*env), -1.0);
+  EXPECT_EQ(ActionHigh(*env), 1.0);
+  const std::span<const std::string_view> fields = StateFields(*env);
+  ASSERT_EQ(fields.size(), 27u);
+  EXPECT_EQ(fields[0], "rootx");
+  EXPECT_EQ(fields[9], "rootx_dot");
+  EXPECT_EQ(fields[26], "ffoot_warmstart");
+  math::Rng rng(1);
+  EXPECT_EQ(Reset(*env, rng).size(), 17);
+  ContinuousEnv copy = *env;  // the variant copies deeply, as every other env
+  const Eigen::VectorXd state = StateVector(*env);
+  EXPECT_EQ(Step(copy, Eigen::VectorXd::Constant(6, 0.5)).observation.size(), 17);
+  EXPECT_EQ(StateVector(*env), state);
+  SetStateVector(*env, StateVector(copy));
+  EXPECT_EQ(StateVector(*env), StateVector(copy));
+  EXPECT_THROW(Step(*env, Eigen::VectorXd::Zero(1)), std::invalid_argument);
+  EXPECT_FALSE(MakeContinuousEnv("HalfCheetah-v5").has_value());
+}
+
 double UprightReward(const std::string& name, double theta) {
   ContinuousEnv env = *MakeContinuousEnv(name);
   SetStateVector(env, Eigen::Vector2d(theta, 0.0));
