@@ -13,8 +13,8 @@
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
 #   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet (the environments
 #          are there; Bootstrapped DQN/IDS and the script are not), issue 7 brings them.
-#   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): not reproducible
-#          yet (DDPG/BDDPG are there; HalfCheetah and the script are not), issue 7 brings them.
+#   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
+#          steps (HalfCheetah 100000; about 30 min). --quick: 2 seeds x 5000 steps.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
 #          DQN (3 seeds x 2000 episodes, several hours), evaluates them, the shipped policy
 #          (models/bnl_ids_formation.ckpt) and the consensus, scripted and ORCA baselines on 200
@@ -63,8 +63,6 @@ case "$figure" in
 --env CartPole-v1|Acrobot-v1|MountainCar-v0|LunarLander-v2|DoorKey-5x5 --reward-noise), but \
 Bootstrapped DQN and Bootstrapped IDS and the comparison script do not yet; issue 7 brings \
 them (docs/results/mdp.md has CartPole so far)." ;;
-  fig6) not_yet "DDPG and BDDPG run on the Pendulums (bnl-bench control, docs/results/control.md), \
-but HalfCheetah and the comparison script do not yet; issue 7 brings them." ;;
 esac
 
 out="$(realpath -m "${out:-$root/runs/$figure}")"
@@ -81,6 +79,7 @@ echo "$figure" >"$marker"
 build="${BNL_BUILD_DIR:-$root/build}"
 case "$figure" in
   fig2|fig3|fig4) targets="bnl-bench" ;;
+  fig6) targets="bnl-bench" ;;
   fig7) targets="swarm swarm-world swarm-agent swarm-learner" ;;
 esac
 echo "== building $targets (tools/build.sh into $build; log: $out/build.log)"
@@ -106,6 +105,13 @@ case "$figure" in
       fig3) plots=("$out/bandit_fig3.png") ;;
       fig4) plots=("$out/bandit_fig4.png") ;;
     esac
+    table="$out/summary.md"
+    ;;
+  fig6)
+    args=(--out "$out")
+    if [[ $quick -eq 1 ]]; then args+=(--quick); fi
+    BNL_BUILD_DIR="$build" bash "$root/tools/run_control_comparison.sh" "${args[@]}"
+    plots=("$out/fig6.png")
     table="$out/summary.md"
     ;;
   fig7)
