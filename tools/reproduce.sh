@@ -14,7 +14,7 @@
 #   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet (the environments
 #          are there; Bootstrapped DQN/IDS and the script are not), issue 7 brings them.
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
-#          steps (HalfCheetah 100000; about 30 min). --quick: 2 seeds x 5000 steps.
+#          steps (HalfCheetah 100000; about 21 min). --quick: 2 seeds x 5000 steps.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
 #          DQN (3 seeds x 2000 episodes, several hours), evaluates them, the shipped policy
 #          (models/bnl_ids_formation.ckpt) and the consensus, scripted and ORCA baselines on 200

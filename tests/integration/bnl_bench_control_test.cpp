@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -68,10 +69,31 @@ TEST(BnlBenchControl, TinyRunWritesSummaryAndCurves) {
   }
 }
 
+TEST(BnlBenchControl, HalfCheetahRunsOnMuJoCo) {
+  const fs::path out = fs::path(MakeTempDir("control_cheetah")) / "run";
+  const ProcessResult r =
+      Control({"--env", "HalfCheetah-v4", "--algo", "bddpg", "--steps", "300", "--seeds", "1",
+               "--eval-interval", "300", "--eval-episodes", "1", "--progress", "off", "--out",
+               out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json s = nlohmann::json::parse(ReadFile((out / "summary.json").string()));
+  EXPECT_EQ(s.at("env"), "HalfCheetah-v4");
+  const double ret = s.at("per_seed")[0].at("final_return").get<double>();
+  // One 1000-step episode; the control cost alone is at most 0.6 per step, and an untrained
+  // policy does not run at 5 m/s for 50 s.
+  EXPECT_TRUE(std::isfinite(ret));
+  EXPECT_GT(ret, -5000.0);
+  EXPECT_LT(ret, 5000.0);
+  EXPECT_EQ(s.at("per_seed")[0].at("nonfinite_steps").get<int>(), 0);
+  fs::remove_all(out.parent_path());
+}
+
 TEST(BnlBenchControl, BadInputIsOneLineExitTwoAndNoOutput) {
   const fs::path dir = MakeTempDir("control_bad");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
       {{"--env", "CartPole-v1"}, "unknown env 'CartPole-v1'"},
+      {{"--env", "HalfCheetah-v5"}, "expected one of MountainCarContinuous-v0, Pendulum-v1, "
+                                    "SparsePendulum-v1, MoreSparsePendulum-v1, HalfCheetah-v4"},
       {{"--algo", "td3"}, "unknown algorithm 'td3'"},
       {{"--steps", "0"}, "--steps must be > 0"},
       {{"--seeds", "-1"}, "--seeds must be > 0"},
