@@ -11,8 +11,10 @@
 #          --quick: 2 seeds x 1000 steps.
 #   fig4   Mushroom: BNL-IDS against the posterior update interval M and the IDS lambda.
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
-#   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet (the environments
-#          are there; Bootstrapped DQN/IDS and the script are not), issue 7 brings them.
+#   fig5   the MDP tasks with reward noise (§VII-B): BNL-IDS, BDQN, BootDQN and BootIDS on
+#          CartPole, Acrobot, MountainCar, LunarLander and DoorKey-5x5 (tools/run_mdp_comparison.sh).
+#          Full: 5 seeds, 50k-100k steps per task (about 2 h on 2 cores).
+#          --quick: 2 seeds and a tenth of each budget (a few minutes).
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): not reproducible
 #          yet (DDPG/BDDPG are there; HalfCheetah and the script are not), issue 7 brings them.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
@@ -29,7 +31,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 figures="fig2 fig3 fig4 fig5 fig6 fig7"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; }
 bad() {
   echo "reproduce.sh: $1 (figures: ${figures// /, }; see --help)" >&2
   exit 2
@@ -59,10 +61,6 @@ not_yet() {
   exit 3
 }
 case "$figure" in
-  fig5) not_yet "the five environments and the reward-noise wrapper exist (bnl-bench mdp \
---env CartPole-v1|Acrobot-v1|MountainCar-v0|LunarLander-v2|DoorKey-5x5 --reward-noise), but \
-Bootstrapped DQN and Bootstrapped IDS and the comparison script do not yet; issue 7 brings \
-them (docs/results/mdp.md has CartPole so far)." ;;
   fig6) not_yet "DDPG and BDDPG run on the Pendulums (bnl-bench control, docs/results/control.md), \
 but HalfCheetah and the comparison script do not yet; issue 7 brings them." ;;
 esac
@@ -80,7 +78,7 @@ echo "$figure" >"$marker"
 
 build="${BNL_BUILD_DIR:-$root/build}"
 case "$figure" in
-  fig2|fig3|fig4) targets="bnl-bench" ;;
+  fig2|fig3|fig4|fig5) targets="bnl-bench" ;;
   fig7) targets="swarm swarm-world swarm-agent swarm-learner" ;;
 esac
 echo "== building $targets (tools/build.sh into $build; log: $out/build.log)"
@@ -106,6 +104,13 @@ case "$figure" in
       fig3) plots=("$out/bandit_fig3.png") ;;
       fig4) plots=("$out/bandit_fig4.png") ;;
     esac
+    table="$out/summary.md"
+    ;;
+  fig5)
+    args=(--out "$out")
+    [[ $quick -eq 1 ]] && args+=(--quick)
+    BNL_BUILD_DIR="$build" bash "$root/tools/run_mdp_comparison.sh" "${args[@]}"
+    plots=("$out/fig5.png")
     table="$out/summary.md"
     ;;
   fig7)

@@ -30,7 +30,6 @@ expect 2 "unknown option '--fast' \($list" fig2 --fast
 expect 2 "which figure\? \($list" --quick
 expect 2 "one figure at a time" fig2 fig7
 expect 2 "--out needs a folder" fig2 --out
-expect 3 "fig5 is not reproducible in this version: .*issue 7" fig5 --quick
 expect 3 "fig6 is not reproducible in this version: .*BDDPG.*issue 7" fig6
 
 mkdir -p "$tmp/mine"
