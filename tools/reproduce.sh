@@ -11,8 +11,10 @@
 #          --quick: 2 seeds x 1000 steps.
 #   fig4   Mushroom: BNL-IDS against the posterior update interval M and the IDS lambda.
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
-#   fig5   the MDP tasks with reward noise (§VII-B): not reproducible yet (the environments
-#          are there; Bootstrapped DQN/IDS and the script are not), issue 7 brings them.
+#   fig5   the MDP tasks with reward noise (§VII-B): BNL-IDS, BDQN, BootDQN and BootIDS on
+#          CartPole, Acrobot, MountainCar, LunarLander and DoorKey-5x5 (tools/run_mdp_comparison.sh).
+#          Full: 5 seeds, 50k-100k steps per task (about 2 h on 2 cores).
+#          --quick: 2 seeds and a tenth of each budget (a few minutes).
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
 #          steps (HalfCheetah 100000; about 21 min). --quick: 2 seeds x 5000 steps.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
@@ -23,13 +25,12 @@
 #          100-episode BNL-IDS training run evaluated the same way (a few minutes).
 #   --out  results folder (default: runs/<figure> in the repository)
 # Environment: BNL_BUILD_DIR (default: build in the repository).
-# Exit status: 0 done, 1 the build or the experiment failed, 2 bad arguments, 3 the figure's
-# experiment is not in this version (the message names the issue that brings it).
+# Exit status: 0 done, 1 the build or the experiment failed, 2 bad arguments.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 figures="fig2 fig3 fig4 fig5 fig6 fig7"
 
-usage() { sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; }
 bad() {
   echo "reproduce.sh: $1 (figures: ${figures// /, }; see --help)" >&2
   exit 2
@@ -54,17 +55,6 @@ done
 [[ -n "$figure" ]] || bad "which figure?"
 [[ " $figures " == *" $figure "* ]] || bad "unknown figure '$figure'"
 
-not_yet() {
-  echo "reproduce.sh: $figure is not reproducible in this version: $1" >&2
-  exit 3
-}
-case "$figure" in
-  fig5) not_yet "the five environments and the reward-noise wrapper exist (bnl-bench mdp \
---env CartPole-v1|Acrobot-v1|MountainCar-v0|LunarLander-v2|DoorKey-5x5 --reward-noise), but \
-Bootstrapped DQN and Bootstrapped IDS and the comparison script do not yet; issue 7 brings \
-them (docs/results/mdp.md has CartPole so far)." ;;
-esac
-
 out="$(realpath -m "${out:-$root/runs/$figure}")"
 # The folder is emptied first (so that no earlier run's results mix into the table), but only
 # when it is new, empty or made by this script.
@@ -78,8 +68,7 @@ echo "$figure" >"$marker"
 
 build="${BNL_BUILD_DIR:-$root/build}"
 case "$figure" in
-  fig2|fig3|fig4) targets="bnl-bench" ;;
-  fig6) targets="bnl-bench" ;;
+  fig2|fig3|fig4|fig5|fig6) targets="bnl-bench" ;;
   fig7) targets="swarm swarm-world swarm-agent swarm-learner" ;;
 esac
 echo "== building $targets (tools/build.sh into $build; log: $out/build.log)"
@@ -105,6 +94,13 @@ case "$figure" in
       fig3) plots=("$out/bandit_fig3.png") ;;
       fig4) plots=("$out/bandit_fig4.png") ;;
     esac
+    table="$out/summary.md"
+    ;;
+  fig5)
+    args=(--out "$out")
+    [[ $quick -eq 1 ]] && args+=(--quick)
+    BNL_BUILD_DIR="$build" bash "$root/tools/run_mdp_comparison.sh" "${args[@]}"
+    plots=("$out/fig5.png")
     table="$out/summary.md"
     ;;
   fig6)

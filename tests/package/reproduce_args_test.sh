@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tools/reproduce.sh's argument handling (no experiment runs): --help, an unknown figure or
-# option (exit 2 with the list of figures), a missing figure, two figures, the figures that the
-# issue bringing them is named for (exit 3), and a foreign --out folder that is never emptied.
+# option (exit 2 with the list of figures), a missing figure, two figures, and a foreign --out
+# folder that is never emptied.
 # Usage: reproduce_args_test.sh SOURCE_DIR
 set -uo pipefail
 script="$1/tools/reproduce.sh"
@@ -30,7 +30,6 @@ expect 2 "unknown option '--fast' \($list" fig2 --fast
 expect 2 "which figure\? \($list" --quick
 expect 2 "one figure at a time" fig2 fig7
 expect 2 "--out needs a folder" fig2 --out
-expect 3 "fig5 is not reproducible in this version: .*issue 7" fig5 --quick
 
 mkdir -p "$tmp/mine"
 echo keep >"$tmp/mine/notes.txt"
