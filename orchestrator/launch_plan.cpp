@@ -1,5 +1,8 @@
 #include "orchestrator/launch_plan.hpp"
 
+#include <algorithm>
+#include <string>
+
 namespace swarm::orchestrator {
 
 namespace {
@@ -20,13 +23,33 @@ ProcessSpec Child(const LaunchParams& p, const std::string& name, const char* ex
 
 }  // namespace
 
+std::vector<AgentProcess> AgentProcesses(const core::config::RunConfig& config) {
+  const int robots = core::config::RobotCount(config.scenario);
+  const int k = config.deployment.robots_per_process;
+  std::vector<AgentProcess> out;
+  for (int first = 0; first < robots; first += k) {
+    AgentProcess p;
+    p.first_robot = first;
+    p.robot_count = std::min(k, robots - first);
+    p.name = p.robot_count == 1 ? "agent_" + std::to_string(first)
+                                : "agents_" + std::to_string(first) + "-" +
+                                      std::to_string(first + p.robot_count - 1);
+    out.push_back(p);
+  }
+  return out;
+}
+
 int LearnerIndex(const core::config::RunConfig& config) {
-  return core::config::IsLearned(config.run.policy) ? 1 + core::config::RobotCount(config.scenario)
-                                                    : -1;
+  return core::config::IsLearned(config.run.policy)
+             ? 1 + core::config::AgentProcessCount(core::config::RobotCount(config.scenario),
+                                                   config.deployment)
+             : -1;
 }
 
 int LaunchedParticipants(const core::config::RunConfig& config) {
-  return core::config::RobotCount(config.scenario) + 2 + (LearnerIndex(config) >= 0 ? 1 : 0);
+  return core::config::AgentProcessCount(core::config::RobotCount(config.scenario),
+                                         config.deployment) +
+         2 + (LearnerIndex(config) >= 0 ? 1 : 0);
 }
 
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
@@ -45,10 +68,12 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
   world.restart_args = {"--recover"};
   plan.push_back(world);
 
-  const int robots = core::config::RobotCount(config.scenario);
-  for (int id = 0; id < robots; ++id) {
-    ProcessSpec agent = Child(p, "agent_" + std::to_string(id), "swarm-agent");
-    agent.argv.insert(agent.argv.end(), {"--robot-id", std::to_string(id)});
+  for (const AgentProcess& host : AgentProcesses(config)) {
+    ProcessSpec agent = Child(p, host.name, "swarm-agent");
+    agent.argv.insert(agent.argv.end(), {"--robot-id", std::to_string(host.first_robot)});
+    if (host.robot_count > 1) {
+      agent.argv.insert(agent.argv.end(), {"--robots", std::to_string(host.robot_count)});
+    }
     if (frozen) agent.argv.push_back("--frozen");
     agent.restart_on_crash = true;
     agent.restart_args = {"--rejoin"};

@@ -1,7 +1,7 @@
 #pragma once
-/// The processes of a DDS run: one world, one agent per formation robot and, for a learned
-/// policy, the central learner, with their command lines, environment (CYCLONEDDS_URI with the
-/// per-run config) and log files.
+/// The processes of a DDS run: one world, one agent process per deployment.robots_per_process
+/// robots (one per robot by default) and, for a learned policy, the central learner, with their
+/// command lines, environment (CYCLONEDDS_URI with the per-run config) and log files.
 
 #include <cstdint>
 #include <filesystem>
@@ -21,8 +21,8 @@ struct LaunchParams {
   int domain_id{0};
   std::uint64_t run_id{0};
   std::int64_t launch_unix_ns{0};
-  /// CYCLONEDDS_URI of each process, by process name ("world", "agent_<i>", "learner"): one
-  /// text for all, or one per process when each has its own DDS Security identity.
+  /// CYCLONEDDS_URI of each process, by process name ("world", AgentProcess::name, "learner"):
+  /// one text for all, or one per process when each has its own DDS Security identity.
   std::map<std::string, std::string> cyclone_xml;
   /// A resumed run: the world starts at first_episode and appends; the learner resumes.
   int first_episode{0};
@@ -31,22 +31,39 @@ struct LaunchParams {
   std::filesystem::path serve_checkpoint;
 };
 
+/// One swarm-agent process: robots first_robot .. first_robot + robot_count - 1.
+struct AgentProcess {
+  int first_robot{0};
+  int robot_count{1};
+  /// "agent_<i>" for a process of one robot (as with one process per robot), else
+  /// "agents_<first>-<last>": the log file and the DDS Security identity are named after it.
+  std::string name;
+};
+
+/// The run's agent processes in robot order: deployment.robots_per_process robots each, the
+/// last one the rest.
+std::vector<AgentProcess> AgentProcesses(const core::config::RunConfig& config);
+
 /// World first (restarted with --recover when it crashes: it continues at the first episode
-/// missing from episodes.csv), then agents 0..n-1 (restarted with --rejoin), then the learner
-/// if the policy learns (restarted with --resume: it continues from its last checkpoint). The
-/// learner is required (the run cannot learn, or serve an evaluated policy, without it); an
-/// agent is not (the world holds a robot whose agent stays down).
+/// missing from episodes.csv), then the agent processes in robot order (restarted with
+/// --rejoin, all their robots together), then the learner if the policy learns (restarted with
+/// --resume: it continues from its last checkpoint). The learner is required (the run cannot
+/// learn, or serve an evaluated policy, without it); an agent process is not (the world holds
+/// the robots of one that stays down).
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
                                         const LaunchParams& params);
 
 /// Index of the learner in the plan, or -1 if the run has none.
 int LearnerIndex(const core::config::RunConfig& config);
 
-/// Index of the world, and of robot `robot_id`'s agent, in the plan.
+/// Index of the world, and of the agent process of robot `robot_id`, in the plan.
 inline constexpr int kWorldIndex = 0;
-inline int AgentIndex(int robot_id) { return 1 + robot_id; }
+inline int AgentIndex(const core::config::RunConfig& config, int robot_id) {
+  return 1 + robot_id / config.deployment.robots_per_process;
+}
 
-/// DDS participants of the run as launched: world + agents + learner (if any) + orchestrator.
+/// DDS participants of the run as launched: world + agent processes + learner (if any) +
+/// orchestrator.
 int LaunchedParticipants(const core::config::RunConfig& config);
 
 }  // namespace swarm::orchestrator

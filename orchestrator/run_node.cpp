@@ -111,12 +111,14 @@ void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, Progr
 // it is killed so that the supervisor restarts it. Long enough for a restart's discovery.
 constexpr auto kHungAgentAfter = std::chrono::milliseconds(1500);
 
-// Kills the agents the world flags held for longer than kHungAgentAfter while their process
-// runs (a dead one is the supervisor's business). Returns how many it killed.
-int KillHungAgents(Supervisor& supervisor, ProgressState* s) {
+// Kills the agent processes with a robot the world flags held for longer than kHungAgentAfter
+// while the process runs (a dead one is the supervisor's business); the process goes with all
+// its robots, as they come back together. Returns how many it killed.
+int KillHungAgents(const core::config::RunConfig& config, Supervisor& supervisor,
+                   ProgressState* s) {
   int killed = 0;
   for (std::size_t robot = 0; robot < s->held_since.size(); ++robot) {
-    const int index = AgentIndex(static_cast<int>(robot));
+    const int index = AgentIndex(config, static_cast<int>(robot));
     if (!s->held_since[robot] || index >= supervisor.NumChildren()) continue;
     if (Clock::now() - *s->held_since[robot] < kHungAgentAfter) continue;
     if (supervisor.State(index) != ChildState::kRunning) continue;
@@ -124,7 +126,9 @@ int KillHungAgents(Supervisor& supervisor, ProgressState* s) {
               << ") has not answered for " << kHungAgentAfter.count()
               << " ms; killing it so that it is restarted\n";
     kill(supervisor.Pid(index), SIGKILL);
-    s->held_since[robot].reset();
+    for (std::size_t other = 0; other < s->held_since.size(); ++other) {
+      if (AgentIndex(config, static_cast<int>(other)) == index) s->held_since[other].reset();
+    }
     ++killed;
   }
   return killed;
@@ -169,8 +173,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   cyclone.loss_per_mille = config.runtime.test_loss_per_mille;
   const int learner = LearnerIndex(config);
   // The run's processes by role (= process name), and what each may do under DDS Security.
-  const std::vector<wire::ProcessGrant> grants =
-      wire::RunGrants(core::config::RobotCount(config.scenario), learner >= 0);
+  const std::vector<wire::ProcessGrant> grants = RunProcessGrants(config);
   // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
   std::optional<RunCredentials> credentials;
   double security_setup_s = 0.0;
@@ -241,7 +244,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
       return outcome;
     }
     UpdateProgress(ep, run_id, &state);
-    hung_killed += KillHungAgents(supervisor, &state);
+    hung_killed += KillHungAgents(config, supervisor, &state);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

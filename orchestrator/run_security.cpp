@@ -6,10 +6,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <fstream>
 #include <stdexcept>
+
+#include "orchestrator/launch_plan.hpp"
 
 extern char** environ;
 
@@ -70,7 +73,45 @@ void RestrictToOwner(const fs::path& dir) {
   }
 }
 
+// Adds `more`'s partitions to `into`, rule by rule (both grants come from one template, so
+// their rules line up), keeping each partition once.
+void MergeRules(const std::vector<wire::TopicGrant>& more, std::vector<wire::TopicGrant>* into) {
+  for (std::size_t i = 0; i < more.size() && i < into->size(); ++i) {
+    std::vector<std::string>& partitions = (*into)[i].partitions;
+    for (const std::string& p : more[i].partitions) {
+      if (std::find(partitions.begin(), partitions.end(), p) == partitions.end()) {
+        partitions.push_back(p);
+      }
+    }
+  }
+}
+
 }  // namespace
+
+std::vector<wire::ProcessGrant> RunProcessGrants(const core::config::RunConfig& config) {
+  const std::vector<wire::ProcessGrant> per_robot = wire::RunGrants(
+      core::config::RobotCount(config.scenario), core::config::IsLearned(config.run.policy));
+  std::map<std::string, const wire::ProcessGrant*> by_role;
+  for (const wire::ProcessGrant& g : per_robot) by_role[g.role] = &g;
+  std::vector<wire::ProcessGrant> out;
+  for (const wire::ProcessGrant& g : per_robot) {
+    if (g.role.rfind("agent_", 0) != 0) out.push_back(g);
+    if (g.role != "world") continue;
+    // The agent processes, where the agents were (after the world).
+    for (const AgentProcess& host : AgentProcesses(config)) {
+      wire::ProcessGrant merged = *by_role.at("agent_" + std::to_string(host.first_robot));
+      merged.role = host.name;
+      merged.subject = wire::SubjectInPermissions(host.name);
+      for (int id = host.first_robot + 1; id < host.first_robot + host.robot_count; ++id) {
+        const wire::ProcessGrant& robot = *by_role.at("agent_" + std::to_string(id));
+        MergeRules(robot.publish, &merged.publish);
+        MergeRules(robot.subscribe, &merged.subscribe);
+      }
+      out.push_back(merged);
+    }
+  }
+  return out;
+}
 
 RunCredentials::RunCredentials(const fs::path& dir, int domain_id,
                                const std::vector<wire::ProcessGrant>& grants,

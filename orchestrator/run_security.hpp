@@ -4,8 +4,10 @@
 ///
 /// Layout of `<run>/security/` (folder 0700, every file 0600):
 ///   ca_cert.pem                     the run's CA: identity CA and permissions CA (P-256)
-///   <role>/cert.pem, <role>/key.pem one identity per process: orchestrator, world, agent_<i>,
-///                                   learner (subject idl/files/security_documents.hpp)
+///   <role>/cert.pem, <role>/key.pem one identity per process: orchestrator, world, each agent
+///                                   process (agent_<i>, or agents_<first>-<last> with several
+///                                   robots: launch_plan.hpp), learner (subject
+///                                   idl/files/security_documents.hpp)
 ///   governance.xml/.p7s             what is protected, and its S/MIME signature by the CA
 ///   permissions.xml/.p7s            who may write and read what (one grant per role), signed
 /// The CA's private key is deleted once everything is signed: nobody, the run included, can mint
@@ -17,9 +19,16 @@
 #include <string>
 #include <vector>
 
+#include "core/config/run_config.hpp"
 #include "idl/files/security_documents.hpp"
 
 namespace swarm::orchestrator {
+
+/// The grants of the run's processes (wire::RunGrants), with one grant per agent process
+/// (AgentProcesses()) instead of one per robot: a process of several robots may write command
+/// and agent_state in the partitions of its own robots, and no other. With one robot per
+/// process these are wire::RunGrants' grants.
+std::vector<wire::ProcessGrant> RunProcessGrants(const core::config::RunConfig& config);
 
 class RunCredentials {
  public:

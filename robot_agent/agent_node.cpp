@@ -65,10 +65,10 @@ struct LearningEndpoints {
 };
 
 struct AgentEndpoints {
-  AgentEndpoints(int domain_id, int robot_id, const std::vector<int>& in_neighbours,
-                 bool has_out_neighbours, bool learned, bool frozen)
-      : participant(domain_id),
-        world_state_topic(wire::WorldStateTopic(participant)),
+  AgentEndpoints(const wire::Participant& participant, int robot_id,
+                 const std::vector<int>& in_neighbours, bool has_out_neighbours, bool learned,
+                 bool frozen)
+      : world_state_topic(wire::WorldStateTopic(participant)),
         agent_state_topic(wire::AgentStateTopic(participant)),
         command_topic(wire::CommandTopic(participant)),
         run_control_topic(wire::RunControlTopic(participant)),
@@ -98,7 +98,8 @@ struct AgentEndpoints {
     control_waitset.AttachReader(world_state.get());
     control_waitset.AttachReader(run_control.get());
   }
-  wire::Participant participant;
+  // The robot's own topic entities (Cyclone shares the topic among the entities of one
+  // participant that name it).
   wire::Topic<swarm_wire_WorldState> world_state_topic;
   wire::Topic<swarm_wire_AgentState> agent_state_topic;
   wire::Topic<swarm_wire_Command> command_topic;
@@ -299,25 +300,56 @@ class LearningLink {
 
 }  // namespace
 
-int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& options) {
-  const cf::ScenarioLayout layout = cf::BuildLayout(config.scenario);
-  RobotAgent agent(config.scenario, options.robot_id,
-                   MakePolicy(config.run.policy, config, options.frozen), config.run.seed);
-  const std::vector<int>& in_neighbours = agent.InNeighbours();
-  const std::vector<int> out_neighbours = OutNeighbours(layout, options.robot_id);
-  const bool learned = agent.Learned() != nullptr;
-  AgentEndpoints ep(options.domain_id, options.robot_id, in_neighbours, !out_neighbours.empty(),
-                    learned, options.frozen);
+struct AgentNode::State {
+  State(const core::config::RunConfig& run_config, const wire::Participant& participant,
+        const AgentNodeOptions& node_options)
+      : config(run_config),
+        options(node_options),
+        layout(cf::BuildLayout(config.scenario)),
+        agent(config.scenario, options.robot_id,
+              MakePolicy(config.run.policy, config, options.frozen), config.run.seed),
+        out_neighbours(OutNeighbours(layout, options.robot_id)),
+        ep(participant, options.robot_id, agent.InNeighbours(), !out_neighbours.empty(),
+           agent.Learned() != nullptr, options.frozen) {
+    if (agent.Learned() != nullptr) {
+      link.emplace(config, options, agent.Learned(), ep.learning.get());
+    }
+  }
+  const core::config::RunConfig& config;
+  const AgentNodeOptions options;
+  const cf::ScenarioLayout layout;
+  RobotAgent agent;
+  const std::vector<int> out_neighbours;
+  AgentEndpoints ep;
   std::optional<LearningLink> link;
-  if (learned) link.emplace(config, options, agent.Learned(), ep.learning.get());
-  spdlog::info("agent {}: domain {}, in-neighbours {}, out-neighbours {}{}{}", options.robot_id,
-               options.domain_id, in_neighbours.size(), out_neighbours.size(),
-               options.rejoin ? ", rejoining" : "", learned ? ", learned policy" : "");
+};
 
-  bool stop = false;
+AgentNode::AgentNode(const core::config::RunConfig& config, const wire::Participant& participant,
+                     const AgentNodeOptions& options)
+    : state_(std::make_unique<State>(config, participant, options)) {
+  const State& s = *state_;
+  spdlog::info("agent {}: domain {}, in-neighbours {}, out-neighbours {}{}{}", options.robot_id,
+               options.domain_id, s.agent.InNeighbours().size(), s.out_neighbours.size(),
+               options.rejoin ? ", rejoining" : "", s.link ? ", learned policy" : "");
   wire::DeclareIdentity(
       wire::IdentityFile(options.identities, "command_" + std::to_string(options.robot_id)),
-      ep.command.get());
+      s.ep.command.get());
+}
+
+AgentNode::~AgentNode() = default;
+
+int AgentNode::Run() {
+  State& s = *state_;
+  const core::config::RunConfig& config = s.config;
+  const AgentNodeOptions& options = s.options;
+  const cf::ScenarioLayout& layout = s.layout;
+  RobotAgent& agent = s.agent;
+  const AgentEndpoints& ep = s.ep;
+  std::optional<LearningLink>& link = s.link;
+  const std::vector<int>& in_neighbours = agent.InNeighbours();
+  const std::vector<int>& out_neighbours = s.out_neighbours;
+
+  bool stop = false;
   wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
   if (!AwaitReadiness(ep, control, in_neighbours.size(), out_neighbours.size(), options,
                       config.runtime.discovery_timeout_s, &stop)) {

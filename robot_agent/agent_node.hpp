@@ -1,9 +1,9 @@
 #pragma once
-/// One robot agent over DDS (exe swarm-agent): answers every world_state(k) with its
-/// agent_state(k) to its graph out-neighbours, waits (bounded) for its in-neighbours'
-/// agent_state(k), and publishes command(k) computed by RobotAgent (Eq. 13-14).
+/// One robot agent over DDS (run by swarm-agent, robot_agent/agent_host_node.hpp): answers every
+/// world_state(k) with its agent_state(k) to its graph out-neighbours, waits (bounded) for its
+/// in-neighbours' agent_state(k), and publishes command(k) computed by RobotAgent (Eq. 13-14).
 ///
-/// Endpoints (DDS.md: few per process): readers swarm/world_state, swarm/run_control and
+/// Endpoints (DDS.md: few per robot): readers swarm/world_state, swarm/run_control and
 /// swarm/agent_state (only with in-neighbours); writers swarm/command and swarm/agent_state (only
 /// with out-neighbours). A learned policy adds a swarm/policy reader (the models, transient-local)
 /// and, unless frozen, a swarm/experience writer.
@@ -24,9 +24,11 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "core/config/run_config.hpp"
+#include "idl/entities.hpp"
 
 namespace swarm::robot_agent {
 
@@ -43,8 +45,27 @@ struct AgentNodeOptions {
   bool frozen{false};
 };
 
-/// Runs until the world announces the end of the run (exit code 0) or the orchestrator sends
-/// STOP (0). Returns 3 if the readiness barrier times out. Throws on DDS errors.
-int RunAgentNode(const core::config::RunConfig& config, const AgentNodeOptions& options);
+/// One robot's agent on a participant that it may share with other robots' agents of the same
+/// process (robot_agent/agent_host_node.hpp): every endpoint above is the robot's own.
+class AgentNode {
+ public:
+  /// Builds the robot's agent and policy (seeded from the run seed and the robot id, as in
+  /// process), its endpoints on `participant` (which must outlive the node) and declares its
+  /// command writer's identity. Throws on DDS errors and on a policy that cannot be made.
+  AgentNode(const core::config::RunConfig& config, const wire::Participant& participant,
+            const AgentNodeOptions& options);
+  ~AgentNode();
+  AgentNode(const AgentNode&) = delete;
+  AgentNode& operator=(const AgentNode&) = delete;
+
+  /// Runs until the world announces the end of the run (exit code 0) or the orchestrator sends
+  /// STOP (0). Returns 3 if the readiness barrier times out. Throws on DDS errors. Blocks: one
+  /// thread per node.
+  int Run();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
 
 }  // namespace swarm::robot_agent

@@ -71,7 +71,7 @@ ConfigIssues Validate(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
   for (const ConfigIssues& more :
        {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
-        CheckFields(c.security, "security.")}) {
+        CheckFields(c.security, "security."), CheckFields(c.deployment, "deployment.")}) {
     issues.insert(issues.end(), more.begin(), more.end());
   }
   // An agent must give up on a neighbour before the world gives up on the agent.
@@ -81,13 +81,16 @@ ConfigIssues Validate(const RunConfig& c) {
         {"runtime.neighbour_timeout_ms",
          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")"});
   }
-  const int participants = ParticipantCount(c.scenario);
+  // (A robots_per_process below 1 is reported above and has no participant count.)
+  const int participants =
+      c.deployment.robots_per_process >= 1 ? ParticipantCount(c.scenario, c.deployment) : 0;
   if (participants > kMaxParticipants) {
     issues.push_back(
         {"scenario.formations",
          std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
-             " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
-             std::to_string(kMaxParticipants) + " unicast discovery allows"});
+             " DDS participants (world + agent processes + orchestrator + learner + 2), more than "
+             "the " + std::to_string(kMaxParticipants) +
+             " unicast discovery allows; pack robots with deployment.robots_per_process"});
   }
   return issues;
 }

@@ -80,8 +80,25 @@ inline constexpr int kMaxTimeoutMs = 3'600'000;       ///< command and neighbour
 inline constexpr double kMaxDiscoveryTimeoutS = 3600.0;
 inline constexpr double kMaxTickHz = 100'000.0;
 
-/// Participants a run needs: world + one per formation robot + orchestrator + learner + 2 spare.
-inline int ParticipantCount(const ScenarioConfig& scenario) { return RobotCount(scenario) + 5; }
+/// How a DDS run packs its robot agents into processes (robot_agent/agent_host_node.hpp): K robots
+/// per `swarm-agent` process and DDS participant, robots 0..K-1 in the first, K..2K-1 in the
+/// second and so on; the last process takes the rest. Results do not depend on K.
+struct DeploymentConfig {
+  int robots_per_process{1};  ///< K >= 1; 1 = one process per robot
+};
+
+inline constexpr int kMaxRobotsPerProcess = 100'000;
+
+/// Agent processes for `robots` robots, K per process (the last may hold fewer).
+inline int AgentProcessCount(int robots, const DeploymentConfig& deployment) {
+  const int k = deployment.robots_per_process;
+  return (robots + k - 1) / k;
+}
+
+/// Participants a run needs: world + one per agent process + orchestrator + learner + 2 spare.
+inline int ParticipantCount(const ScenarioConfig& scenario, const DeploymentConfig& deployment) {
+  return AgentProcessCount(RobotCount(scenario), deployment) + 5;
+}
 
 /// DDS Security (orchestrator/run_security.hpp): a per-run CA, one identity per process, signed
 /// governance and permissions. Off by default; `--secure` turns it on.
@@ -95,10 +112,12 @@ struct RunConfig {
   LearningConfig learning;
   RuntimeConfig runtime;
   SecurityConfig security;
+  DeploymentConfig deployment;
 };
 
-/// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*" and
-/// "security.*"; includes the participant limit (reported on "scenario.formations").
+/// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*",
+/// "security.*" and "deployment.*"; includes the participant limit (reported on
+/// "scenario.formations").
 ConfigIssues Validate(const RunConfig& config);
 
 }  // namespace swarm::core::config

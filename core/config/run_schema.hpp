@@ -1,7 +1,8 @@
 #pragma once
 /// The schema of a whole run config (RunConfig: sections `scenario`, `run`, `learning`,
-/// `runtime`, `security`): every field declared once with key, unit, range and meaning
-/// (core/config/field_info.hpp says how it is used). Include this header for the whole schema.
+/// `runtime`, `security`, `deployment`): every field declared once with key, unit, range and
+/// meaning (core/config/field_info.hpp says how it is used). Include this header for the whole
+/// schema.
 /// Cross-field rules (neighbour vs command timeout, the participant limit) stay in Validate
 /// (run_config.cpp).
 
@@ -67,6 +68,13 @@ void VisitFields(S& s, V& v) {
                                       "signed governance and permissions"));
 }
 
+template <ConfigOf<DeploymentConfig> S, typename V>
+void VisitFields(S& d, V& v) {
+  v.Field(d.robots_per_process,
+          {"robots_per_process", "", Closed(1, kMaxRobotsPerProcess),
+           "robot agents per swarm-agent process and DDS participant (the last takes the rest)"});
+}
+
 template <ConfigOf<RunConfig> S, typename V>
 void VisitFields(S& c, V& v) {
   v.Struct(c.scenario, Plain("scenario", "the task: world, formations, obstacles").Required());
@@ -74,6 +82,8 @@ void VisitFields(S& c, V& v) {
   v.Struct(c.learning, Plain("learning", "the learned policy and its central learner"));
   v.Struct(c.runtime, Plain("runtime", "DDS runtime (ignored by --transport inproc)"));
   v.Struct(c.security, Plain("security", "DDS Security (also --secure; --transport dds only)"));
+  v.Struct(c.deployment,
+           Plain("deployment", "how the robot agents are packed into processes (DDS only)"));
 }
 
 }  // namespace swarm::core::config

@@ -95,10 +95,28 @@ TEST(ValidateTest, RejectsTooManyParticipants) {
   for (int i = 0; i < kMaxParticipants - 5 - 2 + 1; ++i)
     big.robots.push_back({{i * 0.5, 5.0}, 0.1});
   c.scenario.formations.push_back(big);
-  EXPECT_EQ(ParticipantCount(c.scenario), kMaxParticipants + 1);
+  EXPECT_EQ(ParticipantCount(c.scenario, c.deployment), kMaxParticipants + 1);
   EXPECT_TRUE(HasIssue(c, "scenario.formations"));
+  // Two robots per agent process halve the agent participants: the run fits.
+  c.deployment.robots_per_process = 2;
+  EXPECT_TRUE(Validate(c).empty());
+  c.deployment.robots_per_process = 1;
   c.scenario.formations[1].robots.pop_back();
   EXPECT_TRUE(Validate(c).empty());
+}
+
+TEST(ValidateTest, RobotsPerProcessIsAtLeastOneAndNeedNotDivideTheRobots) {
+  RunConfig c = Valid();
+  const int robots = RobotCount(c.scenario);
+  c.deployment.robots_per_process = robots + 3;  // one process holds them all
+  EXPECT_TRUE(Validate(c).empty());
+  EXPECT_EQ(AgentProcessCount(robots, c.deployment), 1);
+  EXPECT_EQ(AgentProcessCount(10, {4}), 3);  // 4 + 4 + 2
+  EXPECT_EQ(AgentProcessCount(8, {4}), 2);
+  for (int bad : {0, -1}) {
+    c.deployment.robots_per_process = bad;
+    EXPECT_TRUE(HasIssue(c, "deployment.robots_per_process")) << bad;
+  }
 }
 
 TEST(ValidateTest, RejectsEmptyFormationsAndRobots) {
