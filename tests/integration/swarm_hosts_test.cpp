@@ -83,7 +83,8 @@ TEST(SwarmHosts, EveryRobotsPerProcessPlaysTheInprocRunByteForByte) {
   ASSERT_TRUE(run(plain, "inproc", {"--transport", "inproc"}));
   // 4 robots: one per process, 3 + 1 (K does not divide the robots), all four in one process.
   for (int k : {1, 3, 4}) {
-    const std::string name = "k" + std::to_string(k);
+    std::string name = "k";  // (not "k" + ...: GCC 12 warns -Wrestrict on that)
+    name += std::to_string(k);
     ASSERT_TRUE(run(Config(dir, "formation_opposite.yaml", Deployment(k), name), name, {}));
     const nlohmann::json m = ReadJson(dir + "/" + name + "/metrics.json");
     const int processes = k == 1 ? 4 : k == 3 ? 2 : 1;
@@ -184,7 +185,7 @@ TEST(SwarmHosts, KilledHostProcessIsRestartedWithAllItsRobots) {
   EXPECT_EQ(m["episodes"], 40);
   // Both robots of the process came back in the restarted one; the other process never died.
   const std::string log = ReadFile(out + "/logs/agents_2-3.log");
-  for (const std::string robot : {"agent 2: ", "agent 3: "}) {
+  for (const char* robot : {"agent 2: ", "agent 3: "}) {
     EXPECT_TRUE(HasLine(log, {robot, "rejoining"})) << robot << "\n" << log;
   }
   EXPECT_EQ(ReadFile(out + "/logs/agents_0-1.log").find("rejoining"), std::string::npos);
@@ -195,10 +196,10 @@ TEST(SwarmHosts, KilledHostProcessIsRestartedWithAllItsRobots) {
 
 TEST(SwarmHosts, RobotsPerProcessIsValidatedNamingTheField) {
   const std::string dir = MakeTempDir("hosts-bad");
-  for (const std::string& bad : {"0", "-2", "two", "1.5"}) {
+  for (const char* bad : {"0", "-2", "two", "1.5"}) {
     const std::string path =
         Config(dir, "formation_no_obstacles.yaml",
-               "deployment:\n  robots_per_process: " + bad + "\n", "bad");
+               std::string("deployment:\n  robots_per_process: ") + bad + "\n", "bad");
     const ProcessResult v = RunProcess({kSwarm, "validate", path}, seconds(20));
     EXPECT_EQ(v.exit_code, 2) << bad << ": " << v.output;
     EXPECT_NE(v.output.find("deployment.robots_per_process"), std::string::npos)
