@@ -8,6 +8,12 @@ Writes <docs>/benchmarks_swarm.md (tables) and <docs>/benchmarks_swarm.png (scal
 Bounded: every run has a timeout and every process is started and stopped by this script.
 
   /usr/bin/python3 bench/swarm/scaling.py --build build [--repeats 2] [--docs docs]
+
+With --robots-per-process K1,K2,... it measures one scenario (--scenario, default scale_64)
+over DDS once per K (deployment.robots_per_process, issue 9) and prints a markdown table of
+discovery time, ticks/s and tick latency per K instead (nothing is written into docs):
+
+  /usr/bin/python3 bench/swarm/scaling.py --robots-per-process 1,4,8,16,64 --repeats 3
 """
 
 import argparse
@@ -89,9 +95,16 @@ def ddsperf_floor(seconds=4):
     return {"p50_us": statistics.median(p50), "p99_us": statistics.median(p99)}
 
 
-def swarm_run(swarm, config, episodes, transport, timeout):
+def swarm_run(swarm, config, episodes, transport, timeout, robots_per_process=None):
     out = tempfile.mkdtemp(prefix=f"bnl-bench-{transport}-")
     try:
+        if robots_per_process is not None:  # the scenario with a deployment section added
+            with open(config) as f:
+                text = f.read()
+            config = os.path.join(out, "config_k.yaml")
+            with open(config, "w") as f:
+                f.write(text + f"\ndeployment:\n  robots_per_process: {robots_per_process}\n")
+            out = os.path.join(out, "run")
         load = os.getloadavg()[0]
         t0 = time.monotonic()
         r = subprocess.run(
@@ -109,7 +122,8 @@ def swarm_run(swarm, config, episodes, transport, timeout):
         m["wall_total_s"] = wall
         return m
     finally:
-        shutil.rmtree(out, ignore_errors=True)
+        shutil.rmtree(out if robots_per_process is None else os.path.dirname(out),
+                      ignore_errors=True)
 
 
 def median_of(runs, key, sub=None):
@@ -153,6 +167,51 @@ def measure(swarm, repeats):
             "repeats": len(dds),
         })
     return rows
+
+
+def measure_hosts(swarm, scenario, ks, repeats, episodes):
+    """One row per K: the scenario over DDS with K robots per agent process, `repeats` runs."""
+    path = os.path.join(REPO, "configs", "scenarios", scenario + ".yaml")
+    if not os.path.exists(path):
+        sys.exit(f"{path} missing")
+    rows = []
+    for k in ks:
+        runs = []
+        for rep in range(repeats):
+            m = swarm_run(swarm, path, episodes, "dds", timeout=600, robots_per_process=k)
+            if m:
+                runs.append(m)
+                print(f"{scenario} K={k} rep {rep}: {m['ticks_per_second']:.0f} ticks/s, "
+                      f"discovery {m['dds']['discovery_seconds']:.2f} s, "
+                      f"{m['processes']} processes", flush=True)
+        if not runs:
+            continue
+        rows.append({
+            "k": k,
+            "processes": runs[0]["processes"],
+            "ticks": median_of(runs, "ticks"),
+            "dds_tps": median_of(runs, "ticks_per_second"),
+            "p50_us": median_of(runs, "tick_latency_p50_us", "dds"),
+            "p99_us": median_of(runs, "tick_latency_p99_us", "dds"),
+            "discovery_s": median_of(runs, "discovery_seconds", "dds"),
+            "held": max(r["dds"]["held_commands"] for r in runs),
+            "repeats": len(runs),
+        })
+    return rows
+
+
+def hosts_markdown(rows, scenario):
+    lines = [
+        "| robots per process K | processes (world + agents) | ticks | ticks/s | tick p50 us "
+        "| tick p99 us | discovery s | held cmds | runs |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        lines.append(
+            f"| {r['k']} | {r['processes']} | {r['ticks']:.0f} | {r['dds_tps']:.0f} | "
+            f"{r['p50_us']:.0f} | {r['p99_us']:.0f} | {r['discovery_s']:.2f} | {r['held']} | "
+            f"{r['repeats']} |")
+    return "\n".join([f"{scenario}, `--policy consensus`, medians:", ""] + lines) + "\n"
 
 
 def write_markdown(path, rows, floor, repeats):
@@ -247,10 +306,27 @@ def main():
     ap.add_argument("--docs", default=os.path.join(REPO, "docs"), help="output folder")
     ap.add_argument("--repeats", type=int, default=2)
     ap.add_argument("--json", help="also dump the raw rows here")
+    ap.add_argument("--robots-per-process",
+                    help="comma-separated K values: measure --scenario once per K instead")
+    ap.add_argument("--scenario", default="scale_64", help="with --robots-per-process")
+    ap.add_argument("--episodes", type=int, default=2, help="with --robots-per-process")
     args = ap.parse_args()
     swarm = os.path.join(args.build, "bin", "swarm")
     if not os.access(swarm, os.X_OK):
         sys.exit(f"{swarm} not found: build the `swarm` target first")
+    if args.robots_per_process:
+        try:
+            ks = [int(k) for k in args.robots_per_process.split(",")]
+        except ValueError:
+            ap.error("--robots-per-process: comma-separated integers expected")
+        if any(k < 1 for k in ks):
+            ap.error("--robots-per-process: every K must be >= 1")
+        rows = measure_hosts(swarm, args.scenario, ks, args.repeats, args.episodes)
+        if args.json:
+            with open(args.json, "w") as f:
+                json.dump({"scenario": args.scenario, "rows": rows}, f, indent=2)
+        print(hosts_markdown(rows, args.scenario))
+        return
     os.makedirs(args.docs, exist_ok=True)
     floor = ddsperf_floor()
     print(f"ddsperf floor: {floor}", flush=True)
