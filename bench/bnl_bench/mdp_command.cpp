@@ -62,7 +62,8 @@ void CheckOptions(const MdpOptions& o) {
                      std::string(core::envs::DiscreteEnvNames()));
   }
   if (!learning::ParseMdpAlgorithm(o.algo)) {
-    throw UsageError("unknown algorithm '" + o.algo + "'; expected one of bnl-ids, bnl-ts, dqn");
+    throw UsageError("unknown algorithm '" + o.algo + "'; expected one of " +
+                     std::string(learning::MdpAlgorithmNames()));
   }
   if (o.steps <= 0) throw UsageError("--steps must be > 0 (got " + std::to_string(o.steps) + ")");
   if (o.seeds <= 0) throw UsageError("--seeds must be > 0 (got " + std::to_string(o.seeds) + ")");
@@ -71,6 +72,7 @@ void CheckOptions(const MdpOptions& o) {
   if (o.eval_interval <= 0) throw UsageError("--eval-interval must be > 0");
   if (o.eval_episodes <= 0) throw UsageError("--eval-episodes must be > 0");
   if (o.out.empty()) throw UsageError("--out DIR is required");
+  if (o.heads == 0 || o.heads < -1) throw UsageError("--heads must be > 0");
   for (int h : o.hidden_sizes) {
     if (h < 1) throw UsageError("--hidden-sizes must be positive integers");
   }
@@ -104,6 +106,69 @@ learning::MdpAgentConfig MakeConfig(const MdpOptions& o, learning::MdpAlgorithm 
   const double fraction = o.epsilon_anneal_fraction > 0.0 ? o.epsilon_anneal_fraction : 0.1;
   eps.anneal_transitions = std::max<std::int64_t>(1, static_cast<std::int64_t>(fraction * o.steps));
   return learning::MakeMdpAgentConfig(algo, base, eps);
+}
+
+// The same schedule, network shape, learning rate and IDS parameters for the bootstrapped
+// baselines; K = 10 heads with Bernoulli(0.5) masks (Osband et al. 2016).
+learning::BootstrappedMdpAgentConfig MakeBootstrappedConfig(const MdpOptions& o,
+                                                            learning::MdpAlgorithm algo) {
+  const learning::MdpAgentConfig shared = MakeConfig(o, learning::MdpAlgorithm::kBnlIds);
+  learning::BootstrappedMdpAgentConfig base;
+  learning::BootstrappedQLearnerConfig& l = base.learner;
+  l.network.hidden_sizes = shared.learner.network.hidden_sizes;
+  l.network.support = shared.learner.network.support;
+  l.network.init = shared.learner.network.init;
+  l.bootstrap.num_models = o.heads > 0 ? o.heads : 10;
+  l.bootstrap.mask = o.boot_mask == "poisson" ? learning::BootstrapMask::kPoisson
+                                              : learning::BootstrapMask::kBernoulli;
+  l.discount = shared.learner.discount;
+  l.batch_size = shared.learner.batch_size;
+  l.replay_capacity = shared.learner.replay_capacity;
+  l.adam = shared.learner.adam;
+  l.lr = shared.learner.lr;
+  l.max_grad_norm = shared.learner.max_grad_norm;
+  base.exploration = std::get<learning::MdpInformationDirected>(shared.exploration);
+  base.learning_starts = shared.learning_starts;
+  base.train_interval = shared.train_interval;
+  base.train_steps = shared.train_steps;
+  base.target_update_interval = shared.target_update_interval;
+  base.n_step = shared.n_step;
+  return learning::MakeBootstrappedMdpAgentConfig(algo, base);
+}
+
+nlohmann::json BootstrappedSettings(const MdpOptions& o,
+                                    const learning::BootstrappedMdpAgentConfig& c) {
+  const learning::BootstrappedQLearnerConfig& l = c.learner;
+  nlohmann::json j = {{"seed_offset", o.seed_offset},
+                      {"threads", o.threads},
+                      {"eval_interval", o.eval_interval},
+                      {"eval_episodes", o.eval_episodes},
+                      {"reward_noise", o.reward_noise},
+                      {"hidden_sizes", l.network.hidden_sizes},
+                      {"heads", l.bootstrap.num_models},
+                      {"mask", o.boot_mask},
+                      {"mask_probability", l.bootstrap.probability},
+                      {"distributional_head", l.network.distributional_head},
+                      {"atoms", l.network.support.atoms},
+                      {"v_min", l.network.support.v_min},
+                      {"v_max", l.network.support.v_max},
+                      {"discount", l.discount},
+                      {"batch_size", l.batch_size},
+                      {"replay_capacity", l.replay_capacity},
+                      {"lr_start", core::math::LearningRate(l.lr, 0)},
+                      {"lr_end", core::math::LearningRate(l.lr, o.steps)},
+                      {"max_grad_norm", l.max_grad_norm},
+                      {"huber_delta", l.huber_delta},
+                      {"learning_starts", c.learning_starts},
+                      {"train_interval", c.train_interval},
+                      {"train_steps", c.train_steps},
+                      {"n_step", c.n_step},
+                      {"target_update_interval", c.target_update_interval}};
+  if (const auto* ids = std::get_if<learning::MdpInformationDirected>(&c.exploration)) {
+    j["ids_lambda"] = ids->ids.lambda;
+    j["ids_intrinsic_floor"] = ids->intrinsic_floor;
+  }
+  return j;
 }
 
 nlohmann::json Settings(const MdpOptions& o, const learning::MdpAgentConfig& c) {
@@ -186,7 +251,8 @@ nlohmann::json Summary(const MdpOptions& o, const std::vector<MdpRun>& runs,
 CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
   CLI::App* cmd = app.add_subcommand("mdp", "discrete-action MDPs (paper §VII-B)");
   cmd->add_option("--env", o->env, core::envs::DiscreteEnvNames().data())->capture_default_str();
-  cmd->add_option("--algo", o->algo, "bnl-ids | bnl-ts | dqn")->capture_default_str();
+  cmd->add_option("--algo", o->algo, "bnl-ids | bnl-ts | dqn | boot-dqn | boot-ids")
+      ->capture_default_str();
   cmd->add_option("--steps", o->steps, "environment steps of training per seed")
       ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "number of seeds")->capture_default_str();
@@ -221,13 +287,19 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
   cmd->add_option("--prior-lambda", o->prior_lambda, "posterior prior precision (default 1)");
   cmd->add_option("--epsilon-anneal-fraction", o->epsilon_anneal_fraction,
                   "DQN: fraction of the run over which epsilon decays 1 -> 0.01 (default 0.1)");
+  cmd->add_option("--heads", o->heads, "boot-dqn, boot-ids: bootstrapped Q-heads K (default 10)");
+  cli::Choice(cmd->add_option("--boot-mask", o->boot_mask,
+                              "boot-dqn, boot-ids: bootstrap mask, Bernoulli(0.5) or Poisson(1)"),
+              {"bernoulli", "poisson"}, o->boot_mask);
   return cmd;
 }
 
-int RunMdpCommand(const MdpOptions& o) {
-  CheckOptions(o);
-  const learning::MdpAlgorithm algo = *learning::ParseMdpAlgorithm(o.algo);
-  const learning::MdpAgentConfig config = MakeConfig(o, algo);
+namespace {
+
+// Trains every seed of the agent `config` describes and writes summary.json, curves.csv and
+// the plots.
+template <typename Config>
+int RunAndReport(const MdpOptions& o, const Config& config, const nlohmann::json& settings_json) {
   try {
     learning::Validate(config);
   } catch (const std::invalid_argument& e) {
@@ -248,7 +320,7 @@ int RunMdpCommand(const MdpOptions& o) {
                            RunMdp(config, settings,
                                   static_cast<std::uint64_t>(o.seed_offset + k), steps_done);
                      });
-  const nlohmann::json summary = Summary(o, runs, Settings(o, config));
+  const nlohmann::json summary = Summary(o, runs, settings_json);
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");
   PlotRun("plot_mdp.py", fs::path(o.out));
@@ -257,6 +329,19 @@ int RunMdpCommand(const MdpOptions& o) {
               summary["final_std"].get<double>(), summary["seeds_solved_at_end"].get<int>(),
               o.seeds, summary["steps_per_second_mean"].get<double>());
   return 0;
+}
+
+}  // namespace
+
+int RunMdpCommand(const MdpOptions& o) {
+  CheckOptions(o);
+  const learning::MdpAlgorithm algo = *learning::ParseMdpAlgorithm(o.algo);
+  if (learning::IsBootstrapped(algo)) {
+    const learning::BootstrappedMdpAgentConfig config = MakeBootstrappedConfig(o, algo);
+    return RunAndReport(o, config, BootstrappedSettings(o, config));
+  }
+  const learning::MdpAgentConfig config = MakeConfig(o, algo);
+  return RunAndReport(o, config, Settings(o, config));
 }
 
 }  // namespace swarm::bench

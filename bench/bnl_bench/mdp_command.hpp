@@ -1,6 +1,7 @@
 #pragma once
 /// `bnl-bench mdp`: train and evaluate the discrete-action agents on episodic MDPs (paper §VII-B;
-/// DESIGN.md §5): BNL-IDS, BNL-TS (= BDQN) and DQN over several seeds, writing summary.json,
+/// DESIGN.md §5): BNL-IDS, BNL-TS (= BDQN), DQN, Bootstrapped DQN and Bootstrapped IDS over
+/// several seeds, writing summary.json,
 /// curves.csv and the return plots into --out.
 
 #include <CLI/CLI.hpp>
@@ -35,6 +36,8 @@ struct MdpOptions {
   double ids_lambda{-1.0};
   double prior_lambda{-1.0};
   double epsilon_anneal_fraction{-1.0};
+  int heads{-1};                        ///< Bootstrapped DQN / IDS: K (default 10)
+  std::string boot_mask{"bernoulli"};  ///< bernoulli (p = 0.5) | poisson
 };
 
 CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* options);

@@ -34,20 +34,19 @@ envs::DiscreteEnv MakeEnv(const std::string& name) {
   return *env;
 }
 
-// Mean return of `episodes` greedy episodes of `model`; episode k resets from the same stream
-// (seed, kEval, k) in every evaluation and for every algorithm.
-double Evaluate(const learning::QPolicySnapshot& model, const std::string& env_name, int episodes, std::uint64_t seed) {
-  learning::QActor actor(learning::EvaluationRule());
-  actor.Install(model);
+// Mean return of `episodes` greedy episodes of the policy `act` (observation -> action); episode
+// k resets from the same stream (seed, kEval, k) in every evaluation and for every algorithm.
+template <typename Policy>
+double EvaluatePolicy(Policy&& act, const std::string& env_name, int episodes,
+                      std::uint64_t seed) {
   envs::DiscreteEnv env = MakeEnv(env_name);
-  core::math::Rng unused(0);  // greedy rules draw nothing
   double total = 0.0;
   for (int k = 0; k < episodes; ++k) {
     core::math::Rng reset_rng =
         core::math::MakeRng(seed, {kEval, static_cast<std::uint64_t>(k)});
     Eigen::VectorXf obs = envs::Reset(env, reset_rng);
     for (;;) {
-      const envs::EnvStep s = envs::Step(env, actor.Act(obs, unused));
+      const envs::EnvStep s = envs::Step(env, act(obs));
       total += s.reward;
       if (s.terminated || s.truncated) break;
       obs = s.observation;
@@ -56,18 +55,41 @@ double Evaluate(const learning::QPolicySnapshot& model, const std::string& env_n
   return total / episodes;
 }
 
-}  // namespace
+// BNL-IDS, BNL-TS, DQN: greedy on the C51 means of the published snapshot.
+double Evaluate(const learning::MdpAgent& agent, const std::string& env_name, int episodes,
+                std::uint64_t seed) {
+  learning::QActor actor(learning::EvaluationRule());
+  actor.Install(agent.Learner().Latest());
+  core::math::Rng unused(0);  // greedy rules draw nothing
+  return EvaluatePolicy(
+      [&](const Eigen::VectorXf& obs) { return actor.Act(obs, unused); }, env_name, episodes,
+      seed);
+}
 
-MdpRun RunMdp(const learning::MdpAgentConfig& config,
-              const MdpRunSettings& settings, std::uint64_t seed,
-              std::atomic<std::uint64_t>* progress) {
+// Bootstrapped DQN / IDS: greedy on the ensemble mean of the target network.
+double Evaluate(const learning::BootstrappedMdpAgent& agent, const std::string& env_name,
+                int episodes, std::uint64_t seed) {
+  const learning::BootstrappedQNetwork& network = agent.Learner().Target();
+  learning::BootstrappedForward forward;
+  learning::DecisionWorkspace ws;
+  return EvaluatePolicy(
+      [&](const Eigen::VectorXf& obs) {
+        return learning::EnsembleGreedyAction(network, obs, &forward, &ws);
+      },
+      env_name, episodes, seed);
+}
+
+// The training loop shared by both agent families.
+template <typename Agent, typename Config>
+MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t seed,
+             std::atomic<std::uint64_t>* progress) {
   envs::DiscreteEnv env = MakeEnv(settings.env);
   core::math::Rng init_rng = core::math::MakeRng(seed, {kInit});
   core::math::Rng action_rng = core::math::MakeRng(seed, {kActions});
   core::math::Rng minibatch_rng = core::math::MakeRng(seed, {kMinibatch});
   core::math::Rng reset_rng = core::math::MakeRng(seed, {kResets});
   core::math::Rng noise_rng = core::math::MakeRng(seed, {kNoise});
-  learning::MdpAgent agent(envs::ObsDim(env), envs::NumActions(env), config, init_rng);
+  Agent agent(envs::ObsDim(env), envs::NumActions(env), config, init_rng);
 
   MdpRun run;
   run.seed = seed;
@@ -99,8 +121,7 @@ MdpRun RunMdp(const learning::MdpAgentConfig& config,
     if (progress != nullptr) progress->fetch_add(1, std::memory_order_relaxed);
     if (step % settings.eval_interval == 0 || step == settings.steps) {
       train_seconds += std::chrono::duration<double>(Clock::now() - started).count();
-      const double ret = Evaluate(agent.Learner().Latest(), settings.env,
-                                  settings.eval_episodes, seed);
+      const double ret = Evaluate(agent, settings.env, settings.eval_episodes, seed);
       run.evals.push_back({step, train_seconds, ret});
       if (run.first_solved_step < 0 && ret >= threshold) run.first_solved_step = step;
       started = Clock::now();
@@ -109,6 +130,19 @@ MdpRun RunMdp(const learning::MdpAgentConfig& config,
   run.train_seconds = train_seconds;
   run.nonfinite_steps = agent.NonfiniteSteps();
   return run;
+}
+
+}  // namespace
+
+MdpRun RunMdp(const learning::MdpAgentConfig& config, const MdpRunSettings& settings,
+              std::uint64_t seed, std::atomic<std::uint64_t>* progress) {
+  return Train<learning::MdpAgent>(config, settings, seed, progress);
+}
+
+MdpRun RunMdp(const learning::BootstrappedMdpAgentConfig& config,
+              const MdpRunSettings& settings, std::uint64_t seed,
+              std::atomic<std::uint64_t>* progress) {
+  return Train<learning::BootstrappedMdpAgent>(config, settings, seed, progress);
 }
 
 }  // namespace swarm::bench

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/bnl_bench/eval_curve.hpp"
+#include "core/learning/bootstrapped_mdp_agent.hpp"
 #include "core/learning/mdp_agent.hpp"
 
 namespace swarm::bench {
@@ -38,5 +39,10 @@ struct MdpRun {
 /// an unknown env.
 MdpRun RunMdp(const core::learning::MdpAgentConfig& config, const MdpRunSettings& settings,
               std::uint64_t seed, std::atomic<std::uint64_t>* progress = nullptr);
+/// The same run for Bootstrapped DQN / IDS (MakeBootstrappedMdpAgentConfig), evaluated greedily
+/// on the ensemble mean of the target network (bootstrapped_mdp_agent.hpp).
+MdpRun RunMdp(const core::learning::BootstrappedMdpAgentConfig& config,
+              const MdpRunSettings& settings, std::uint64_t seed,
+              std::atomic<std::uint64_t>* progress = nullptr);
 
 }  // namespace swarm::bench

@@ -7,13 +7,6 @@
 
 namespace swarm::core::learning {
 
-void Validate(const BootstrapConfig& config) {
-  if (config.num_models < 1) throw std::invalid_argument("BootstrapConfig: num_models < 1");
-  if (!(config.probability > 0.0 && config.probability <= 1.0)) {
-    throw std::invalid_argument("BootstrapConfig: probability must be in (0, 1]");
-  }
-}
-
 BootstrapAgent::BootstrapAgent(int context_dim, int num_actions,
                                const NetworkTrainingConfig& network, int nn_update_interval,
                                const BootstrapConfig& config, math::Rng& init_rng, int reserve)
@@ -41,10 +34,8 @@ void BootstrapAgent::Observe(const Eigen::Ref<const Eigen::VectorXf>& x, int act
                              math::Rng& rng) {
   history_.Append(x, action, reward);
   const int index = history_.Size() - 1;
-  std::bernoulli_distribution include(config_.probability);
-  std::poisson_distribution<int> copies(1.0);
   for (std::vector<int>& pool : pools_) {
-    const int c = config_.mask == BootstrapMask::kBernoulli ? (include(rng) ? 1 : 0) : copies(rng);
+    const int c = DrawBootstrapWeight(config_, rng);
     pool.insert(pool.end(), static_cast<std::size_t>(c), index);
   }
   if (history_.Size() % nn_update_interval_ != 0) return;

@@ -8,31 +8,12 @@
 
 #include "core/learning/agent_diagnostics.hpp"
 #include "core/learning/bandit_history.hpp"
+#include "core/learning/bootstrap_mask.hpp"
 #include "core/learning/reward_network.hpp"
 #include "core/math/mlp.hpp"
 #include "core/math/rng.hpp"
 
 namespace swarm::core::learning {
-
-/// How an observation is shared among the members.
-enum class BootstrapMask {
-  /// Member k sees the observation with probability `probability` (Bernoulli mask).
-  kBernoulli,
-  /// Member k sees it c ~ Poisson(1) times, the online approximation of the classical
-  /// bootstrap (Oza & Russell 2001).
-  kPoisson,
-};
-
-struct BootstrapConfig {
-  /// Ensemble size K (>= 1).
-  int num_models{5};
-  BootstrapMask mask{BootstrapMask::kBernoulli};
-  /// Inclusion probability of the Bernoulli mask, in (0, 1].
-  double probability{0.5};
-};
-
-/// Throws std::invalid_argument if a field is out of range.
-void Validate(const BootstrapConfig& config);
 
 class BootstrapAgent {
  public:

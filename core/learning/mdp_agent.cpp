@@ -1,6 +1,7 @@
 #include "core/learning/mdp_agent.hpp"
 
 #include <stdexcept>
+#include <string>
 
 namespace swarm::core::learning {
 namespace {
@@ -16,6 +17,8 @@ std::optional<MdpAlgorithm> ParseMdpAlgorithm(std::string_view name) {
   if (name == "bnl-ids") return MdpAlgorithm::kBnlIds;
   if (name == "bnl-ts") return MdpAlgorithm::kBnlTs;
   if (name == "dqn") return MdpAlgorithm::kDqn;
+  if (name == "boot-dqn") return MdpAlgorithm::kBootDqn;
+  if (name == "boot-ids") return MdpAlgorithm::kBootIds;
   return std::nullopt;
 }
 
@@ -27,8 +30,18 @@ std::string_view MdpAlgorithmName(MdpAlgorithm algorithm) {
       return "bnl-ts";
     case MdpAlgorithm::kDqn:
       return "dqn";
+    case MdpAlgorithm::kBootDqn:
+      return "boot-dqn";
+    case MdpAlgorithm::kBootIds:
+      return "boot-ids";
   }
   return "bnl-ids";
+}
+
+std::string_view MdpAlgorithmNames() { return "bnl-ids, bnl-ts, dqn, boot-dqn, boot-ids"; }
+
+bool IsBootstrapped(MdpAlgorithm algorithm) {
+  return algorithm == MdpAlgorithm::kBootDqn || algorithm == MdpAlgorithm::kBootIds;
 }
 
 void Validate(const MdpAgentConfig& c) {
@@ -64,6 +77,11 @@ MdpAgentConfig MakeMdpAgentConfig(MdpAlgorithm algorithm, const MdpAgentConfig& 
       c.learner.bayesian = false;
       c.exploration = epsilon;
       break;
+    case MdpAlgorithm::kBootDqn:
+    case MdpAlgorithm::kBootIds:
+      throw std::invalid_argument(
+          "MakeMdpAgentConfig: " + std::string(MdpAlgorithmName(algorithm)) +
+          " is a bootstrapped algorithm (MakeBootstrappedMdpAgentConfig)");
   }
   return c;
 }

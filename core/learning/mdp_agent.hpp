@@ -14,7 +14,8 @@
 ///
 /// Variants are configuration (MakeMdpAgentConfig): BNL-IDS (IDS on posteriors + C51, Eq. 9-12),
 /// BNL-TS (= BDQN: Thompson on the same posteriors), DQN (the same C51 network, no posteriors,
-/// epsilon-greedy).
+/// epsilon-greedy). The bootstrapped baselines (Bootstrapped DQN, Bootstrapped IDS) share the
+/// algorithm names and the schedule but not the learner: bootstrapped_mdp_agent.hpp.
 
 #include <Eigen/Core>
 #include <optional>
@@ -30,11 +31,15 @@
 
 namespace swarm::core::learning {
 
-enum class MdpAlgorithm { kBnlIds, kBnlTs, kDqn };
+enum class MdpAlgorithm { kBnlIds, kBnlTs, kDqn, kBootDqn, kBootIds };
 
-/// "bnl-ids", "bnl-ts", "dqn"; nullopt otherwise.
+/// "bnl-ids", "bnl-ts", "dqn", "boot-dqn", "boot-ids"; nullopt otherwise.
 std::optional<MdpAlgorithm> ParseMdpAlgorithm(std::string_view name);
 std::string_view MdpAlgorithmName(MdpAlgorithm algorithm);
+/// Every name ParseMdpAlgorithm accepts, comma-separated (for messages and --help).
+std::string_view MdpAlgorithmNames();
+/// Bootstrapped DQN and Bootstrapped IDS (BootstrappedMdpAgent, not MdpAgent).
+bool IsBootstrapped(MdpAlgorithm algorithm);
 
 struct MdpAgentConfig {
   QLearnerConfig learner{};
@@ -53,6 +58,7 @@ void Validate(const MdpAgentConfig& config);
 
 /// `base` with the variant's learner and exploration: BNL-IDS and BNL-TS keep base.learner with
 /// bayesian = true and take IDS / Thompson; DQN sets bayesian = false and takes `epsilon`.
+/// Throws std::invalid_argument for a bootstrapped algorithm (MakeBootstrappedMdpAgentConfig).
 MdpAgentConfig MakeMdpAgentConfig(MdpAlgorithm algorithm, const MdpAgentConfig& base,
                                   const MdpEpsilonGreedy& epsilon = {});
 
