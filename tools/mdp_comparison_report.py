@@ -140,7 +140,9 @@ def main():
             f"Methods: {', '.join(NAMES.get(x, x) for x in algos)}. Final return: the greedy "
             "evaluation at the last step. Mean over the curve: the mean of every evaluation of "
             "the run, per seed, then over seeds (higher = learnt earlier). Paired comparisons "
-            "use the same seed (the same environment stream) for both methods.", ""]
+            "use the same seed (the same environment stream) for both methods. Steps/s are wall-clock "
+            "rates under whatever else the machine ran; docs/benchmarks.md compares the agents' "
+            "costs in one controlled session.", ""]
     for env in envs:
         text.append(table(env, runs_by_env[env], algos))
     with open(os.path.join(a.folder, "summary.md"), "w") as f:
