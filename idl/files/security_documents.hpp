@@ -16,6 +16,9 @@
 ///   learner       writes swarm/policy;                   reads swarm/experience, run_control
 /// So an agent's identity cannot command another robot (DDS.md: a rule without partitions
 /// allows only the default partition, which is why the per-robot topics name theirs).
+/// RunGrants makes these per-robot grants; a process hosting several robots
+/// (deployment.robots_per_process > 1) gets the union of its robots' agent_<i> grants under its
+/// own subject (orchestrator/run_security.hpp, RunProcessGrants).
 
 #include <cstdint>
 #include <filesystem>
