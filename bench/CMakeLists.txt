@@ -7,6 +7,9 @@ if(micro_sources)
   add_executable(bnl-micro-bench ${micro_sources})
   target_link_libraries(bnl-micro-bench PRIVATE bnl_core_learning bnl_core_envs bnl_core_control
     bnl_core_math benchmark::benchmark_main bnl_warnings)
+  # inproc_bench.cpp: the in-process runner on configs/scenarios/scale_*.yaml
+  target_link_libraries(bnl-micro-bench PRIVATE bnl_orchestrator bnl_run_files)
+  target_compile_definitions(bnl-micro-bench PRIVATE BNL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bnl_bench/*.cpp)

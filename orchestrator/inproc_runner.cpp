@@ -32,7 +32,8 @@ void HandOver(robot_agent::RobotAgent& agent, int episode, robot_agent::Experien
 InprocResult RunInproc(const core::config::RunConfig& config,
                        const std::optional<std::filesystem::path>& out_dir,
                        const InprocOptions& options) {
-  const core::config::ConfigIssues issues = core::config::Validate(config);
+  // No DDS participants in process: the participant limit of a DDS run does not apply.
+  const core::config::ConfigIssues issues = core::config::ValidateWithoutParticipantLimit(config);
   if (!issues.empty()) {
     throw std::invalid_argument("RunInproc: invalid config: " + core::config::ToString(issues[0]));
   }

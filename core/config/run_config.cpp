@@ -68,6 +68,19 @@ std::string_view NetworkIsolationName(NetworkIsolation isolation) {
 }
 
 ConfigIssues Validate(const RunConfig& c) {
+  ConfigIssues issues = ValidateWithoutParticipantLimit(c);
+  const int participants = ParticipantCount(c.scenario);
+  if (participants > kMaxParticipants) {
+    issues.push_back(
+        {"scenario.formations",
+         std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
+             " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
+             std::to_string(kMaxParticipants) + " unicast discovery allows"});
+  }
+  return issues;
+}
+
+ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
   for (const ConfigIssues& more :
        {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
@@ -80,14 +93,6 @@ ConfigIssues Validate(const RunConfig& c) {
     issues.push_back(
         {"runtime.neighbour_timeout_ms",
          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")"});
-  }
-  const int participants = ParticipantCount(c.scenario);
-  if (participants > kMaxParticipants) {
-    issues.push_back(
-        {"scenario.formations",
-         std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
-             " DDS participants (world + agents + orchestrator + learner + 2), more than the " +
-             std::to_string(kMaxParticipants) + " unicast discovery allows"});
   }
   return issues;
 }

@@ -100,5 +100,8 @@ struct RunConfig {
 /// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*" and
 /// "security.*"; includes the participant limit (reported on "scenario.formations").
 ConfigIssues Validate(const RunConfig& config);
+/// Validate without the participant limit: for the in-process transport, which has no DDS
+/// participants.
+ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& config);
 
 }  // namespace swarm::core::config
