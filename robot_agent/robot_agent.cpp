@@ -50,8 +50,8 @@ RobotAgent::ConsensusOutput RobotAgent::Consensus(const cf::WorldSnapshot& snaps
   const cf::RobotLayout& me = layout_.robots[robot_id_];
   // Eq. 13 terms in the layout's (ascending id) order, whatever order the states arrived in, so
   // the floating-point sum is the same in every transport.
-  std::vector<cc::NeighbourTerm> terms;
-  terms.reserve(me.in_neighbours.size());
+  std::vector<cc::NeighbourTerm>& terms = terms_;
+  terms.clear();
   for (const cf::InNeighbour& n : me.in_neighbours) {
     const cf::AgentState* found = nullptr;
     for (const cf::AgentState& s : neighbours) {

@@ -10,6 +10,7 @@
 #include "core/config/scenario_config.hpp"
 #include "core/formation/layout.hpp"
 #include "core/formation/types.hpp"
+#include "core/control/consensus.hpp"
 #include "core/control/unicycle.hpp"
 #include "core/math/rng.hpp"
 #include "robot_agent/policy.hpp"
@@ -78,6 +79,7 @@ class RobotAgent {
   int episode_{-1};
   core::math::Rng rng_;
   std::uint64_t missing_neighbours_{0};
+  std::vector<core::control::NeighbourTerm> terms_;  ///< Eq. 13 terms, reused every tick
 };
 
 }  // namespace swarm::robot_agent

@@ -1,13 +1,15 @@
 #include "world_sim/collision_world.hpp"
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <stdexcept>
+
+#include "world_sim/sweep_and_prune.hpp"
 
 namespace swarm::world_sim {
 namespace {
@@ -18,72 +20,71 @@ constexpr double kShapeHeight = 2.0;
 
 enum class Category { kRobot, kObstacle, kStatic };
 
-// What a broad-phase object stands for; its user data points here.
+// One shape: its true FCL object (narrow phase) and its broad-phase reach.
 struct Entry {
   int index{0};  // body id, or -1 for static shapes
   Category category{Category::kRobot};
-  fcl::CollisionObjectd* exact{nullptr};
+  std::unique_ptr<fcl::CollisionObjectd> exact;
+  // Half extents of the broad-phase box: the inflated sphere's radius on both axes for a body,
+  // half the box size for a static shape.
+  double reach_x_m{0.0};
+  double reach_y_m{0.0};
 };
-
-}  // namespace
-
-struct CollisionWorld::Impl {
-  double margin_m{0.1};
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> exact;     // true shapes
-  std::vector<std::unique_ptr<fcl::CollisionObjectd>> inflated;  // broad-phase shapes
-  std::vector<Entry> entries;                                    // parallel to inflated
-  int body_count{0};
-  int static_count{0};
-  fcl::DynamicAABBTreeCollisionManagerd manager;
-  ContactReport report;
-
-  void AddShape(const std::shared_ptr<fcl::CollisionGeometryd>& exact_shape,
-                const std::shared_ptr<fcl::CollisionGeometryd>& broad_shape,
-                const Eigen::Vector2d& center, int index, Category category) {
-    const fcl::Vector3d t(center.x(), center.y(), 0.0);
-    exact.push_back(std::make_unique<fcl::CollisionObjectd>(exact_shape));
-    exact.back()->setTranslation(t);
-    exact.back()->computeAABB();
-    inflated.push_back(std::make_unique<fcl::CollisionObjectd>(broad_shape));
-    inflated.back()->setTranslation(t);
-    inflated.back()->computeAABB();
-    entries.push_back({index, category, exact.back().get()});
-  }
-};
-
-namespace {
 
 bool ConsiderPair(const Entry& a, const Entry& b) {
   // Only pairs with a formation robot matter; obstacles are scripted.
   return a.category == Category::kRobot || b.category == Category::kRobot;
 }
 
-struct QueryData {
-  double margin_m;
-  ContactReport* report;
-};
-
-bool QueryCallback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
-  auto* data = static_cast<QueryData*>(cdata);
-  const Entry& a = *static_cast<const Entry*>(o1->getUserData());
-  const Entry& b = *static_cast<const Entry*>(o2->getUserData());
-  if (!ConsiderPair(a, b)) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  if (fcl::collide(a.exact, b.exact, request, result) > 0) {
-    if (a.category == Category::kRobot) data->report->collided[a.index] = true;
-    if (b.category == Category::kRobot) data->report->collided[b.index] = true;
-    return false;
-  }
-  if (a.category == Category::kStatic || b.category == Category::kStatic) return false;
-  fcl::DistanceRequestd dreq;
-  fcl::DistanceResultd dres;
-  const double clearance = fcl::distance(a.exact, b.exact, dreq, dres);
-  if (clearance < data->margin_m) ++data->report->near_misses;
-  return false;  // never stop early: every pair counts
-}
-
 }  // namespace
+
+struct CollisionWorld::Impl {
+  double margin_m{0.1};
+  std::vector<Entry> entries;  // bodies 0..body_count-1, then static shapes
+  std::vector<Aabb2> boxes;    // broad-phase boxes, parallel to entries
+  int body_count{0};
+  int static_count{0};
+  SweepAndPrune broad_phase;
+  ContactReport report;
+
+  void AddShape(const std::shared_ptr<fcl::CollisionGeometryd>& shape, const Eigen::Vector2d& center,
+                int index, Category category, double reach_x_m, double reach_y_m) {
+    Entry e;
+    e.index = index;
+    e.category = category;
+    e.exact = std::make_unique<fcl::CollisionObjectd>(shape);
+    e.reach_x_m = reach_x_m;
+    e.reach_y_m = reach_y_m;
+    entries.push_back(std::move(e));
+    boxes.emplace_back();
+    Place(entries.size() - 1, center);
+  }
+
+  // The same box FCL computes for an unrotated object: its local box (+-reach) moved to center.
+  void Place(std::size_t k, const Eigen::Vector2d& center) {
+    Entry& e = entries[k];
+    e.exact->setTranslation(fcl::Vector3d(center.x(), center.y(), 0.0));
+    boxes[k] = {-e.reach_x_m + center.x(), -e.reach_y_m + center.y(), e.reach_x_m + center.x(),
+                e.reach_y_m + center.y()};
+  }
+
+  // Narrow phase on the true shapes of a broad-phase pair.
+  void Check(const Entry& a, const Entry& b) {
+    if (!ConsiderPair(a, b)) return;
+    fcl::CollisionRequestd request;
+    fcl::CollisionResultd result;
+    if (fcl::collide(a.exact.get(), b.exact.get(), request, result) > 0) {
+      if (a.category == Category::kRobot) report.collided[a.index] = true;
+      if (b.category == Category::kRobot) report.collided[b.index] = true;
+      return;
+    }
+    if (a.category == Category::kStatic || b.category == Category::kStatic) return;
+    fcl::DistanceRequestd dreq;
+    fcl::DistanceResultd dres;
+    const double clearance = fcl::distance(a.exact.get(), b.exact.get(), dreq, dres);
+    if (clearance < margin_m) ++report.near_misses;
+  }
+};
 
 CollisionWorld::CollisionWorld(const std::vector<CollisionBody>& bodies,
                                const core::config::ArenaConfig& arena,
@@ -96,21 +97,18 @@ CollisionWorld::CollisionWorld(const std::vector<CollisionBody>& bodies,
   Impl& m = *impl_;
   m.margin_m = near_miss_margin_m;
   m.body_count = static_cast<int>(bodies.size());
-  const std::size_t shapes = bodies.size() + 4 + static_boxes.size();
-  // Entries are referenced by pointer from FCL objects: reserve so they never move.
-  m.exact.reserve(shapes);
-  m.inflated.reserve(shapes);
-  m.entries.reserve(shapes);
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     if (!(bodies[i].radius_m > 0.0)) throw std::invalid_argument("CollisionWorld: radius <= 0");
-    m.AddShape(std::make_shared<fcl::Sphered>(bodies[i].radius_m),
-               std::make_shared<fcl::Sphered>(bodies[i].radius_m + 0.5 * near_miss_margin_m),
-               Eigen::Vector2d::Zero(), static_cast<int>(i),
-               bodies[i].is_robot ? Category::kRobot : Category::kObstacle);
+    // Broad phase: the sphere inflated by half the margin, so every pair whose clearance may be
+    // below the margin is proposed.
+    const double reach = bodies[i].radius_m + 0.5 * near_miss_margin_m;
+    m.AddShape(std::make_shared<fcl::Sphered>(bodies[i].radius_m), Eigen::Vector2d::Zero(),
+               static_cast<int>(i), bodies[i].is_robot ? Category::kRobot : Category::kObstacle,
+               reach, reach);
   }
   auto add_box = [&m](const Eigen::Vector2d& center, const Eigen::Vector2d& size) {
-    auto box = std::make_shared<fcl::Boxd>(size.x(), size.y(), kShapeHeight);
-    m.AddShape(box, box, center, -1, Category::kStatic);
+    m.AddShape(std::make_shared<fcl::Boxd>(size.x(), size.y(), kShapeHeight), center, -1,
+               Category::kStatic, 0.5 * size.x(), 0.5 * size.y());
     ++m.static_count;
   };
   if (arena.walls) {
@@ -123,13 +121,6 @@ CollisionWorld::CollisionWorld(const std::vector<CollisionBody>& bodies,
     add_box({0.0, -hh - 0.5 * t}, {arena.width_m, t});
   }
   for (const core::config::StaticBoxConfig& b : static_boxes) add_box(b.center_m, b.size_m);
-  std::vector<fcl::CollisionObjectd*> objects;
-  for (std::size_t i = 0; i < m.inflated.size(); ++i) {
-    m.inflated[i]->setUserData(&m.entries[i]);
-    objects.push_back(m.inflated[i].get());
-  }
-  m.manager.registerObjects(objects);
-  m.manager.setup();
   m.report.collided.assign(bodies.size(), false);
 }
 
@@ -140,22 +131,16 @@ void CollisionWorld::SetPositions(const std::vector<Eigen::Vector2d>& positions)
   if (static_cast<int>(positions.size()) != m.body_count) {
     throw std::invalid_argument("CollisionWorld::SetPositions: wrong number of positions");
   }
-  for (int i = 0; i < m.body_count; ++i) {
-    const fcl::Vector3d t(positions[i].x(), positions[i].y(), 0.0);
-    m.exact[i]->setTranslation(t);
-    m.exact[i]->computeAABB();
-    m.inflated[i]->setTranslation(t);
-    m.inflated[i]->computeAABB();
-  }
-  m.manager.update();
+  for (int i = 0; i < m.body_count; ++i) m.Place(static_cast<std::size_t>(i), positions[i]);
 }
 
-ContactReport CollisionWorld::Query() {
+const ContactReport& CollisionWorld::Query() {
   Impl& m = *impl_;
-  m.report.collided.assign(m.body_count, false);
+  std::fill(m.report.collided.begin(), m.report.collided.end(), false);
   m.report.near_misses = 0;
-  QueryData data{m.margin_m, &m.report};
-  m.manager.collide(&data, QueryCallback);
+  for (const BoxPair& p : m.broad_phase.Overlaps(m.boxes)) {
+    m.Check(m.entries[static_cast<std::size_t>(p.first)], m.entries[static_cast<std::size_t>(p.second)]);
+  }
   return m.report;
 }
 
@@ -165,7 +150,8 @@ double CollisionWorld::Distance(int a, int b) const {
   }
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result;
-  const double d = fcl::distance(impl_->exact[a].get(), impl_->exact[b].get(), request, result);
+  const double d = fcl::distance(impl_->entries[a].exact.get(), impl_->entries[b].exact.get(),
+                                 request, result);
   return d < 0.0 ? 0.0 : d;
 }
 
@@ -175,7 +161,8 @@ bool CollisionWorld::Collide(int a, int b) const {
   }
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  return fcl::collide(impl_->exact[a].get(), impl_->exact[b].get(), request, result) > 0;
+  return fcl::collide(impl_->entries[a].exact.get(), impl_->entries[b].exact.get(), request,
+                      result) > 0;
 }
 
 int CollisionWorld::StaticShapeCount() const { return impl_->static_count; }

@@ -1,12 +1,15 @@
 #pragma once
 /// FCL collision state of the world: one sphere per body (a disc of the plane is a sphere cut at
-/// z = 0, so planar distances are exact), boxes for the arena walls and static obstacles, and a
-/// dynamic AABB tree broad phase over them.
+/// z = 0, so planar distances are exact) and boxes for the arena walls and static obstacles, with
+/// a sort-and-sweep broad phase over their boxes (world_sim/sweep_and_prune.hpp) and FCL's
+/// narrow phase on the proposed pairs.
 ///
-/// The broad phase holds spheres inflated by near_miss_margin / 2, so it proposes every pair
-/// whose clearance may be below the margin; the narrow phase then runs on the true shapes. Pairs
-/// considered: robot-robot, robot-obstacle, robot-wall/box (obstacles are scripted and pass through
-/// each other and through walls).
+/// The broad phase holds the boxes of spheres inflated by near_miss_margin / 2, so it proposes
+/// every pair whose clearance may be below the margin; the narrow phase then runs on the true
+/// shapes. The boxes are the ones FCL computes for these objects, so the broad phase proposes
+/// exactly the pairs FCL's own dynamic AABB tree did. Pairs considered: robot-robot,
+/// robot-obstacle, robot-wall/box (obstacles are scripted and pass through each other and
+/// through walls). Moving the bodies and querying allocate nothing.
 
 #include <Eigen/Core>
 #include <memory>
@@ -41,8 +44,9 @@ class CollisionWorld {
   /// Moves every body to positions[i] [m] (positions.size() == body count).
   void SetPositions(const std::vector<Eigen::Vector2d>& positions);
 
-  /// Collisions and near misses at the current positions (broad phase + narrow phase).
-  ContactReport Query();
+  /// Collisions and near misses at the current positions (broad phase + narrow phase). The
+  /// reference stays valid until the next call.
+  const ContactReport& Query();
 
   /// FCL narrow-phase distance between the true shapes of bodies a and b [m] (>= 0, 0 when they
   /// touch or overlap), and whether they collide.

@@ -1,10 +1,12 @@
 #include "world_sim/run_recorder.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/formation/layout.hpp"
@@ -24,17 +26,46 @@ void AppendNumber(std::string* out, double x) {
   out->append(buf, r.ptr);
 }
 
+// Decimal, as printf("%d") / std::to_string write it.
+template <typename Int>
+void AppendInteger(std::string* out, Int x) {
+  char buf[24];
+  const std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, x);
+  out->append(buf, r.ptr);
+}
+
+// Room for one trajectory row: three ints (11 chars each), the kind, five shortest doubles (at
+// most 24 chars each) and the commas.
+constexpr std::size_t kMaxTrajectoryRow = 3 * 12 + 9 + 5 * 25;
+
 }  // namespace
 
-std::string TrajectoryRow(const cf::WorldSnapshot& snapshot, const cf::BodyState& body) {
-  char head[96];
-  std::snprintf(head, sizeof head, "%d,%d,%d,%s", snapshot.episode, snapshot.tick, body.id,
-                body.kind == cf::BodyKind::kRobot ? "robot" : "obstacle");
-  std::string row = head;
+// Formatted into a stack buffer and appended at once: one copy per row instead of one per field.
+void AppendTrajectoryRow(std::string* out, const cf::WorldSnapshot& snapshot,
+                         const cf::BodyState& body) {
+  char buf[kMaxTrajectoryRow];
+  char* const end = buf + sizeof buf;
+  char* p = buf;
+  auto field = [&p, end](auto x) { p = std::to_chars(p, end, x).ptr; };
+  auto text = [&p, end](std::string_view t) {
+    p = std::copy_n(t.data(), std::min<std::ptrdiff_t>(std::ssize(t), end - p), p);
+  };
+  field(snapshot.episode);
+  text(",");
+  field(snapshot.tick);
+  text(",");
+  field(body.id);
+  text(body.kind == cf::BodyKind::kRobot ? ",robot" : ",obstacle");
   for (double x : {body.p_m.x(), body.p_m.y(), body.v_mps.x(), body.v_mps.y(), body.heading_rad}) {
-    row.push_back(',');
-    AppendNumber(&row, x);
+    text(",");
+    field(x);
   }
+  out->append(buf, p);
+}
+
+std::string TrajectoryRow(const cf::WorldSnapshot& snapshot, const cf::BodyState& body) {
+  std::string row;
+  AppendTrajectoryRow(&row, snapshot, body);
   return row;
 }
 
@@ -69,10 +100,21 @@ std::string EpisodeRow(const cf::EpisodeResult& e) {
   return row;
 }
 
+void AppendDecisionRow(std::string* out, int episode, const cf::Command& c) {
+  AppendInteger(out, episode);
+  out->push_back(',');
+  AppendInteger(out, c.tick);
+  out->push_back(',');
+  AppendInteger(out, c.robot_id);
+  out->push_back(',');
+  AppendInteger(out, c.action_index);
+  out->push_back(',');
+  if (!std::isnan(c.zeta)) AppendNumber(out, c.zeta);
+}
+
 std::string DecisionRow(int episode, const cf::Command& c) {
-  std::string row = std::to_string(episode) + ',' + std::to_string(c.tick) + ',' +
-                    std::to_string(c.robot_id) + ',' + std::to_string(c.action_index) + ',';
-  if (!std::isnan(c.zeta)) AppendNumber(&row, c.zeta);
+  std::string row;
+  AppendDecisionRow(&row, episode, c);
   return row;
 }
 
@@ -131,8 +173,8 @@ void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
   accumulator_.Add(snapshot);
   if (trajectories_) {
     for (const cf::BodyState& b : snapshot.bodies) {
-      trajectory_rows_ += TrajectoryRow(snapshot, b);
-      trajectory_rows_ += '\n';
+      AppendTrajectoryRow(&trajectory_rows_, snapshot, b);
+      trajectory_rows_.push_back('\n');
     }
   }
   if (snapshot.end != cf::EpisodeEnd::kNone) Close();
@@ -147,8 +189,8 @@ void RunRecorder::RecordCommands(std::span<const cf::Command> commands) {
                                   std::to_string(c.tick) + ", snapshot tick is " +
                                   std::to_string(last_tick_));
     }
-    decision_rows_ += DecisionRow(accumulator_episode_, c);
-    decision_rows_ += '\n';
+    AppendDecisionRow(&decision_rows_, accumulator_episode_, c);
+    decision_rows_.push_back('\n');
   }
 }
 

@@ -35,6 +35,9 @@ inline constexpr const char* kDecisionsHeader = "episode,tick,robot_id,action,ze
 /// doubles give identical text.
 std::string TrajectoryRow(const core::formation::WorldSnapshot& snapshot,
                           const core::formation::BodyState& body);
+/// TrajectoryRow appended to *out (no temporary string: the recorder's per-tick path).
+void AppendTrajectoryRow(std::string* out, const core::formation::WorldSnapshot& snapshot,
+                         const core::formation::BodyState& body);
 
 /// "none", "success", "collision", "timeout".
 const char* EpisodeEndName(core::formation::EpisodeEnd end);
@@ -48,6 +51,8 @@ inline constexpr const char* kEpisodeTimesHeader = "episode,wall_seconds";
 std::string EpisodeRow(const core::formation::EpisodeResult& e);
 /// One decisions.csv line (without newline) for command `c` of episode `episode`.
 std::string DecisionRow(int episode, const core::formation::Command& c);
+/// DecisionRow appended to *out.
+void AppendDecisionRow(std::string* out, int episode, const core::formation::Command& c);
 /// One logs/episode_times.csv line (without newline).
 std::string EpisodeTimeRow(int episode, double wall_seconds);
 

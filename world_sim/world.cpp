@@ -69,6 +69,12 @@ void World::ResetEpisode(int episode) {
     b.kind = cf::BodyKind::kObstacle;
     b.radius_m = plan_.obstacles[k].radius_m;
   }
+  // Obstacles drive straight, so they always face along their path.
+  obstacle_headings_.clear();
+  for (const cf::ObstaclePlan& o : plan_.obstacles) {
+    const Eigen::Vector2d path = o.goal_m - o.start_m;
+    obstacle_headings_.push_back(std::atan2(path.y(), path.x()));
+  }
   last_commands_.assign(n, cf::Command{});
   for (int i = 0; i < n; ++i) last_commands_[i].robot_id = i;
   arrived_.assign(n, false);
@@ -80,29 +86,29 @@ StepReport World::Step(std::span<const cf::Command> commands) {
   if (EpisodeDone()) throw std::logic_error("World::Step: the episode has ended; reset first");
   const int n = layout_.robot_count;
   const int k = snapshot_.tick;
-  std::vector<bool> seen(n, false);
-  std::vector<bool> fresh(n, false);
+  seen_.assign(static_cast<std::size_t>(n), false);
+  fresh_.assign(static_cast<std::size_t>(n), false);
   for (const cf::Command& c : commands) {
     if (c.robot_id < 0 || c.robot_id >= n) {
       throw std::invalid_argument("World::Step: command for unknown robot " +
                                   std::to_string(c.robot_id));
     }
-    if (seen[c.robot_id]) {
+    if (seen_[c.robot_id]) {
       throw std::invalid_argument("World::Step: two commands for robot " +
                                   std::to_string(c.robot_id));
     }
-    seen[c.robot_id] = true;
+    seen_[c.robot_id] = true;
     if (c.tick != k) continue;  // stale or early: treated as missing
     last_commands_[c.robot_id] = c;
-    fresh[c.robot_id] = true;
+    fresh_[c.robot_id] = true;
     snapshot_.policy_version = commanded_ ? std::min(snapshot_.policy_version, c.policy_version)
                                           : c.policy_version;
     commanded_ = true;
   }
   StepReport report;
   for (int i = 0; i < n; ++i) {
-    snapshot_.robots[i].held = !fresh[i];
-    if (!fresh[i]) {
+    snapshot_.robots[i].held = !fresh_[i];
+    if (!fresh_[i]) {
       ++report.held_commands;
       report.held_robot_ids.push_back(i);
       last_commands_[i].speed_mps *= kSafeHoldSpeedFactor;
@@ -132,15 +138,12 @@ void World::UpdateStatus(bool first_tick) {
   for (int k = 0; k < layout_.obstacle_count; ++k) {
     cf::BodyState& b = snapshot_.bodies[n + k];
     cf::ObstacleAt(plan_.obstacles[k], t, &b.p_m, &b.v_mps);
-    // Obstacles drive straight, so they always face along their path.
-    const Eigen::Vector2d path = plan_.obstacles[k].goal_m - plan_.obstacles[k].start_m;
-    b.heading_rad = std::atan2(path.y(), path.x());
+    b.heading_rad = obstacle_headings_[static_cast<std::size_t>(k)];
   }
-  std::vector<Eigen::Vector2d> positions;
-  positions.reserve(snapshot_.bodies.size());
-  for (const cf::BodyState& b : snapshot_.bodies) positions.push_back(b.p_m);
-  collision_->SetPositions(positions);
-  const ContactReport contacts = collision_->Query();
+  positions_.resize(snapshot_.bodies.size());
+  for (std::size_t i = 0; i < positions_.size(); ++i) positions_[i] = snapshot_.bodies[i].p_m;
+  collision_->SetPositions(positions_);
+  const ContactReport& contacts = collision_->Query();
   last_near_misses_ = contacts.near_misses;
   near_misses_episode_ += static_cast<std::uint64_t>(contacts.near_misses);
 

@@ -7,6 +7,7 @@
 /// for tick k and produces world_state(k+1). A robot whose command is missing (or is for another
 /// tick) holds its last command, and the fault is counted.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -81,6 +82,12 @@ class World {
   core::formation::WorldSnapshot snapshot_;
   std::vector<core::formation::Command> last_commands_;  ///< by robot id
   std::vector<bool> arrived_;                            ///< sticky, by robot id
+  std::vector<double> obstacle_headings_;                ///< of the episode's paths [rad]
+  // Per-step scratch, kept so that a step allocates nothing: commands seen and fresh (by robot
+  // id), every body's position for the collision world.
+  std::vector<bool> seen_;
+  std::vector<bool> fresh_;
+  std::vector<Eigen::Vector2d> positions_;
   bool commanded_{false};  ///< a fresh command has been applied in this episode
   std::unique_ptr<CollisionWorld> collision_;
   std::uint64_t held_total_{0};

@@ -96,7 +96,8 @@ void EpisodeAccumulator::Add(const WorldSnapshot& snapshot) {
   ++snapshots_;
   result_.mean_formation_error_m = formation_error_sum_m_ / snapshots_;
   result_.final_formation_error_m = error;
-  result_.min_separation_m = std::min(result_.min_separation_m, MinSeparation(snapshot));
+  result_.min_separation_m =
+      std::min(result_.min_separation_m, separation_.MinSeparation(snapshot));
   result_.ticks = snapshot.tick;
   result_.held_commands = snapshot.held_commands;
   result_.policy_version = snapshot.policy_version;

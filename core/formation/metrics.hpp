@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/formation/layout.hpp"
+#include "core/formation/separation_sweep.hpp"
 #include "core/formation/types.hpp"
 
 namespace swarm::core::formation {
@@ -87,6 +88,7 @@ class EpisodeAccumulator {
   double formation_error_sum_m_{0.0};
   int snapshots_{0};
   std::vector<double> returns_;
+  SeparationSweep separation_;  ///< MinSeparation per snapshot without visiting every pair
 };
 
 }  // namespace swarm::core::formation
