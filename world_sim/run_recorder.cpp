@@ -38,6 +38,12 @@ void AppendInteger(std::string* out, Int x) {
 // most 24 chars each) and the commas.
 constexpr std::size_t kMaxTrajectoryRow = 3 * 12 + 9 + 5 * 25;
 
+// Row sizes the recorder reserves its episode buffers for (typical rows are 60-90 and 15-30
+// bytes), and the most it reserves per buffer.
+constexpr double kTypicalTrajectoryRowBytes = 80.0;
+constexpr double kTypicalDecisionRowBytes = 24.0;
+constexpr double kMaxReservedBytes = 64.0 * 1024 * 1024;
+
 }  // namespace
 
 // Formatted into a stack buffer and appended at once: one copy per row instead of one per field.
@@ -158,6 +164,16 @@ RunRecorder::RunRecorder(const core::config::ScenarioConfig& scenario, const Rec
   if (files.trajectories) trajectories_.emplace(*files.trajectories, kTrajectoriesHeader, files.append);
   if (files.episodes) episodes_.emplace(*files.episodes, kEpisodesHeader, files.append);
   if (files.decisions) decisions_.emplace(*files.decisions, kDecisionsHeader, files.append);
+  // Room for a full-length episode up front (capped), so the buffer is not grown and copied
+  // again and again during the first episodes; pages are only touched as rows arrive.
+  const cf::ScenarioLayout layout = cf::BuildLayout(scenario);
+  const double ticks = static_cast<double>(scenario.max_steps) + 1.0;
+  auto room = [ticks](double rows_per_tick, double bytes_per_row) {
+    return static_cast<std::size_t>(
+        std::min(ticks * rows_per_tick * bytes_per_row, static_cast<double>(kMaxReservedBytes)));
+  };
+  if (trajectories_) trajectory_rows_.reserve(room(layout.BodyCount(), kTypicalTrajectoryRowBytes));
+  if (decisions_) decision_rows_.reserve(room(layout.robot_count, kTypicalDecisionRowBytes));
 }
 
 void RunRecorder::Record(const cf::WorldSnapshot& snapshot) {
