@@ -57,6 +57,8 @@ double SeparationSweep::MinSeparation(const WorldSnapshot& snapshot) {
       // This body and every later one are at least dx to the right: clearance >= dx - r_a - r_max.
       if (b.p_m.x() - a.p_m.x() - a.radius_m - r_max > best + slack) break;
       if (a.kind != BodyKind::kRobot && b.kind != BodyKind::kRobot) continue;
+      // Likewise the y gap alone: clearance >= |dy| - r_a - r_b.
+      if (std::abs(b.p_m.y() - a.p_m.y()) - a.radius_m - b.radius_m > best + slack) continue;
       best = std::min(best, PairClearance(snapshot, i, j));
     }
   }
