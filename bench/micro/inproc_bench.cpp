@@ -1,6 +1,7 @@
 // End-to-end benchmark of the in-process runner (orchestrator/inproc_runner.hpp): world, Eq. 13
-// consensus agents, collisions and the recorder on configs/scenarios/scale_<N>.yaml, policy
-// consensus, seed 1, 10 episodes per iteration (consensus ends each at its first collision).
+// consensus agents, collisions and the recorder on configs/scenarios/scale_<N>.yaml (and
+// bench/micro/scale_256.yaml), policy consensus, seed 1, 10 episodes per iteration (consensus
+// ends each at its first collision).
 // Argument 0: robots (16, 64, 256); argument 1: 1 = write the run folder's CSV files into a
 // temporary folder, 0 = metrics only. Counter robot_steps_per_s: formation robots x ticks per
 // second of the benchmark thread's CPU time (the machine is shared: wall time is noisier).
@@ -24,8 +25,10 @@ namespace {
 constexpr int kEpisodes = 10;
 
 core::config::RunConfig ScaleConfig(int robots) {
-  const std::string file =
-      std::string(BNL_SOURCE_DIR) + "/configs/scenarios/scale_" + std::to_string(robots) + ".yaml";
+  // scale_256 exceeds a DDS run's participant limit: it is kept next to this benchmark.
+  const std::string file = std::string(BNL_SOURCE_DIR) +
+                           (robots > 64 ? "/bench/micro/scale_" : "/configs/scenarios/scale_") +
+                           std::to_string(robots) + ".yaml";
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();

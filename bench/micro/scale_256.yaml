@@ -2,6 +2,9 @@
 # Two columns of 16 lanes; formations drive along them in alternating directions; dynamic
 # obstacles cross the arena at random. Kinematics, radii, gains and speeds are those of
 # scale_64.yaml (the Fig. 7 scenarios); only the arena, lanes and obstacle count are new (chosen).
+# Beyond a DDS run's participant limit (core/config/run_config.hpp kMaxParticipants), so it lives
+# here for the in-process benchmark (inproc_bench.cpp) rather than in configs/scenarios/, whose
+# files must all pass `swarm validate`.
 scenario:
   name: scale_256
   dt_s: 0.2                  # paper VII-D
