@@ -50,8 +50,7 @@ RobotAgent::ConsensusOutput RobotAgent::Consensus(const cf::WorldSnapshot& snaps
   const cf::RobotLayout& me = layout_.robots[robot_id_];
   // Eq. 13 terms in the layout's (ascending id) order, whatever order the states arrived in, so
   // the floating-point sum is the same in every transport.
-  std::vector<cc::NeighbourTerm>& terms = terms_;
-  terms.clear();
+  terms_.clear();
   for (const cf::InNeighbour& n : me.in_neighbours) {
     const cf::AgentState* found = nullptr;
     for (const cf::AgentState& s : neighbours) {
@@ -61,10 +60,10 @@ RobotAgent::ConsensusOutput RobotAgent::Consensus(const cf::WorldSnapshot& snaps
       if (count_missing) ++missing_neighbours_;
       continue;
     }
-    terms.push_back({found->p_m, found->v_mps, n.d_m, n.a});
+    terms_.push_back({found->p_m, found->v_mps, n.d_m, n.a});
   }
   ConsensusOutput out;
-  out.v_des_mps = cc::FormationVelocity(scenario_.consensus, self.p_m, me.goal_m, terms);
+  out.v_des_mps = cc::FormationVelocity(scenario_.consensus, self.p_m, me.goal_m, terms_);
   out.u = cc::CartesianToUnicycle(scenario_.unicycle, self.heading_rad, out.v_des_mps);
   return out;
 }
