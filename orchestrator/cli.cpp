@@ -175,7 +175,11 @@ void ApplyOverrides(const RunOptions& options, core::config::RunConfig* config) 
   }
   if (options.seed) config->run.seed = *options.seed;
   if (options.secure) config->security.enabled = true;
-  const core::config::ConfigIssues issues = core::config::Validate(*config);
+  // An in-process run has no DDS participants, so no participant limit.
+  const core::config::ConfigIssues issues =
+      options.transport == Transport::kInproc
+          ? core::config::ValidateWithoutParticipantLimit(*config)
+          : core::config::Validate(*config);
   if (!issues.empty()) {
     throw runfiles::ConfigError(options.config.string(), issues.front().field, issues.front().message);
   }

@@ -61,7 +61,8 @@ struct CliCommand {
 /// unknown command that line and the list of commands).
 std::variant<CliCommand, int> ParseCli(int argc, char** argv);
 
-/// Applies the command-line overrides to a loaded config and validates the result. Throws
+/// Applies the command-line overrides to a loaded config and validates the result (without the
+/// DDS participant limit when options.transport is inproc). Throws
 /// runfiles::ConfigError (file "command line", field "--policy" / "--episodes" / the config path) when an
 /// override is invalid.
 void ApplyOverrides(const RunOptions& options, core::config::RunConfig* config);

@@ -76,6 +76,7 @@ RunJob PrepareResume(const RunOptions& o) {
   overrides.config = dir / "config.yaml";
   overrides.episodes = o.episodes;
   overrides.secure = o.secure;
+  overrides.transport = o.transport;
   ApplyOverrides(overrides, &job.config);
   if (!core::config::IsLearned(job.config.run.policy)) {
     throw runfiles::ConfigError((dir / "config.yaml").string(), "run.policy",

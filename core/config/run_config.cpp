@@ -68,6 +68,22 @@ std::string_view NetworkIsolationName(NetworkIsolation isolation) {
 }
 
 ConfigIssues Validate(const RunConfig& c) {
+  ConfigIssues issues = ValidateWithoutParticipantLimit(c);
+  // (A robots_per_process below 1 is reported above and has no participant count.)
+  const int participants =
+      c.deployment.robots_per_process >= 1 ? ParticipantCount(c.scenario, c.deployment) : 0;
+  if (participants > kMaxParticipants) {
+    issues.push_back(
+        {"scenario.formations",
+         std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
+             " DDS participants (world + agent processes + orchestrator + learner + 2), more than "
+             "the " + std::to_string(kMaxParticipants) +
+             " unicast discovery allows; pack robots with deployment.robots_per_process"});
+  }
+  return issues;
+}
+
+ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
   for (const ConfigIssues& more :
        {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
@@ -80,17 +96,6 @@ ConfigIssues Validate(const RunConfig& c) {
     issues.push_back(
         {"runtime.neighbour_timeout_ms",
          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")"});
-  }
-  // (A robots_per_process below 1 is reported above and has no participant count.)
-  const int participants =
-      c.deployment.robots_per_process >= 1 ? ParticipantCount(c.scenario, c.deployment) : 0;
-  if (participants > kMaxParticipants) {
-    issues.push_back(
-        {"scenario.formations",
-         std::to_string(RobotCount(c.scenario)) + " robots need " + std::to_string(participants) +
-             " DDS participants (world + agent processes + orchestrator + learner + 2), more than "
-             "the " + std::to_string(kMaxParticipants) +
-             " unicast discovery allows; pack robots with deployment.robots_per_process"});
   }
   return issues;
 }

@@ -119,5 +119,8 @@ struct RunConfig {
 /// "security.*" and "deployment.*"; includes the participant limit (reported on
 /// "scenario.formations").
 ConfigIssues Validate(const RunConfig& config);
+/// Validate without the participant limit: for the in-process transport, which has no DDS
+/// participants.
+ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& config);
 
 }  // namespace swarm::core::config
