@@ -136,19 +136,17 @@ learning::BootstrappedMdpAgentConfig MakeBootstrappedConfig(const MdpOptions& o,
   return learning::MakeBootstrappedMdpAgentConfig(algo, base);
 }
 
-nlohmann::json BootstrappedSettings(const MdpOptions& o,
-                                    const learning::BootstrappedMdpAgentConfig& c) {
-  const learning::BootstrappedQLearnerConfig& l = c.learner;
+// The settings both agent families share: the run's options, the network and optimiser of the
+// learner, the training schedule and the exploration rule. Keys as summary.json's "config".
+template <class AgentConfig>
+nlohmann::json SharedSettings(const MdpOptions& o, const AgentConfig& c) {
+  const auto& l = c.learner;
   nlohmann::json j = {{"seed_offset", o.seed_offset},
                       {"threads", o.threads},
                       {"eval_interval", o.eval_interval},
                       {"eval_episodes", o.eval_episodes},
                       {"reward_noise", o.reward_noise},
                       {"hidden_sizes", l.network.hidden_sizes},
-                      {"heads", l.bootstrap.num_models},
-                      {"mask", o.boot_mask},
-                      {"mask_probability", l.bootstrap.probability},
-                      {"distributional_head", l.network.distributional_head},
                       {"atoms", l.network.support.atoms},
                       {"v_min", l.network.support.v_min},
                       {"v_max", l.network.support.v_max},
@@ -158,7 +156,6 @@ nlohmann::json BootstrappedSettings(const MdpOptions& o,
                       {"lr_start", core::math::LearningRate(l.lr, 0)},
                       {"lr_end", core::math::LearningRate(l.lr, o.steps)},
                       {"max_grad_norm", l.max_grad_norm},
-                      {"huber_delta", l.huber_delta},
                       {"learning_starts", c.learning_starts},
                       {"train_interval", c.train_interval},
                       {"train_steps", c.train_steps},
@@ -171,37 +168,26 @@ nlohmann::json BootstrappedSettings(const MdpOptions& o,
   return j;
 }
 
+nlohmann::json BootstrappedSettings(const MdpOptions& o,
+                                    const learning::BootstrappedMdpAgentConfig& c) {
+  const learning::BootstrappedQLearnerConfig& l = c.learner;
+  nlohmann::json j = SharedSettings(o, c);
+  j["heads"] = l.bootstrap.num_models;
+  j["mask"] = o.boot_mask;
+  j["mask_probability"] = l.bootstrap.probability;
+  j["distributional_head"] = l.network.distributional_head;
+  j["huber_delta"] = l.huber_delta;
+  return j;
+}
+
 nlohmann::json Settings(const MdpOptions& o, const learning::MdpAgentConfig& c) {
   const learning::QLearnerConfig& l = c.learner;
-  nlohmann::json j = {{"seed_offset", o.seed_offset},
-                      {"threads", o.threads},
-                      {"eval_interval", o.eval_interval},
-                      {"eval_episodes", o.eval_episodes},
-                      {"reward_noise", o.reward_noise},
-                      {"hidden_sizes", l.network.hidden_sizes},
-                      {"atoms", l.network.support.atoms},
-                      {"v_min", l.network.support.v_min},
-                      {"v_max", l.network.support.v_max},
-                      {"discount", l.discount},
-                      {"batch_size", l.batch_size},
-                      {"replay_capacity", l.replay_capacity},
-                      {"lr_start", core::math::LearningRate(l.lr, 0)},
-                      {"lr_end", core::math::LearningRate(l.lr, o.steps)},
-                      {"max_grad_norm", l.max_grad_norm},
-                      {"bayesian", l.bayesian},
-                      {"prior_lambda", l.prior.lambda_prior},
-                      {"a0", l.prior.a0},
-                      {"b0", l.prior.b0},
-                      {"refit_samples", l.refit_samples},
-                      {"learning_starts", c.learning_starts},
-                      {"train_interval", c.train_interval},
-                      {"train_steps", c.train_steps},
-                      {"n_step", c.n_step},
-                      {"target_update_interval", c.target_update_interval}};
-  if (const auto* ids = std::get_if<learning::MdpInformationDirected>(&c.exploration)) {
-    j["ids_lambda"] = ids->ids.lambda;
-    j["ids_intrinsic_floor"] = ids->intrinsic_floor;
-  }
+  nlohmann::json j = SharedSettings(o, c);
+  j["bayesian"] = l.bayesian;
+  j["prior_lambda"] = l.prior.lambda_prior;
+  j["a0"] = l.prior.a0;
+  j["b0"] = l.prior.b0;
+  j["refit_samples"] = l.refit_samples;
   if (const auto* eps = std::get_if<learning::MdpEpsilonGreedy>(&c.exploration)) {
     j["epsilon_start"] = eps->epsilon_start;
     j["epsilon_end"] = eps->epsilon_end;
