@@ -8,11 +8,11 @@ Usage: /usr/bin/python3 tools/mdp_comparison_report.py DIR [--algos A,B,...] [--
 DIR holds DIR/<env>/<algo>/{summary.json,curves.csv}. Writes DIR/summary.md and DIR/fig5.png.
 Exit status: 0 done, 1 matplotlib missing, 2 a run folder is missing or malformed."""
 import argparse
-import csv
-import json
 import os
 import statistics
 import sys
+
+from bench_run_folder import load_run
 
 NAMES = {"bnl-ids": "BNL-IDS", "bnl-ts": "BDQN (BNL-TS)", "boot-dqn": "BootDQN",
          "boot-ids": "BootIDS", "dqn": "DQN"}
@@ -23,28 +23,13 @@ def fail(message):
     sys.exit(2)
 
 
-def load_run(folder):
-    summary_path = os.path.join(folder, "summary.json")
-    curves_path = os.path.join(folder, "curves.csv")
-    if not os.path.isfile(summary_path) or not os.path.isfile(curves_path):
-        fail(f"{folder} has no summary.json/curves.csv (run it with tools/run_mdp_comparison.sh)")
+def load_comparison_run(folder):
+    summary, curve = load_run(folder, "mdp_comparison_report.py")
     try:
-        with open(summary_path) as f:
-            summary = json.load(f)
-        with open(curves_path) as f:
-            rows = list(csv.DictReader(f))
-        seeds = [k for k in rows[0] if k.startswith("seed_")]
-        curve = {
-            "step": [float(r["step"]) for r in rows],
-            "mean": [float(r["mean"]) for r in rows],
-            "std": [float(r["std"]) for r in rows],
-            "seconds": [float(r["train_seconds_mean"]) for r in rows],
-            "per_seed": [[float(r[k]) for r in rows] for k in seeds],
-        }
         finals = [s["final_return"] for s in summary["per_seed"]]
         rates = [s["steps_per_second"] for s in summary["per_seed"]]
-    except (OSError, ValueError, KeyError, IndexError) as e:
-        fail(f"{folder} is malformed: {e}")
+    except (KeyError, TypeError) as e:
+        fail(f"{folder} is malformed: no per-seed {e}")
     return {"summary": summary, "curve": curve, "finals": finals, "rates": rates,
             "auc": [statistics.fmean(c) for c in curve["per_seed"]]}
 
@@ -134,7 +119,7 @@ def main():
     envs = [x for x in a.envs.split(",") if x]
     if not algos or not envs:
         fail("--algos and --envs need at least one name each")
-    runs_by_env = {env: {algo: load_run(os.path.join(a.folder, env, algo)) for algo in algos}
+    runs_by_env = {env: {algo: load_comparison_run(os.path.join(a.folder, env, algo)) for algo in algos}
                    for env in envs}
     text = ["# Fig. 5 comparison", "",
             f"Methods: {', '.join(NAMES.get(x, x) for x in algos)}. Final return: the greedy "

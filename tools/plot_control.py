@@ -6,34 +6,15 @@ table of the final returns with a per-seed paired comparison.
 Usage: /usr/bin/python3 tools/plot_control.py OUT_DIR
 Reads OUT_DIR/<env>/<algo>/{summary.json,curves.csv} (bnl-bench control runs); writes
 OUT_DIR/fig6.png and OUT_DIR/summary.md."""
-import csv
-import json
 import math
 import os
 import sys
 
+from bench_run_folder import load_run
+
 ALGOS = ("ddpg", "bddpg")
 # The paper's panel order; any other env found comes after these, by name.
 PAPER_ORDER = ("Pendulum-v1", "SparsePendulum-v1", "MoreSparsePendulum-v1", "HalfCheetah-v4")
-
-
-def load(run_dir):
-    summary = os.path.join(run_dir, "summary.json")
-    curves = os.path.join(run_dir, "curves.csv")
-    if not os.path.isfile(summary) or not os.path.isfile(curves):
-        sys.exit(f"plot_control.py: {run_dir} has no summary.json/curves.csv (not a bnl-bench control run)")
-    with open(summary) as f:
-        s = json.load(f)
-    with open(curves) as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit(f"plot_control.py: {curves} has no rows")
-    curve = {
-        "step": [float(r["step"]) for r in rows],
-        "mean": [float(r["mean"]) for r in rows],
-        "std": [float(r["std"]) for r in rows],
-    }
-    return s, curve
 
 
 def mean_std(xs):
@@ -121,7 +102,7 @@ def main():
         sys.exit(0 if len(sys.argv) == 2 else 2)
     out_dir = sys.argv[1]
     envs = envs_in(out_dir)
-    results = {e: {a: load(os.path.join(out_dir, e, a)) for a in ALGOS} for e in envs}
+    results = {e: {a: load_run(os.path.join(out_dir, e, a), "plot_control.py") for a in ALGOS} for e in envs}
     print(table(out_dir, envs, results))
     print(plot(out_dir, envs, results))
 

@@ -6,10 +6,10 @@ Usage: /usr/bin/python3 tools/plot_mdp.py RUN_DIR [RUN_DIR ...] [--out FILE]
 With one folder the plot goes to RUN_DIR/plots/returns.png; with several (e.g. one per algorithm
 on the same env) they share the axes and --out names the file (default: returns.png)."""
 import argparse
-import csv
-import json
 import os
 import sys
+
+from bench_run_folder import load_run
 
 try:
     import matplotlib
@@ -19,33 +19,12 @@ except ImportError:
     sys.exit("plot_mdp.py: matplotlib is missing; install python3-matplotlib and use /usr/bin/python3")
 
 
-def load(run_dir):
-    curves = os.path.join(run_dir, "curves.csv")
-    summary = os.path.join(run_dir, "summary.json")
-    if not os.path.isfile(curves) or not os.path.isfile(summary):
-        sys.exit(f"plot_mdp.py: {run_dir} has no curves.csv/summary.json (not a bnl-bench mdp run)")
-    with open(summary) as f:
-        s = json.load(f)
-    rows = list(csv.DictReader(open(curves)))
-    if not rows:
-        sys.exit(f"plot_mdp.py: {curves} has no rows")
-    seeds = [k for k in rows[0] if k.startswith("seed_")]
-    data = {
-        "step": [float(r["step"]) for r in rows],
-        "mean": [float(r["mean"]) for r in rows],
-        "std": [float(r["std"]) for r in rows],
-        "seconds": [float(r["train_seconds_mean"]) for r in rows],
-        "seeds": [[float(r[k]) for r in rows] for k in seeds],
-    }
-    return s, data
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="+")
     p.add_argument("--out")
     a = p.parse_args()
-    loaded = [load(r) for r in a.runs]
+    loaded = [load_run(r, "plot_mdp.py") for r in a.runs]
     fig, (ax_steps, ax_time) = plt.subplots(1, 2, figsize=(11, 4))
     for s, d in loaded:
         label = f"{s['algo']} ({s['seeds']} seeds)"
@@ -56,7 +35,7 @@ def main():
         ax_time.plot(d["seconds"], d["mean"], color=line.get_color(), label=label)
         ax_time.fill_between(d["seconds"], lo, hi, alpha=0.2, color=line.get_color())
         if len(loaded) == 1:
-            for y in d["seeds"]:
+            for y in d["per_seed"]:
                 ax_steps.plot(d["step"], y, color=line.get_color(), lw=0.6, alpha=0.5)
     s0 = loaded[0][0]
     noise = " with reward noise" if s0.get("config", {}).get("reward_noise") else ""
