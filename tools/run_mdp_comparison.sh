@@ -28,7 +28,7 @@ bad() { echo "run_mdp_comparison.sh: $1 (see --help)" >&2; exit 2; }
 positive() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || bad "$1 needs a positive integer, got '$2'"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --out|--algos|--envs|--seeds|--threads)
       [[ $# -ge 2 && -n "$2" ]] || bad "$1 needs a value"
       case "$1" in
