@@ -142,14 +142,10 @@ int RunControlCommand(const ControlOptions& o) {
   settings.eval_interval = o.eval_interval;
   settings.eval_episodes = o.eval_episodes;
   fs::create_directories(o.out);
-  std::vector<ControlRun> runs(static_cast<std::size_t>(o.seeds));
-  RunSeedsInParallel(o.seeds, o.threads, ProgressWanted(o.progress), o.algo + " " + o.env,
-                     static_cast<double>(o.steps) * o.seeds,
-                     [&](int k, std::atomic<std::uint64_t>* steps_done) {
-                       runs[static_cast<std::size_t>(k)] =
-                           RunControl(config, settings,
-                                      static_cast<std::uint64_t>(o.seed_offset + k), steps_done);
-                     });
+  const std::vector<ControlRun> runs = RunEverySeed<ControlRun>(
+      o, [&](std::uint64_t seed, std::atomic<std::uint64_t>* steps_done) {
+        return RunControl(config, settings, seed, steps_done);
+      });
   const nlohmann::json summary = Summary(o, runs, Settings(o, config));
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");

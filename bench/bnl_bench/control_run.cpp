@@ -28,19 +28,8 @@ envs::ContinuousEnv MakeEnv(const std::string& name) {
 double Evaluate(learning::DdpgAgent& agent, const std::string& env_name, int episodes,
                 std::uint64_t seed) {
   envs::ContinuousEnv env = MakeEnv(env_name);
-  double total = 0.0;
-  for (int k = 0; k < episodes; ++k) {
-    core::math::Rng reset_rng =
-        core::math::MakeRng(seed, {kEval, static_cast<std::uint64_t>(k)});
-    Eigen::VectorXf obs = envs::Reset(env, reset_rng);
-    for (;;) {
-      const envs::EnvStep s = envs::Step(env, agent.Greedy(obs));
-      total += s.reward;
-      if (s.terminated || s.truncated) break;
-      obs = s.observation;
-    }
-  }
-  return total / episodes;
+  return MeanEpisodeReturn(
+      env, [&](const Eigen::VectorXf& obs) { return agent.Greedy(obs); }, episodes, seed, kEval);
 }
 
 }  // namespace

@@ -8,7 +8,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "bench/bnl_bench/bandit_report.hpp"
+#include "core/envs/env_step.hpp"
+#include "core/math/rng.hpp"
 
 namespace swarm::bench {
 
@@ -19,6 +23,28 @@ struct EvalPoint {
   double train_seconds{0.0};  ///< wall time spent training up to this step (evaluations excluded)
   double mean_return{0.0};
 };
+
+/// Mean return of `episodes` episodes of the deterministic policy `act` (observation -> action) on
+/// `env`, a core/envs DiscreteEnv or ContinuousEnv (Reset and Step found by argument-dependent
+/// lookup); episode k resets from the stream (seed, eval_stream, k), so every evaluation and
+/// every algorithm meets the same episodes.
+template <class Env, class Policy>
+double MeanEpisodeReturn(Env& env, Policy&& act, int episodes, std::uint64_t seed,
+                         std::uint64_t eval_stream) {
+  double total = 0.0;
+  for (int k = 0; k < episodes; ++k) {
+    core::math::Rng reset_rng =
+        core::math::MakeRng(seed, {eval_stream, static_cast<std::uint64_t>(k)});
+    Eigen::VectorXf obs = Reset(env, reset_rng);
+    for (;;) {
+      const core::envs::EnvStep s = Step(env, act(obs));
+      total += s.reward;
+      if (s.terminated || s.truncated) break;
+      obs = s.observation;
+    }
+  }
+  return total / episodes;
+}
 
 /// curves.csv: `step,mean,std,train_seconds_mean,seed_<s>...`, one row per evaluation point: the
 /// mean and std of the return over seeds, the mean training wall time [s], then each seed's

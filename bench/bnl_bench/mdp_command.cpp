@@ -298,14 +298,10 @@ int RunAndReport(const MdpOptions& o, const Config& config, const nlohmann::json
   settings.eval_episodes = o.eval_episodes;
   settings.reward_noise = o.reward_noise;
   fs::create_directories(o.out);
-  std::vector<MdpRun> runs(static_cast<std::size_t>(o.seeds));
-  RunSeedsInParallel(o.seeds, o.threads, ProgressWanted(o.progress), o.algo + " " + o.env,
-                     static_cast<double>(o.steps) * o.seeds,
-                     [&](int k, std::atomic<std::uint64_t>* steps_done) {
-                       runs[static_cast<std::size_t>(k)] =
-                           RunMdp(config, settings,
-                                  static_cast<std::uint64_t>(o.seed_offset + k), steps_done);
-                     });
+  const std::vector<MdpRun> runs = RunEverySeed<MdpRun>(
+      o, [&](std::uint64_t seed, std::atomic<std::uint64_t>* steps_done) {
+        return RunMdp(config, settings, seed, steps_done);
+      });
   const nlohmann::json summary = Summary(o, runs, settings_json);
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");

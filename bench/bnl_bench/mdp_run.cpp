@@ -34,25 +34,13 @@ envs::DiscreteEnv MakeEnv(const std::string& name) {
   return *env;
 }
 
-// Mean return of `episodes` greedy episodes of the policy `act` (observation -> action); episode
-// k resets from the same stream (seed, kEval, k) in every evaluation and for every algorithm.
+// Mean return of `episodes` greedy episodes of the policy `act` (observation -> action), from the
+// evaluation stream kEval (eval_curve.hpp).
 template <typename Policy>
 double EvaluatePolicy(Policy&& act, const std::string& env_name, int episodes,
                       std::uint64_t seed) {
   envs::DiscreteEnv env = MakeEnv(env_name);
-  double total = 0.0;
-  for (int k = 0; k < episodes; ++k) {
-    core::math::Rng reset_rng =
-        core::math::MakeRng(seed, {kEval, static_cast<std::uint64_t>(k)});
-    Eigen::VectorXf obs = envs::Reset(env, reset_rng);
-    for (;;) {
-      const envs::EnvStep s = envs::Step(env, act(obs));
-      total += s.reward;
-      if (s.terminated || s.truncated) break;
-      obs = s.observation;
-    }
-  }
-  return total / episodes;
+  return MeanEpisodeReturn(env, act, episodes, seed, kEval);
 }
 
 // BNL-IDS, BNL-TS, DQN: greedy on the C51 means of the published snapshot.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace swarm::bench {
 
@@ -19,5 +20,20 @@ void RunSeedsInParallel(int count, int threads, bool show_progress, const std::s
 
 /// True for "on", or "auto" when stderr is a terminal.
 bool ProgressWanted(const std::string& mode);
+
+/// The training runs of `bnl-bench mdp` and `control`: run_one(seed, &steps_done) for the seeds
+/// o.seed_offset .. o.seed_offset + o.seeds - 1 on o.threads threads, with the progress line
+/// "<algo> <env>" (o.progress) over o.steps steps per seed. Results in seed order.
+template <class Run, class Options, class RunOne>
+std::vector<Run> RunEverySeed(const Options& o, RunOne&& run_one) {
+  std::vector<Run> runs(static_cast<std::size_t>(o.seeds));
+  RunSeedsInParallel(o.seeds, o.threads, ProgressWanted(o.progress), o.algo + " " + o.env,
+                     static_cast<double>(o.steps) * o.seeds,
+                     [&](int k, std::atomic<std::uint64_t>* steps_done) {
+                       runs[static_cast<std::size_t>(k)] =
+                           run_one(static_cast<std::uint64_t>(o.seed_offset + k), steps_done);
+                     });
+  return runs;
+}
 
 }  // namespace swarm::bench
