@@ -13,7 +13,7 @@
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
 #   fig5   the MDP tasks with reward noise (§VII-B): BNL-IDS, BDQN, BootDQN and BootIDS on
 #          CartPole, Acrobot, MountainCar, LunarLander and DoorKey-5x5 (tools/run_mdp_comparison.sh).
-#          Full: 5 seeds, 50k-100k steps per task (about 40 min on 2 cores).
+#          Full: 5 seeds, 50k-100k steps per task (72 min of one core measured).
 #          --quick: 2 seeds and a tenth of each budget (a few minutes).
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
 #          steps (HalfCheetah 100000; about 21 min). --quick: 2 seeds x 5000 steps.
