@@ -66,7 +66,7 @@ class Participant {
 };
 
 /// A publisher or subscriber restricted to `partitions` (empty = the default partition "").
-/// Partitions are how the neighbour exchange is restricted to graph neighbours (agent_node.cpp).
+/// Partitions are how the neighbour exchange is restricted to graph neighbours (robot_agent/robot_link_node.hpp).
 class Publisher : public Entity {
  public:
   Publisher(const Participant& participant, const std::vector<std::string>& partitions);

@@ -3,18 +3,349 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <cstdlib>
-#include <exception>
+#include <chrono>
 #include <memory>
+#include <optional>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "core/formation/layout.hpp"
+#include "core/formation/learning_setup.hpp"
 #include "idl/entities.hpp"
-#include "robot_agent/agent_node.hpp"
+#include "idl/provenance.hpp"
+#include "idl/qos_profiles.hpp"
+#include "idl/resend_clock.hpp"
+#include "idl/world_state_filter.hpp"
+#include "robot_agent/learning_link_node.hpp"
+#include "robot_agent/robot_link_node.hpp"
 
 namespace swarm::robot_agent {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+namespace cf = core::formation;
+
+Clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
+// The models a learned policy reads (transient-local: a late or restarted process gets the
+// newest at once).
+struct PolicyEndpoints {
+  PolicyEndpoints(const wire::Participant& participant, const wire::Subscriber& subscriber)
+      : topic(wire::PolicyTopic(participant)), reader(subscriber, topic, wire::PolicyQos()) {}
+  wire::Topic<swarm_wire_Policy> topic;
+  wire::Reader<swarm_wire_Policy> reader;
+};
+
+// What the process's robots only read, once per process.
+struct HostEndpoints {
+  HostEndpoints(const wire::Participant& participant, bool learned)
+      : world_state_topic(wire::WorldStateTopic(participant)),
+        run_control_topic(wire::RunControlTopic(participant)),
+        publisher(participant, {}),
+        subscriber(participant, {}),
+        world_state(subscriber, world_state_topic, wire::WorldStateQos()),
+        run_control(subscriber, run_control_topic, wire::RunControlQos()),
+        control_waitset(participant),
+        neighbour_waitset(participant) {
+    if (learned) {
+      policy = std::make_unique<PolicyEndpoints>(participant, subscriber);
+      control_waitset.AttachReader(policy->reader.get());
+    }
+    control_waitset.AttachReader(world_state.get());
+    control_waitset.AttachReader(run_control.get());
+  }
+  wire::Topic<swarm_wire_WorldState> world_state_topic;
+  wire::Topic<swarm_wire_RunControl> run_control_topic;
+  wire::Publisher publisher;    // default partition: the robots' experience writers
+  wire::Subscriber subscriber;  // default partition: world_state, run_control, policy
+  wire::Reader<swarm_wire_WorldState> world_state;
+  wire::Reader<swarm_wire_RunControl> run_control;
+  std::unique_ptr<PolicyEndpoints> policy;
+  wire::WaitSet control_waitset;    // world_state, run_control, policy
+  wire::WaitSet neighbour_waitset;  // every robot's agent_state reader
+};
+
+class AgentHost {
+ public:
+  AgentHost(const core::config::RunConfig& config, const AgentHostOptions& options,
+            const wire::Participant& participant)
+      : config_(config),
+        options_(options),
+        layout_(cf::BuildLayout(config.scenario)),
+        learned_(core::config::IsLearned(config.run.policy)),
+        ep_(participant, learned_),
+        control_(ep_.run_control, options.run_id, options.identities),
+        world_filter_(layout_, options.run_id, options.identities) {
+    std::set<std::uint32_t> models;
+    for (int i = 0; i < options.robot_count; ++i) {
+      const int id = options.first_robot + i;
+      robots_.push_back(std::make_unique<RobotLink>(config, layout_, participant, ep_.publisher,
+                                                    options.run_id, options.identities, id,
+                                                    options.rejoin, options.frozen));
+      if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
+        ep_.neighbour_waitset.AttachReader(reader);
+      }
+      if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
+    }
+    if (ep_.policy) models_.emplace(ep_.policy->reader, options.run_id, std::move(models));
+    const bool sync_model_wait = models_ && !options.frozen &&
+                                 config.learning.mode == core::config::LearningMode::kSync;
+    neighbour_timeout_ = std::chrono::milliseconds(config.runtime.neighbour_timeout_ms);
+    // In sync mode a neighbour may still be waiting for the episode's model at tick 0; the world
+    // waits the model timeout for that tick, and so does the neighbour exchange (a 200 ms wait
+    // there let a model that reached two robots 200 ms apart drop a neighbour from Eq. 13).
+    first_tick_timeout_ = sync_model_wait ? Seconds(config.learning.sync_timeout_s)
+                                          : Clock::duration(neighbour_timeout_);
+  }
+
+  int Run() {
+    bool stop = false;
+    if (!AwaitReadiness(&stop)) return stop ? 0 : 3;
+    const bool async = config_.learning.mode == core::config::LearningMode::kAsync;
+    int last_episode = -1;
+    int last_tick = -1;
+    Clock::time_point last_tick_at;
+    std::vector<cf::WorldSnapshot> snapshots;
+    for (;;) {
+      const bool woke = ep_.control_waitset.Wait(resend_clock_.Interval());
+      if (control_.StopReceived()) break;
+      if (!woke) ResendCommanded();
+      snapshots.clear();
+      bool run_end = false;
+      ep_.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
+                                          const dds_sample_info_t& info) {
+        std::optional<cf::WorldSnapshot> s = world_filter_.Accept(ep_.world_state.get(), m, info);
+        if (!s) return;
+        // A restarted world (another writer) replays its first episode from tick 0: answer it
+        // even if these robots answered that very tick to the world that died.
+        if (world_filter_.TakeWorldChanged()) {
+          spdlog::warn("agents {}: a new world writer took over (world restarted)", Name());
+          last_episode = -1;
+          last_tick = -1;
+        }
+        if (m.phase == swarm_wire_kPhaseRunEnd) run_end = true;
+        snapshots.push_back(std::move(*s));
+      });
+      // An episode's final snapshot closes its last transition, even when the next episode's
+      // first snapshot arrived with it.
+      for (const cf::WorldSnapshot& s : snapshots) {
+        if (s.end == cf::EpisodeEnd::kNone) continue;
+        for (const auto& robot : robots_) robot->EndEpisode(s);
+      }
+      if (run_end) break;
+      // Models are taken as they come (unread, they would keep the waitset awake); sync mode
+      // installs them only at an episode's first tick.
+      if (models_) {
+        models_->Take();
+        if (async) InstallModels();
+      }
+      // Only the newest world_state needs a command; older ones (after a stall) are skipped.
+      if (snapshots.empty() || snapshots.back().end != cf::EpisodeEnd::kNone) continue;
+      const cf::WorldSnapshot& snapshot = snapshots.back();
+      if (snapshot.episode == last_episode && snapshot.tick == last_tick) {
+        // The world wrote this tick again: some answer of it did not arrive.
+        for (const auto& robot : robots_) robot->Resend();
+        continue;
+      }
+      if (models_ && snapshot.episode != last_episode) AwaitModels(snapshot.episode);
+      // Within an episode, a tick is one world_state to the next (an episode's first may wait
+      // for a model or for the learner).
+      const auto now = Clock::now();
+      if (snapshot.episode == last_episode && snapshot.tick == last_tick + 1) {
+        resend_clock_.Observe(now - last_tick_at);
+      }
+      last_tick_at = now;
+      last_episode = snapshot.episode;
+      last_tick = snapshot.tick;
+      AnswerTick(snapshot);
+    }
+    Drain();
+    if (models_) models_->Report();
+    for (const auto& robot : robots_) robot->Report();
+    spdlog::info("agents {}: {} world_state samples refused ({} malformed, {} from another "
+                 "writer), {} run_control samples refused",
+                 Name(), world_filter_.Dropped(), world_filter_.Malformed(),
+                 world_filter_.Foreign(), control_.Refused());
+    return 0;
+  }
+
+ private:
+  std::string Name() const {
+    const int last = options_.first_robot + options_.robot_count - 1;
+    return options_.robot_count == 1
+               ? std::to_string(last)
+               : std::to_string(options_.first_robot) + "-" + std::to_string(last);
+  }
+
+  // Every robot announces itself once its own endpoints and the process's world_state reader
+  // are matched (AgentHostOptions::rejoin: the world's endpoints only).
+  bool AwaitReadiness(bool* stop) {
+    const auto deadline = Clock::now() + Seconds(config_.runtime.discovery_timeout_s);
+    std::vector<bool> announced(robots_.size(), false);
+    std::size_t ready = 0;
+    for (;;) {
+      if (ep_.world_state.Matched() >= 1) {
+        for (std::size_t i = 0; i < robots_.size(); ++i) {
+          if (announced[i] || !robots_[i]->EndpointsMatched(options_.rejoin, false)) continue;
+          robots_[i]->Announce();
+          announced[i] = true;
+          ++ready;
+        }
+      }
+      if (ready == robots_.size()) return true;
+      if (control_.StopReceived()) {
+        *stop = true;
+        return false;
+      }
+      // Keep the (transient-local) models moving out of the reader: they would wake the
+      // waitset at once, all through discovery.
+      if (models_) models_->Take();
+      if (Clock::now() >= deadline) {
+        spdlog::error("agents {}: discovery timeout after {} s: world_state writers {}", Name(),
+                      config_.runtime.discovery_timeout_s, ep_.world_state.Matched());
+        for (std::size_t i = 0; i < robots_.size(); ++i) {
+          if (!announced[i]) robots_[i]->EndpointsMatched(options_.rejoin, true);
+        }
+        return false;
+      }
+      ep_.control_waitset.Wait(std::chrono::milliseconds(10));
+    }
+  }
+
+  void InstallModels() {
+    for (const auto& robot : robots_) {
+      if (LearningLink* link = robot->Learning()) link->InstallFrom(*models_);
+    }
+  }
+
+  bool AllHoldModelsFor(int episode) {
+    return std::all_of(robots_.begin(), robots_.end(), [episode](const auto& robot) {
+      const LearningLink* link = robot->Learning();
+      return link == nullptr || link->Holds(link->RequiredFor(episode));
+    });
+  }
+
+  // Sync mode / first model: holds the tick until every robot holds the model for `episode`.
+  void AwaitModels(int episode) {
+    InstallModels();
+    const auto deadline = Clock::now() + Seconds(config_.learning.sync_timeout_s);
+    while (!AllHoldModelsFor(episode) && Clock::now() < deadline) {
+      FlushExperience();
+      ep_.control_waitset.Wait(std::chrono::milliseconds(5));
+      models_->Take();
+      InstallModels();
+    }
+    for (const auto& robot : robots_) {
+      LearningLink* link = robot->Learning();
+      if (link != nullptr && !link->Holds(link->RequiredFor(episode))) {
+        link->SyncTimedOut(episode, link->RequiredFor(episode));
+      }
+    }
+  }
+
+  // The samples refused since the last report, which the next command carries (the world sums
+  // them into metrics.json).
+  std::uint32_t TakeDropped() {
+    const std::uint64_t dropped = world_filter_.Dropped() + control_.Refused();
+    const auto delta = static_cast<std::uint32_t>(dropped - dropped_reported_);
+    dropped_reported_ = dropped;
+    return delta;
+  }
+
+  // Tick k: every robot's agent_state(k) first, then each robot's command(k) as soon as its
+  // in-neighbours' states are in, or when the tick's wait is over.
+  void AnswerTick(const cf::WorldSnapshot& snapshot) {
+    for (const auto& robot : robots_) robot->Answer(snapshot);
+    const auto deadline =
+        Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
+    auto resend_at = Clock::now() + resend_clock_.Interval();
+    std::uint32_t dropped = TakeDropped();
+    std::size_t waiting = robots_.size();
+    for (;;) {
+      for (const auto& robot : robots_) {
+        // Every reader is taken (done robots' too, so late duplicates do not keep the waitset
+        // awake); a robot commands once.
+        if (robot->Gather() && !robot->Commanded()) {
+          robot->Command(snapshot, dropped);
+          dropped = 0;
+          --waiting;
+        }
+      }
+      if (waiting == 0) return;
+      const auto now = Clock::now();
+      if (now >= deadline) {
+        for (const auto& robot : robots_) {
+          if (robot->Commanded()) continue;
+          robot->Command(snapshot, dropped);
+          dropped = 0;
+        }
+        return;
+      }
+      if (now >= resend_at) {
+        // A neighbour may be waiting for these states just as long.
+        for (const auto& robot : robots_) robot->Resend();
+        resend_at = now + resend_clock_.Interval();
+      }
+      ep_.neighbour_waitset.Wait(std::min(deadline, resend_at) - now);
+    }
+  }
+
+  // No tick came for a resend interval: the answers may have been lost.
+  void ResendCommanded() {
+    for (const auto& robot : robots_) {
+      if (robot->Commanded()) robot->Resend();
+    }
+  }
+
+  void FlushExperience() {
+    for (const auto& robot : robots_) {
+      if (LearningLink* link = robot->Learning()) link->Flush();
+    }
+  }
+
+  // At exit: a bounded wait for the outboxes to drain (the learner wants the last episode).
+  void Drain() {
+    const auto deadline = Clock::now() + std::chrono::seconds(2);
+    const auto drained = [this] {
+      return std::all_of(robots_.begin(), robots_.end(), [](const auto& robot) {
+        return robot->Learning() == nullptr || robot->Learning()->Drained();
+      });
+    };
+    for (;;) {
+      FlushExperience();
+      if (drained() || Clock::now() >= deadline) break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    const auto acks_deadline = Clock::now() + std::chrono::seconds(2);
+    for (const auto& robot : robots_) {
+      if (LearningLink* link = robot->Learning()) {
+        link->WaitForAcks(std::max(Clock::duration::zero(), acks_deadline - Clock::now()));
+      }
+    }
+  }
+
+  const core::config::RunConfig& config_;
+  const AgentHostOptions& options_;
+  const cf::ScenarioLayout layout_;
+  const bool learned_;
+  HostEndpoints ep_;
+  wire::RunControlWatch control_;
+  wire::WorldStateFilter world_filter_;
+  std::vector<std::unique_ptr<RobotLink>> robots_;
+  std::optional<ModelInbox> models_;
+  std::chrono::milliseconds neighbour_timeout_{0};
+  Clock::duration first_tick_timeout_{0};
+  std::uint64_t dropped_reported_{0};
+  wire::ResendClock resend_clock_;
+};
+
+}  // namespace
 
 int RunAgentHost(const core::config::RunConfig& config, const AgentHostOptions& options) {
   const int robots = core::config::RobotCount(config.scenario);
@@ -26,36 +357,10 @@ int RunAgentHost(const core::config::RunConfig& config, const AgentHostOptions& 
         " are not all in the scenario (robots 0 .. " + std::to_string(robots - 1) + ")");
   }
   const wire::Participant participant(options.domain_id);
-  std::vector<std::unique_ptr<AgentNode>> nodes;
-  for (int i = 0; i < options.robot_count; ++i) {
-    AgentNodeOptions node;
-    node.domain_id = options.domain_id;
-    node.run_id = options.run_id;
-    node.identities = options.identities;
-    node.robot_id = options.first_robot + i;
-    node.rejoin = options.rejoin;
-    node.frozen = options.frozen;
-    nodes.push_back(std::make_unique<AgentNode>(config, participant, node));
-  }
-  std::vector<int> codes(nodes.size(), 0);
-  {
-    std::vector<std::jthread> threads;
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      threads.emplace_back([&nodes, &codes, &options, i] {
-        try {
-          codes[i] = nodes[i]->Run();
-        } catch (const std::exception& e) {
-          // The process goes down with all its robots and the supervisor restarts it: the
-          // other robots' threads are not waited for (they would only stall the restart).
-          spdlog::error("swarm-agent {}: {}", options.first_robot + static_cast<int>(i),
-                        e.what());
-          std::_Exit(1);
-        }
-      });
-    }
-  }
-  const bool timed_out = std::any_of(codes.begin(), codes.end(), [](int c) { return c == 3; });
-  return timed_out ? 3 : 0;
+  spdlog::info("agents {} .. {}: domain {}", options.first_robot,
+               options.first_robot + options.robot_count - 1, options.domain_id);
+  AgentHost host(config, options, participant);
+  return host.Run();
 }
 
 }  // namespace swarm::robot_agent

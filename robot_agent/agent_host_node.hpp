@@ -1,17 +1,27 @@
 #pragma once
 /// One swarm-agent process: the agents of K consecutive robots (deployment.robots_per_process,
-/// core/config/run_config.hpp) on one DDS participant.
+/// core/config/run_config.hpp) on one DDS participant, run by one loop on one thread.
 ///
-/// Each robot keeps everything it has in a process of its own (robot_agent/agent_node.hpp): its
-/// RobotAgent with its policy and seeds, its publishers and subscribers (its own partition for
-/// command and agent_state), its world_state, run_control and policy readers and its thread.
-/// Only the participant is shared, which is what discovery pays for (DDS.md: participants
-/// multiply the cost). The neighbour exchange between two robots of one process still goes
-/// through DDS: Cyclone hands a sample to the readers of its own process directly and sends it
-/// over the network only to the other processes. A world_state sample reaches the process once
-/// and all its robots' readers from there.
+/// Each robot keeps its own logic, policy and seeds (robot_agent/robot_agent.hpp) and its own
+/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so the
+/// consensus exchange between two robots of one process still goes through DDS (Cyclone hands
+/// the sample to the local reader directly) and a command is still its robot's own writer's.
+/// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
+/// and checked once per process, not once per robot), one swarm/run_control reader and, for a
+/// learned policy, one swarm/policy reader.
 ///
-/// Failure is per process: a robot whose loop throws takes the whole process down (exit 1), so
+/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), writes
+/// every robot's agent_state(k), then gathers each robot's in-neighbour states and writes its
+/// command(k) as soon as its states are in (at most runtime.neighbour_timeout_ms, or in sync
+/// learning the model timeout at tick 0). Writing all states before waiting for any keeps the
+/// exchange free of waits in a cycle. While its answer to the newest tick is unacknowledged by a
+/// newer tick, every wire::kResendAfter of silence writes it again (world_node.hpp, "Resend").
+///
+/// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
+/// episode e until every robot holds version RequiredVersion(e) (at most
+/// learning.sync_timeout_s from the tick's arrival); in async mode it installs whatever arrives.
+///
+/// Failure is per process: a robot whose logic throws takes the whole process down (exit 1), so
 /// the supervisor restarts it with all its robots, which rejoin together.
 
 #include <cstdint>
@@ -27,14 +37,16 @@ struct AgentHostOptions {
   std::filesystem::path identities;  ///< the run's identity folder (idl/provenance.hpp)
   int first_robot{0};                ///< robots first_robot .. first_robot + robot_count - 1
   int robot_count{1};
-  bool rejoin{false};  ///< AgentNodeOptions::rejoin, for every robot of the process
-  bool frozen{false};  ///< AgentNodeOptions::frozen, for every robot of the process
+  /// A restarted process joins a running world: it waits only for the world's endpoints, not
+  /// for every neighbour (some may be down too), and starts with the next world_state.
+  bool rejoin{false};
+  /// Evaluation of a frozen learned policy: greedy, no experience sent (swarm eval).
+  bool frozen{false};
 };
 
-/// Builds every robot's node (in robot order), then runs each on a thread of its own until all
-/// have ended. Returns 0 when every robot ended normally, 3 when a robot's readiness barrier
-/// timed out. Throws std::invalid_argument for robots outside the scenario, and what AgentNode
-/// throws while the nodes are built.
+/// Builds every robot (in robot order) and runs the loop until the world announces the end of
+/// the run or the orchestrator sends STOP (returns 0). Returns 3 when the readiness barrier
+/// times out. Throws std::invalid_argument for robots outside the scenario, and on DDS errors.
 int RunAgentHost(const core::config::RunConfig& config, const AgentHostOptions& options);
 
 }  // namespace swarm::robot_agent

@@ -14,6 +14,7 @@
 #include "idl/formation_convert.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
+#include "idl/resend_clock.hpp"
 #include "idl/files/run_stats.hpp"
 #include "core/math/log_histogram.hpp"
 #include "world_sim/result_files.hpp"
@@ -166,18 +167,22 @@ std::string JoinIds(const std::vector<int>& ids) {
 
 // Readiness barrier (world_node.hpp). Returns false on timeout or stop.
 bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, wire::RunControlWatch& control, int robots,
-                    const core::config::RuntimeConfig& runtime, bool need_announcements) {
+                    const core::config::RunConfig& config, bool need_announcements) {
+  const core::config::RuntimeConfig& runtime = config.runtime;
   const auto deadline =
       Clock::now() + std::chrono::duration_cast<Clock::duration>(
                          std::chrono::duration<double>(runtime.discovery_timeout_s));
   const auto n = static_cast<std::uint32_t>(robots);
+  // One world_state reader per agent process (robot_agent/agent_host_node.hpp) and the
+  // orchestrator's monitor.
+  const auto readers =
+      static_cast<std::uint32_t>(core::config::AgentProcessCount(robots, config.deployment)) + 1;
   for (;;) {
     inbox.Drain(ep);
     if (control.StopReceived()) return false;
-    // Matched counts are polled: status changes do not wake a read-condition waitset. The
-    // world_state readers are the n agents plus the orchestrator's monitor.
+    // Matched counts are polled: status changes do not wake a read-condition waitset.
     if (control.Started() && (inbox.AllReady() || !need_announcements) &&
-        ep.world_state.Matched() >= n + 1 &&
+        ep.world_state.Matched() >= readers &&
         ep.commands.Matched() >= n) {
       return true;
     }
@@ -185,7 +190,7 @@ bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, wire::RunControlWatch& con
       spdlog::error(
           "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
           "matched {}/{}, robots not ready: [{}], run_control START {}",
-          runtime.discovery_timeout_s, ep.world_state.Matched(), n + 1, ep.commands.Matched(), n,
+          runtime.discovery_timeout_s, ep.world_state.Matched(), readers, ep.commands.Matched(), n,
           JoinIds(inbox.NotReady()), control.Started() ? "received" : "missing");
       return false;
     }
@@ -232,7 +237,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
                options.run_id, robots);
   // The agents announced themselves to the world that died; a restarted one needs the matches.
-  if (!AwaitReadiness(ep, inbox, control, robots, config.runtime,
+  if (!AwaitReadiness(ep, inbox, control, robots, config,
                       /*need_announcements=*/!options.recover)) {
     return control.StopReceived() ? 4 : 3;
   }
@@ -284,6 +289,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
   };
   auto next_tick = loop_start;
+  wire::ResendClock resend_clock;
   bool stopped = false;
   for (int episode = first_episode; episode < config.run.episodes && !stopped; ++episode) {
     world.ResetEpisode(episode);
@@ -305,7 +311,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
                         : sync_learning && snapshot.tick == 0 ? model_timeout
                                                               : command_timeout;
       const auto deadline = realtime && !first_after_recovery ? next_tick : published + wait;
-      auto resend_at = published + wire::kResendAfter;
+      auto resend_at = published + resend_clock.Interval();
       for (;;) {
         inbox.Drain(ep);
         if (inbox.AllReceived(live) || control.StopReceived()) break;
@@ -314,10 +320,12 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
         if (now >= resend_at) {
           ep.world_state.Write(msg.msg());
           ++stats.world_state_resends;
-          resend_at = now + wire::kResendAfter;
+          resend_at = now + resend_clock.Interval();
         }
         ep.waitset.Wait(std::min(deadline, resend_at) - now);
       }
+      // Tick 0 may wait for a model, a recovered world's first tick for discovery.
+      if (snapshot.tick > 0 && !first_after_recovery) resend_clock.Observe(Clock::now() - published);
       const double latency =
           std::chrono::duration<double, std::micro>(Clock::now() - published).count();
       latency_us.Add(latency);

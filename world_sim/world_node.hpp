@@ -6,8 +6,9 @@
 /// (swarm/world_state) and two readers (swarm/command in every robot's partition,
 /// swarm/run_control in the default partition).
 ///
-/// Readiness barrier: ticking starts only when the world_state writer has matched every agent's
-/// reader and the orchestrator's monitor, the command reader has matched every agent's writer,
+/// Readiness barrier: ticking starts only when the world_state writer has matched every agent
+/// process's reader (one per process, robot_agent/agent_host_node.hpp) and the orchestrator's
+/// monitor, the command reader has matched every agent's writer,
 /// every agent has announced itself with a tick = -1 command (sent once its own endpoints are
 /// matched) and the orchestrator's START has arrived. If that does not happen within
 /// runtime.discovery_timeout_s the node fails with a message naming the missing robots.
@@ -20,7 +21,7 @@
 /// 50 ms. Under packet loss Cyclone 0.10 sometimes left a lost sample unrepaired until the writer
 /// wrote again (seen at 1 % loss: an agent got world_state(k) and (k+1) together, 1 s late, so
 /// tick k was held); a fresh write repairs it. Agents answer a (episode, tick) once, so a resend
-/// changes no result (robot_agent/agent_node.hpp resends its own samples the same way).
+/// changes no result (robot_agent/agent_host_node.hpp resends its own samples the same way).
 ///
 /// Liveness: a robot that sent nothing at all (no command, not even a late one) for 2 ticks in a
 /// row is unresponsive: the barrier stops waiting for it, it stays in safe hold and world_state

@@ -2,6 +2,14 @@
 # Four columns of 32 lanes (2 m apart), each lane 14 m long; formations drive along them in
 # alternating directions; dynamic obstacles cross the arena at random. Kinematics, radii, gains
 # and speeds are those of scale_64.yaml and scale_256.yaml (the Fig. 7 scenarios); only the
+# arena, lanes and obstacle count are new (chosen). 128 robots per swarm-agent process: 8 agent
+# processes, 13 DDS participants, which discover in about 5 s and tick at about 25 ticks/s over
+# DDS on the 2-core machine (docs/benchmarks.md, "Scaling"); 16 per process (64 processes)
+# discovered in 34 s.
+scenario: 1024 formation robots (128 formations of 8), plus 128 obstacles.
+# Four columns of 32 lanes (2 m apart), each lane 14 m long; formations drive along them in
+# alternating directions; dynamic obstacles cross the arena at random. Kinematics, radii, gains
+# and speeds are those of scale_64.yaml and scale_256.yaml (the Fig. 7 scenarios); only the
 # arena, lanes and obstacle count are new (chosen). 16 robots per swarm-agent process: 64 agent
 # processes, 69 DDS participants (the unicast limit is 119, core/config/run_config.hpp).
 # Over DDS on a 2-core machine it does not keep up yet (1.6 ticks/s; docs/benchmarks.md).
@@ -1830,4 +1838,4 @@ runtime:
   discovery_timeout_s: 120
   domain_id: auto
 deployment:
-  robots_per_process: 16    # chosen: 64 agent processes, 69 participants
+  robots_per_process: 128   # chosen: 8 agent processes, 13 participants

@@ -1,0 +1,135 @@
+#include "robot_agent/learning_link_node.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "core/formation/learning_setup.hpp"
+#include "idl/qos_profiles.hpp"
+
+namespace swarm::robot_agent {
+
+namespace cf = core::formation;
+
+ModelInbox::ModelInbox(const wire::Reader<swarm_wire_Policy>& reader, std::uint64_t run_id,
+                       std::set<std::uint32_t> models)
+    : reader_(reader), run_id_(run_id), models_(std::move(models)) {}
+
+void ModelInbox::Take() {
+  std::map<std::uint32_t, core::learning::QPolicySnapshot> taken;
+  reader_.TakeAllWithInfo([&](const swarm_wire_Policy& m, const dds_sample_info_t& info) {
+    if (m.run_id != run_id_ || !models_.contains(m.model_id)) return;
+    try {
+      core::learning::QPolicySnapshot s = wire::FromWire(m);
+      // Publication to arrival here, on one host's clock (the learner's write timestamp).
+      latency_ms_sum_ += static_cast<double>(dds_time() - info.source_timestamp) * 1e-6;
+      ++arrivals_;
+      auto it = taken.find(m.model_id);
+      if (it == taken.end() || s.version >= it->second.version) {
+        taken.insert_or_assign(m.model_id, std::move(s));
+      }
+    } catch (const std::invalid_argument& e) {
+      ++dropped_;
+      spdlog::warn("agent process: dropped a malformed model: {}", e.what());
+    }
+  });
+  for (auto& [model, snapshot] : taken) {
+    newest_.insert_or_assign(model, Held{std::move(snapshot), arrivals_});
+  }
+}
+
+const core::learning::QPolicySnapshot* ModelInbox::NewerThan(std::uint32_t model,
+                                                             std::uint64_t seen) const {
+  const auto it = newest_.find(model);
+  if (it == newest_.end() || it->second.arrival <= seen) return nullptr;
+  return &it->second.snapshot;
+}
+
+std::uint64_t ModelInbox::Arrival(std::uint32_t model) const {
+  const auto it = newest_.find(model);
+  return it == newest_.end() ? 0 : it->second.arrival;
+}
+
+void ModelInbox::Report() const {
+  spdlog::info("agent process: {} model samples received, {} malformed dropped", arrivals_,
+               dropped_);
+  if (arrivals_ > 0) {
+    spdlog::info("agent process: model broadcast latency {:.2f} ms mean over {} samples",
+                 latency_ms_sum_ / static_cast<double>(arrivals_), arrivals_);
+  }
+}
+
+LearningLink::LearningLink(const core::config::RunConfig& config,
+                           const wire::Participant& participant,
+                           const wire::Publisher& experience_publisher, int robot_id,
+                           std::uint64_t run_id, bool rejoin, bool frozen, LearnedPolicy* policy)
+    : config_(config),
+      robot_id_(robot_id),
+      run_id_(run_id),
+      frozen_(frozen),
+      model_(static_cast<std::uint32_t>(cf::ModelOf(config.learning, robot_id))),
+      policy_(policy),
+      experience_topic_(wire::ExperienceTopic(participant)),
+      outbox_(robot_id, config.learning.experience_batch,
+              rejoin ? static_cast<std::uint32_t>(getpid()) : 0) {
+  if (!frozen) {
+    experience_ = std::make_unique<wire::Writer<swarm_wire_Experience>>(
+        experience_publisher, experience_topic_, wire::ExperienceQos());
+  }
+}
+
+std::uint32_t LearningLink::RequiredFor(int episode) const {
+  const bool sync = config_.learning.mode == core::config::LearningMode::kSync;
+  return sync && !frozen_ ? cf::RequiredVersion(config_.learning, episode) : 0;
+}
+
+void LearningLink::InstallFrom(const ModelInbox& inbox) {
+  const core::learning::QPolicySnapshot* s = inbox.NewerThan(model_, seen_arrival_);
+  if (s == nullptr) return;
+  seen_arrival_ = inbox.Arrival(model_);
+  if (policy_->HasModel() && s->version < policy_->Version()) return;
+  policy_->Install(*s);
+  ++installs_;
+}
+
+void LearningLink::SyncTimedOut(int episode, std::uint32_t version) {
+  ++sync_timeouts_;
+  spdlog::warn("agent {}: no model version {} for episode {} after {} s; acting with {}",
+               robot_id_, version, episode, config_.learning.sync_timeout_s,
+               policy_->HasModel() ? std::to_string(policy_->Version()) : "none");
+}
+
+void LearningLink::Collect(int episode, bool episode_over) {
+  if (frozen_) return;
+  outbox_.Add(episode, policy_->Version(), policy_->TakeExperience());
+  if (episode_over) outbox_.CloseEpisode(episode, policy_->Version());
+  Flush();
+}
+
+void LearningLink::Flush() {
+  if (!experience_) return;
+  while (!outbox_.Empty()) {
+    message_.Fill(outbox_.Front(), run_id_);
+    if (!experience_->TryWrite(message_.msg())) {
+      ++deferred_writes_;
+      return;
+    }
+    outbox_.Pop();
+  }
+}
+
+void LearningLink::WaitForAcks(std::chrono::nanoseconds timeout) const {
+  if (experience_) experience_->WaitForAcks(timeout);
+}
+
+void LearningLink::Report() const {
+  spdlog::info("agent {}: {} model installs (version {}), {} sync timeouts, {} deferred "
+               "experience writes, {} batches unsent",
+               robot_id_, installs_, policy_->Version(), sync_timeouts_, deferred_writes_,
+               outbox_.Ready());
+}
+
+}  // namespace swarm::robot_agent

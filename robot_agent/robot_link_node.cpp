@@ -1,0 +1,160 @@
+#include "robot_agent/robot_link_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <string>
+
+#include "idl/formation_convert.hpp"
+#include "idl/provenance.hpp"
+#include "idl/qos_profiles.hpp"
+
+namespace swarm::robot_agent {
+
+namespace {
+
+namespace cf = core::formation;
+
+std::vector<std::string> Partitions(const std::vector<int>& robot_ids) {
+  std::vector<std::string> out;
+  for (int id : robot_ids) out.push_back(wire::RobotPartition(id));
+  return out;
+}
+
+// Robots that read this robot's agent_state (those that list it as an in-neighbour).
+std::vector<int> OutNeighbours(const cf::ScenarioLayout& layout, int robot_id) {
+  std::vector<int> out;
+  for (const cf::RobotLayout& r : layout.robots) {
+    for (const cf::InNeighbour& n : r.in_neighbours) {
+      if (n.robot_id == robot_id) out.push_back(r.id);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
+                     const wire::Participant& participant, const wire::Publisher& publisher,
+                     std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
+                     bool rejoin, bool frozen)
+    : run_id_(run_id),
+      agent_(config.scenario, robot_id, MakePolicy(config.run.policy, config, frozen),
+             config.run.seed),
+      out_neighbours_(OutNeighbours(layout, robot_id)),
+      agent_state_topic_(wire::AgentStateTopic(participant)),
+      command_topic_(wire::CommandTopic(participant)),
+      own_publisher_(participant, Partitions({robot_id})),
+      command_(own_publisher_, command_topic_, wire::CommandQos()) {
+  if (!out_neighbours_.empty()) {
+    agent_state_out_ = std::make_unique<wire::Writer<swarm_wire_AgentState>>(
+        own_publisher_, agent_state_topic_, wire::AgentStateQos());
+  }
+  const std::vector<int>& in_neighbours = agent_.InNeighbours();
+  if (!in_neighbours.empty()) {
+    neighbour_subscriber_ =
+        std::make_unique<wire::Subscriber>(participant, Partitions(in_neighbours));
+    agent_state_in_ = std::make_unique<wire::Reader<swarm_wire_AgentState>>(
+        *neighbour_subscriber_, agent_state_topic_, wire::AgentStateQos());
+  }
+  if (LearnedPolicy* learned = agent_.Learned()) {
+    learning_.emplace(config, participant, publisher, robot_id, run_id, rejoin, frozen, learned);
+  }
+  spdlog::info("agent {}: in-neighbours {}, out-neighbours {}{}{}", robot_id,
+               in_neighbours.size(), out_neighbours_.size(), rejoin ? ", rejoining" : "",
+               learning_ ? ", learned policy" : "");
+  wire::DeclareIdentity(wire::IdentityFile(identities, "command_" + std::to_string(robot_id)),
+                        command_.get());
+}
+
+dds_entity_t RobotLink::NeighbourReader() const {
+  return agent_state_in_ ? agent_state_in_->get() : 0;
+}
+
+bool RobotLink::EndpointsMatched(bool world_only, bool report) const {
+  const std::size_t in_degree = agent_.InNeighbours().size();
+  const std::size_t out_degree = out_neighbours_.size();
+  const bool world = command_.Matched() >= 1;
+  const bool neighbours =
+      world_only || ((!agent_state_in_ || agent_state_in_->Matched() >= in_degree) &&
+                     (!agent_state_out_ || agent_state_out_->Matched() >= out_degree));
+  if (report && !(world && neighbours)) {
+    spdlog::error("agent {}: command readers {}, neighbour writers {}/{}, neighbour readers {}/{}",
+                  RobotId(), command_.Matched(), agent_state_in_ ? agent_state_in_->Matched() : 0,
+                  in_degree, agent_state_out_ ? agent_state_out_->Matched() : 0, out_degree);
+  }
+  return world && neighbours;
+}
+
+void RobotLink::Announce() {
+  cf::Command ready;
+  ready.robot_id = RobotId();
+  ready.tick = -1;
+  command_.Write(wire::ToWire(ready, run_id_, -1));
+  spdlog::info("agent {}: ready", RobotId());
+}
+
+void RobotLink::Answer(const cf::WorldSnapshot& snapshot) {
+  episode_ = snapshot.episode;
+  tick_ = snapshot.tick;
+  sent_command_.reset();
+  sent_state_.reset();
+  if (agent_state_out_) {
+    sent_state_ = wire::ToWire(AgentStateFromSnapshot(snapshot, RobotId()), run_id_,
+                               snapshot.episode);
+    agent_state_out_->Write(*sent_state_);
+  }
+  awaited_.clear();
+  for (int j : agent_.InNeighbours()) {
+    const auto u = static_cast<std::size_t>(j);
+    if (u >= snapshot.robots.size() || !snapshot.robots[u].held) awaited_.push_back(j);
+  }
+  have_.assign(awaited_.size(), false);
+  neighbours_.clear();
+}
+
+bool RobotLink::Gather() {
+  if (agent_state_in_) {
+    agent_state_in_->TakeAll([&](const swarm_wire_AgentState& m) {
+      // States of earlier ticks are late leftovers of a timed-out tick: drop them.
+      if (m.run_id != run_id_ || m.episode != episode_ || m.tick != tick_) return;
+      for (std::size_t i = 0; i < awaited_.size(); ++i) {
+        if (static_cast<std::uint32_t>(awaited_[i]) == m.robot_id && !have_[i]) {
+          have_[i] = true;
+          neighbours_.push_back(wire::FromWire(m));
+        }
+      }
+    });
+  }
+  return neighbours_.size() == awaited_.size();
+}
+
+void RobotLink::Command(const cf::WorldSnapshot& snapshot, std::uint32_t dropped_samples) {
+  cf::Command command = agent_.Act(snapshot, neighbours_);
+  command.dropped_samples = dropped_samples;
+  sent_command_ = wire::ToWire(command, run_id_, snapshot.episode);
+  command_.Write(*sent_command_);
+  sent_command_->dropped_samples = 0;
+  ++commands_;
+  if (learning_) learning_->Collect(snapshot.episode, /*episode_over=*/false);
+}
+
+void RobotLink::Resend() {
+  if (sent_state_) agent_state_out_->Write(*sent_state_);
+  if (sent_command_) command_.Write(*sent_command_);
+  ++resends_;
+}
+
+void RobotLink::EndEpisode(const cf::WorldSnapshot& final_snapshot) {
+  if (final_snapshot.episode == ended_episode_) return;
+  ended_episode_ = final_snapshot.episode;
+  agent_.EndEpisode(final_snapshot);
+  if (learning_) learning_->Collect(final_snapshot.episode, /*episode_over=*/true);
+}
+
+void RobotLink::Report() const {
+  if (learning_) learning_->Report();
+  spdlog::info("agent {}: done, {} commands ({} resends), {} missing neighbour states", RobotId(),
+               commands_, resends_, agent_.MissingNeighbours());
+}
+
+}  // namespace swarm::robot_agent

@@ -1,0 +1,109 @@
+#pragma once
+/// One robot of a swarm-agent process (robot_agent/agent_host_node.hpp): its RobotAgent (Eq.
+/// 13-14) with its policy and seeds, and the endpoints that are the robot's own.
+///
+/// Own endpoints (DDS.md: few per robot): writers swarm/command and swarm/agent_state (only with
+/// out-neighbours), both in the robot's partition, a swarm/agent_state reader on its
+/// in-neighbours' partitions (only with in-neighbours), and for a learned policy that is not
+/// frozen a swarm/experience writer. The world_state, run_control and policy readers are the
+/// process's (one per process, shared by its robots).
+///
+/// Neighbour exchange: one DDS partition per robot (wire::RobotPartition). Each robot writes its
+/// agent_state and its commands in its own partition and reads the agent_state partitions of its
+/// in-neighbours N_i only. The restriction is applied at discovery time, so a writer sends only
+/// to the readers of its out-neighbours, and a robot of the same process gets the sample
+/// straight from Cyclone without the network. A content filter would keep every agent_state
+/// flowing to every reader (Cyclone 0.10 filters in the receiving reader), i.e. N^2 samples per
+/// tick, and a keyed-topic-per-robot design would multiply the endpoints that discovery has to
+/// announce.
+///
+/// One tick: Answer(snapshot) writes agent_state(k); Gather() takes the in-neighbours' states
+/// that arrived; once all are in (or the tick's wait is over) Command() computes and writes
+/// command(k).
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/config/run_config.hpp"
+#include "core/formation/layout.hpp"
+#include "core/formation/types.hpp"
+#include "idl/entities.hpp"
+#include "robot_agent/learning_link_node.hpp"
+#include "robot_agent/robot_agent.hpp"
+#include "swarm.h"
+
+namespace swarm::robot_agent {
+
+class RobotLink {
+ public:
+  /// Builds the robot's agent and policy (seeded from the run seed and the robot id, as in
+  /// process) and its endpoints on `participant`; `publisher` is the process's default-partition
+  /// publisher (experience). Declares the command writer's identity. Throws on DDS errors and on
+  /// a policy that cannot be made.
+  RobotLink(const core::config::RunConfig& config, const core::formation::ScenarioLayout& layout,
+            const wire::Participant& participant, const wire::Publisher& publisher,
+            std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
+            bool rejoin, bool frozen);
+
+  int RobotId() const { return agent_.RobotId(); }
+  RobotAgent& Agent() { return agent_; }
+  LearningLink* Learning() { return learning_ ? &*learning_ : nullptr; }
+  /// The robot's neighbour reader, or 0 if it has no in-neighbours (for the process's waitset).
+  dds_entity_t NeighbourReader() const;
+
+  /// Its own endpoints are matched: the world's command reader and, unless `world_only`, every
+  /// neighbour's reader and writer. Logs what is missing when `report`.
+  bool EndpointsMatched(bool world_only, bool report) const;
+  /// The readiness announcement (a tick -1 command; the world's barrier counts them).
+  void Announce();
+
+  /// Starts tick `snapshot`: writes agent_state(k) and notes which in-neighbours to wait for (a
+  /// neighbour the world flags held is not answering: nobody waits for its state).
+  void Answer(const core::formation::WorldSnapshot& snapshot);
+  /// Takes the in-neighbours' states of the tick that arrived. True once all awaited are in.
+  bool Gather();
+  /// command(k) for the snapshot given to Answer, from what was gathered (missing neighbours are
+  /// left out of Eq. 13), written; `dropped_samples` as the command reports it. Then collects
+  /// the learned policy's experience.
+  void Command(const core::formation::WorldSnapshot& snapshot, std::uint32_t dropped_samples);
+  bool Commanded() const { return sent_command_.has_value(); }
+  /// Writes this robot's newest answers again (the resend rule of world_node.hpp).
+  void Resend();
+
+  /// The final snapshot of an episode closes its last transition (once per episode).
+  void EndEpisode(const core::formation::WorldSnapshot& final_snapshot);
+
+  void Report() const;
+
+ private:
+  std::uint64_t run_id_;
+  RobotAgent agent_;
+  std::vector<int> out_neighbours_;
+  wire::Topic<swarm_wire_AgentState> agent_state_topic_;
+  wire::Topic<swarm_wire_Command> command_topic_;
+  wire::Publisher own_publisher_;  // this robot's partition: command, agent_state
+  wire::Writer<swarm_wire_Command> command_;
+  std::unique_ptr<wire::Writer<swarm_wire_AgentState>> agent_state_out_;
+  std::unique_ptr<wire::Subscriber> neighbour_subscriber_;
+  std::unique_ptr<wire::Reader<swarm_wire_AgentState>> agent_state_in_;
+  std::optional<LearningLink> learning_;
+
+  // The tick being answered.
+  int episode_{-1};
+  int tick_{-1};
+  std::vector<int> awaited_;
+  std::vector<bool> have_;
+  std::vector<core::formation::AgentState> neighbours_;
+  // The answer to the newest tick, written again while no newer tick comes; the copy reports no
+  // refused samples, so nothing counts twice.
+  std::optional<swarm_wire_AgentState> sent_state_;
+  std::optional<swarm_wire_Command> sent_command_;
+  int ended_episode_{-1};
+  std::uint64_t commands_{0};
+  std::uint64_t resends_{0};
+};
+
+}  // namespace swarm::robot_agent
