@@ -34,6 +34,9 @@ bnl_test_folder(cli DEPS bnl_cli)
 # The installed package, the .deb and tools/reproduce.sh.
 add_subdirectory(package)
 
+# The bench scripts (bench/swarm/scale_sweep.py).
+add_subdirectory(bench)
+
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
