@@ -30,6 +30,10 @@ class LoopbackNamespace:
         """argv run inside the namespace (`ip netns exec` execs it: no extra process)."""
         return ["ip", "netns", "exec", self.name, *argv]
 
+    def inode(self):
+        """The namespace's inode: /proc/<pid>/ns/net of its processes reads net:[inode]."""
+        return os.stat(f"/run/netns/{self.name}").st_ino
+
     def lo_counters(self):
         """{'tx_bytes', 'tx_packets', 'rx_bytes', 'rx_packets'} of the namespace's `lo`."""
         stats = json.loads(_ip("-n", self.name, "-j", "-s", "link", "show", "lo"))[0]["stats64"]

@@ -5,8 +5,9 @@ private network namespace) the loopback traffic over time.
   the tree that was waited for: the child, and its descendants that it (or they) waited for.
 - Samples every `period_s` (a thread of this process; its own CPU is RUSAGE_SELF, not counted):
   the tree (from /proc/<pid>/task/<tid>/children), the sum of VmRSS over it [KiB], its CPU so
-  far (utime + stime + cutime + cstime of the live processes, /proc/<pid>/stat, clock ticks) and
-  `lo`'s counters in the child's namespace (/proc/<pid>/net/dev).
+  far (utime + stime + cutime + cstime of the live processes, /proc/<pid>/stat, clock ticks), the
+  live threads' CPU (schedstat, ns) and, given the namespace's inode, `lo`'s counters there
+  (/proc/<pid>/net/dev of the child).
 The sampled CPU at the last sample is a cross-check of the rusage figure (the agents and the
 world must be in it), and the samples give the CPU and traffic of a time window (the tick loop).
 """
@@ -88,8 +89,14 @@ def _thread_cpu_s(pid):
     return total * 1e-9
 
 
-def _lo_counters(pid):
-    """(tx_bytes, tx_packets) of `lo` in pid's network namespace, or None."""
+def _lo_counters(pid, net_inode):
+    """(tx_bytes, tx_packets) of `lo` in pid's network namespace if that is net_inode (the child
+    is not yet in it before `ip netns exec` switched), else None."""
+    try:
+        if os.readlink(f"/proc/{pid}/ns/net") != f"net:[{net_inode}]":
+            return None
+    except OSError:
+        return None
     for line in (_read(f"/proc/{pid}/net/dev") or "").splitlines():
         name, _, rest = line.partition(":")
         if name.strip() == "lo":
@@ -99,9 +106,9 @@ def _lo_counters(pid):
 
 
 class TreeSampler(threading.Thread):
-    def __init__(self, root, period_s, t0):
+    def __init__(self, root, period_s, t0, net_inode):
         super().__init__(daemon=True)
-        self.root, self.period_s, self.t0 = root, period_s, t0
+        self.root, self.period_s, self.t0, self.net_inode = root, period_s, t0, net_inode
         # (t since t0 [s], rss_kib, cpu_s, lo_tx_bytes, lo_tx_packets, live_cpu_s, root_cpu_s):
         # cpu_s counts the reaped children (cutime), live_cpu_s is precise but only the live.
         self.samples = []
@@ -113,7 +120,8 @@ class TreeSampler(threading.Thread):
         while not self._done.is_set():
             tree = process_tree(self.root)
             t = time.monotonic() - self.t0
-            lo = _lo_counters(self.root) or (None, None)
+            lo = _lo_counters(self.root, self.net_inode) if self.net_inode else None
+            lo = lo or (None, None)
             if len(tree) > 1 or os.path.exists(f"/proc/{self.root}/stat"):
                 self.last_tree = tree
                 self.max_processes = max(self.max_processes, len(tree))
@@ -128,7 +136,11 @@ class TreeSampler(threading.Thread):
 
 
 def value_at(samples, column, t):
-    """Column `column` of the samples, linearly interpolated at time t (clamped to the ends)."""
+    """Column `column` of the samples, linearly interpolated at time t (clamped to the ends), from
+    the samples that have it; None if none has."""
+    samples = [s for s in samples if s[column] is not None]
+    if not samples:
+        return None
     times = [s[0] for s in samples]
     i = bisect.bisect_left(times, t)
     if i <= 0:
@@ -136,8 +148,6 @@ def value_at(samples, column, t):
     if i >= len(samples):
         return samples[-1][column]
     (t0, v0), (t1, v1) = (times[i - 1], samples[i - 1][column]), (times[i], samples[i][column])
-    if v0 is None or v1 is None:
-        return None
     return v0 + (v1 - v0) * (t - t0) / (t1 - t0) if t1 > t0 else v1
 
 
@@ -157,7 +167,7 @@ def _stop_tree(proc, sampler, grace_s):
     proc.wait()
 
 
-def run_measured(argv, timeout_s, period_s=0.15, log_path=None):
+def run_measured(argv, timeout_s, period_s=0.15, log_path=None, net_inode=None):
     """Runs argv to the end (or stops it after timeout_s). Returns a dict: returncode,
     timed_out, wall_s, cpu_s (rusage), sampled_cpu_s (last sample), peak_rss_kib,
     root_cpu_s (the child alone, last sample), max_processes, samples (times since the launch)."""
@@ -166,7 +176,7 @@ def run_measured(argv, timeout_s, period_s=0.15, log_path=None):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         t0 = time.monotonic()
         proc = subprocess.Popen(argv, stdout=log, stderr=subprocess.STDOUT)
-        sampler = TreeSampler(proc.pid, period_s, t0)
+        sampler = TreeSampler(proc.pid, period_s, t0, net_inode)
         sampler.start()
         timed_out = False
         try:

@@ -29,8 +29,10 @@ def scenario_k(config):
     return int(config.get("deployment", {}).get("robots_per_process", 1))
 
 
-def derived_config(config, transport, k, episodes, max_steps):
+def derived_config(config, transport, k, episodes, max_steps, discovery_timeout_s=None):
     c = json.loads(json.dumps(config))  # deep copy of plain YAML data
+    if discovery_timeout_s is not None:
+        c["runtime"]["discovery_timeout_s"] = discovery_timeout_s
     c["scenario"]["max_steps"] = min(int(c["scenario"]["max_steps"]), max_steps)
     c["run"]["episodes"] = episodes
     c["run"]["policy"] = "consensus"
@@ -56,12 +58,22 @@ def _loop_window(run_dir, metrics, t_wall0):
     return end - loop_s, end
 
 
+def _tail(path, lines):
+    """The last lines of a log, joined (the run folder is removed afterwards)."""
+    try:
+        with open(path, errors="replace") as f:
+            return " | ".join(f.read().strip().splitlines()[-lines:])
+    except OSError:
+        return ""
+
+
 def _window_delta(samples, column, window):
     a, b = value_at(samples, column, window[0]), value_at(samples, column, window[1])
     return None if a is None or b is None else b - a
 
 
-def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, period_s, tag):
+def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, period_s, tag,
+                  discovery_timeout_s=None):
     """Returns a dict of figures (see scale_sweep.py's docstring for their meaning) or, for a run
     that failed, {'error': ...}."""
     robots = robot_count(config)
@@ -69,7 +81,8 @@ def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, p
     try:
         config_path = os.path.join(tmp, "config.yaml")
         with open(config_path, "w") as f:
-            yaml.safe_dump(derived_config(config, transport, k, episodes, max_steps), f,
+            yaml.safe_dump(derived_config(config, transport, k, episodes, max_steps,
+                                          discovery_timeout_s), f,
                            sort_keys=False)
         run_dir = os.path.join(tmp, "run")
         argv = [swarm, "run", config_path, "--out", run_dir, "--transport", transport,
@@ -82,17 +95,17 @@ def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, p
             with loopback_namespace(tag) as ns:
                 lo_before = ns.lo_counters()
                 t_wall0 = time.time()
-                probe = run_measured(ns.command(argv), timeout_s, period_s, log_path)
+                probe = run_measured(ns.command(argv), timeout_s, period_s, log_path,
+                                     net_inode=ns.inode())
                 lo = lo_delta(lo_before, ns.lo_counters())
         else:
             lo = None
             t_wall0 = time.time()
             probe = run_measured(argv, timeout_s, period_s, log_path)
         if probe["returncode"] != 0:
-            with open(log_path) as f:
-                tail = f.read().strip().splitlines()[-3:]
             why = "timed out" if probe["timed_out"] else f"exit {probe['returncode']}"
-            return {"error": f"{why}: {' | '.join(tail)}"}
+            tails = [_tail(log_path, 2), _tail(os.path.join(run_dir, "logs", "world.log"), 2)]
+            return {"error": f"{why}: {' | '.join(t for t in tails if t)}"}
         with open(os.path.join(run_dir, "metrics.json")) as f:
             m = json.load(f)
         window = _loop_window(run_dir, m, t_wall0)
@@ -126,6 +139,7 @@ def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, p
             "peak_rss_mib": max((s[1] for s in in_run), default=0) / 1024.0,
             "peak_rss_any_mib": (probe["peak_rss_kib"] or 0) / 1024.0,
             "load_before": load,
+            "post_run_plot": _tail(os.path.join(run_dir, "logs", "plot.log"), 1),
         }
         if transport == "dds":
             d = m["dds"]
