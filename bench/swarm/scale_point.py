@@ -46,13 +46,14 @@ def derived_config(config, transport, k, episodes, max_steps, discovery_timeout_
 def _loop_window(run_dir, metrics, t_wall0):
     """(start, end) of the tick loop in seconds since the launch: it ends when the last line of
     logs/episode_times.csv was written (flushed after every episode) and lasted the world's
-    loop_seconds (DDS) or RunInproc's wall_seconds."""
+    loop_seconds (DDS) or RunInproc's wall_seconds, ticks / ticks_per_second (in process: the
+    metrics' wall_seconds there also holds the setup)."""
     stats_path = os.path.join(run_dir, "logs", "world_stats.json")
     if os.path.exists(stats_path):
         with open(stats_path) as f:
             loop_s = json.load(f)["loop_seconds"]
     else:
-        loop_s = metrics["wall_seconds"]
+        loop_s = metrics["ticks"] / metrics["ticks_per_second"]
     end_wall = os.stat(os.path.join(run_dir, "logs", "episode_times.csv")).st_mtime
     end = end_wall - t_wall0
     return end - loop_s, end
