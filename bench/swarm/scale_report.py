@@ -115,6 +115,9 @@ def plot(path, points, floor):
             if xs:
                 a.plot(xs, ys, style, label=label)
         a.set_xscale("log", base=2)
+        sizes = sorted({p["robots"] for p in points})
+        a.set_xticks(sizes, [str(n) for n in sizes])
+        a.minorticks_off()
         a.set_yscale("log")
         a.set_xlabel("robots")
         a.set_ylabel(ylabel)
