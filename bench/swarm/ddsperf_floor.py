@@ -34,6 +34,8 @@ def measure_floor(seconds, tag):
         try:
             ping = subprocess.run(ns.command(["ddsperf", "-D", str(seconds), "ping", "waitset"]),
                                   env=env, capture_output=True, text=True, timeout=seconds + 30)
+        except subprocess.TimeoutExpired:  # run() has killed the ping it started
+            return None
         finally:
             pong.kill()  # by pid: the pong this function started
             pong.wait()

@@ -153,13 +153,17 @@ def value_at(samples, column, t):
 
 def _stop_tree(proc, sampler, grace_s):
     """SIGTERM to the child (the orchestrator stops its own children), then SIGKILL to every
-    process of the last sampled tree that is still there. By pid only."""
+    process of the tree still there: the live tree, or if the child is gone the last sampled
+    one, of which only processes still named swarm* (a pid is not reused by an unrelated one)."""
     proc.send_signal(signal.SIGTERM)
     try:
         proc.wait(timeout=grace_s)
     except subprocess.TimeoutExpired:
         pass
-    for pid in reversed(process_tree(proc.pid) if proc.poll() is None else sampler.last_tree):
+    alive = proc.poll() is None
+    for pid in reversed(process_tree(proc.pid) if alive else sampler.last_tree):
+        if not alive and not (_read(f"/proc/{pid}/comm") or "").startswith("swarm"):
+            continue
         try:
             os.kill(pid, signal.SIGKILL)
         except ProcessLookupError:

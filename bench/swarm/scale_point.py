@@ -107,9 +107,12 @@ def measure_point(swarm, config, transport, k, episodes, max_steps, timeout_s, p
             why = "timed out" if probe["timed_out"] else f"exit {probe['returncode']}"
             tails = [_tail(log_path, 2), _tail(os.path.join(run_dir, "logs", "world.log"), 2)]
             return {"error": f"{why}: {' | '.join(t for t in tails if t)}"}
-        with open(os.path.join(run_dir, "metrics.json")) as f:
-            m = json.load(f)
-        window = _loop_window(run_dir, m, t_wall0)
+        try:
+            with open(os.path.join(run_dir, "metrics.json")) as f:
+                m = json.load(f)
+            window = _loop_window(run_dir, m, t_wall0)
+        except (OSError, ValueError, KeyError, ZeroDivisionError) as e:
+            return {"error": f"run folder unreadable: {e}"}
         samples = probe["samples"]
         ticks = m["ticks"]
         robot_ticks = robots * ticks
