@@ -3,7 +3,8 @@
 # obstacles cross the arena at random. Kinematics, radii, gains and speeds are those of
 # scale_64.yaml (the Fig. 7 scenarios); only the arena, lanes and obstacle count are new (chosen).
 # One DDS participant per robot would pass the participant limit (core/config/run_config.hpp
-# kMaxParticipants), so the robots are packed 8 per swarm-agent process (32 agent processes).
+# kMaxParticipants), so the robots are packed 64 per swarm-agent process (4 agent processes:
+# over DDS on 2 cores 134 ticks/s against 58 with 8 per process, docs/benchmarks.md).
 scenario:
   name: scale_256
   dt_s: 0.2                  # paper VII-D
@@ -485,4 +486,4 @@ runtime:
   discovery_timeout_s: 120
   domain_id: auto
 deployment:
-  robots_per_process: 8     # chosen: 32 agent processes, 37 participants
+  robots_per_process: 64    # chosen: 4 agent processes, 9 participants

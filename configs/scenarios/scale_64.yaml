@@ -2,6 +2,8 @@
 # Formations drive along lanes in alternating directions; dynamic obstacles cross the arena at
 # random. Kinematics, radii, gains and speeds are those of the Fig. 7 scenarios
 # (formation_opposite.yaml); only the arena, lanes and obstacle count are new (chosen).
+# 32 robots per swarm-agent process, one process per core of the 2-core machine: over DDS it
+# ticks at 500-1100 ticks/s, against 35-50 with a process per robot (docs/benchmarks.md).
 scenario:
   name: scale_64
   dt_s: 0.2                  # paper VII-D
@@ -146,3 +148,5 @@ runtime:
   neighbour_timeout_ms: 200
   discovery_timeout_s: 120
   domain_id: auto
+deployment:
+  robots_per_process: 32    # chosen: 2 agent processes, 7 participants
