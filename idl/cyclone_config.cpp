@@ -50,6 +50,9 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   if (params.loss_per_mille < 0 || params.loss_per_mille > 1000) {
     throw std::invalid_argument("MakeCycloneConfig: loss_per_mille must be in [0, 1000]");
   }
+  if (params.interface_address.empty() || params.peers.empty()) {
+    throw std::invalid_argument("MakeCycloneConfig: needs an interface address and peers");
+  }
   if (params.index_margin < 0) {
     throw std::invalid_argument("MakeCycloneConfig: index_margin must be >= 0");
   }
@@ -59,12 +62,13 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   const bool large = params.participants > kLargeRunParticipants;
 
   std::string xml = "<CycloneDDS><Domain id=\"any\">";
-  xml +=
-      "<General><Interfaces><NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
-      "<AllowMulticast>false</AllowMulticast></General>";
+  xml += "<General><Interfaces><NetworkInterface address=\"" + params.interface_address +
+         "\"/></Interfaces><AllowMulticast>false</AllowMulticast></General>";
   xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex>";
   xml += "<MaxAutoParticipantIndex>" + std::to_string(max_index) + "</MaxAutoParticipantIndex>";
-  xml += "<Peers><Peer address=\"127.0.0.1\"/></Peers>";
+  xml += "<Peers>";
+  for (const std::string& peer : params.peers) xml += "<Peer address=\"" + peer + "\"/>";
+  xml += "</Peers>";
   if (large) {
     // Fewer periodic announcements and a lease that survives a discovery storm (DDS.md).
     xml += "<SPDPInterval>5s</SPDPInterval><LeaseDuration>30s</LeaseDuration>";

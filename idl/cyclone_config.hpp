@@ -1,6 +1,7 @@
 #pragma once
 /// The per-run Cyclone DDS configuration (DDS.md): loopback 127.0.0.1 only, no multicast,
-/// unicast discovery through Peer 127.0.0.1, automatic participant index with
+/// unicast discovery through Peer 127.0.0.1 (a run on several hosts, `hosts:`: the process's
+/// host address instead of loopback, and every host's address as a peer), automatic participant index with
 /// MaxAutoParticipantIndex sized to the run, and for large runs the discovery / heartbeat /
 /// buffer settings DDS.md measured (SPDP 5 s, lease 30 s, heartbeat 2 s, delivery queue 4096,
 /// 4 MiB receive buffer, one receive thread).
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "idl/files/security_documents.hpp"
 
@@ -35,12 +37,18 @@ struct CycloneConfigParams {
   /// Outgoing packets every process drops per thousand (Internal/Test/XmitLossiness): a test
   /// and benchmark knob for lossy networks, 0 in normal runs.
   int loss_per_mille{0};
+  /// The one address the process sends from and advertises (General/Interfaces/
+  /// NetworkInterface) and the unicast discovery peers (Discovery/Peers): loopback for a run on
+  /// one host; a run on several hosts gives the host's address and every host's. Not empty.
+  std::string interface_address{"127.0.0.1"};
+  std::vector<std::string> peers{"127.0.0.1"};
   /// DDS Security for this process (authentication, access control, encryption); none = off.
   std::optional<SecurityFiles> security{};
 };
 
 /// The XML for CYCLONEDDS_URI (domain id "any": the domain id is passed to the participant).
-/// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain], and
+/// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain] or the
+/// interface address or the peers are missing, and
 /// std::runtime_error if security is asked for but the plugins were not found.
 std::string MakeCycloneConfig(const CycloneConfigParams& params);
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include "orchestrator/host_launch.hpp"
+
 namespace swarm::orchestrator {
 
 namespace {
@@ -37,6 +39,25 @@ std::vector<AgentProcess> AgentProcesses(const core::config::RunConfig& config) 
     out.push_back(p);
   }
   return out;
+}
+
+int ProcessHost(const core::config::RunConfig& config, const std::string& process_name) {
+  const core::config::HostsConfig& hosts = config.hosts;
+  if (!core::config::IsMultiHost(hosts)) return -1;
+  if (process_name == "world") return core::config::HostIndex(hosts, hosts.world);
+  if (process_name == "learner") {
+    return core::config::HostIndex(hosts, hosts.learner.empty() ? hosts.world : hosts.learner);
+  }
+  if (process_name == "orchestrator") return core::config::LocalHostIndex(hosts);
+  for (const AgentProcess& agent : AgentProcesses(config)) {
+    if (agent.name != process_name) continue;
+    for (std::size_t i = 0; i < hosts.machines.size(); ++i) {
+      for (int r : hosts.machines[i].robots) {
+        if (r == agent.first_robot) return static_cast<int>(i);
+      }
+    }
+  }
+  return -1;
 }
 
 int LearnerIndex(const core::config::RunConfig& config) {
@@ -92,6 +113,12 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
     learner.required = true;
     if (!frozen && !p.resume) learner.restart_args = {"--resume"};
     plan.push_back(learner);
+  }
+  if (core::config::IsMultiHost(config.hosts)) {
+    for (ProcessSpec& spec : plan) {
+      const int host = ProcessHost(config, spec.name);
+      spec = OnHost(config.hosts.machines.at(static_cast<std::size_t>(host)), std::move(spec));
+    }
   }
   return plan;
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// The processes of a DDS run: one world, one agent process per deployment.robots_per_process
 /// robots (one per robot by default) and, for a learned policy, the central learner, with their
-/// command lines, environment (CYCLONEDDS_URI with the per-run config) and log files.
+/// command lines, environment (CYCLONEDDS_URI with the per-run config) and log files; on a run
+/// on several hosts (`hosts:`), each started through its host's launcher (host_launch.hpp).
 
 #include <cstdint>
 #include <filesystem>
@@ -52,6 +53,12 @@ std::vector<AgentProcess> AgentProcesses(const core::config::RunConfig& config);
 /// the robots of one that stays down).
 std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
                                         const LaunchParams& params);
+
+/// The host (index in config.hosts.machines) a process runs on, by process name ("world",
+/// "learner", "orchestrator" or an AgentProcess::name): the world and learner where hosts.world
+/// and hosts.learner say, the orchestrator on the local host, an agent process with its robots.
+/// -1 for a run without hosts or an unknown name.
+int ProcessHost(const core::config::RunConfig& config, const std::string& process_name);
 
 /// Index of the learner in the plan, or -1 if the run has none.
 int LearnerIndex(const core::config::RunConfig& config);

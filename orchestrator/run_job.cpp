@@ -7,6 +7,7 @@
 #include <string>
 
 #include "idl/files/config_loader.hpp"
+#include "orchestrator/host_probe.hpp"
 #include "orchestrator/run_folder_lock.hpp"
 
 namespace swarm::orchestrator {
@@ -132,13 +133,27 @@ RunJob PrepareRun(const RunOptions& o) {
   return job;
 }
 
+// A run on several hosts: every host answers through its launcher and has its address, before
+// anything is created or started.
+RunJob ProbeEveryHost(RunJob job, const fs::path& config_file) {
+  if (job.transport == Transport::kDds && core::config::IsMultiHost(job.config.hosts)) {
+    ProbeHosts(job.config.hosts, config_file.string());
+  }
+  return job;
+}
+
 }  // namespace
 
 RunJob PrepareJob(const CliCommand& command) {
   const RunOptions& o = command.options;
-  if (command.verb == CliCommand::Verb::kEval) return RefuseInprocSecurity(PrepareEval(o));
-  if (!o.resume.empty()) return RefuseInprocSecurity(PrepareResume(o));
-  return RefuseInprocSecurity(PrepareRun(o));
+  const fs::path config_file = o.resume.empty() ? o.config : fs::path(o.resume) / "config.yaml";
+  if (command.verb == CliCommand::Verb::kEval) {
+    return ProbeEveryHost(RefuseInprocSecurity(PrepareEval(o)), config_file);
+  }
+  if (!o.resume.empty()) {
+    return ProbeEveryHost(RefuseInprocSecurity(PrepareResume(o)), config_file);
+  }
+  return ProbeEveryHost(RefuseInprocSecurity(PrepareRun(o)), config_file);
 }
 
 const fs::path& TargetFolder(const RunOptions& options) {

@@ -160,10 +160,18 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const auto started = Clock::now();
   const std::int64_t launch_ns = UnixNowNs();
   const std::uint64_t run_id = MakeRunId(launch_ns);
-  // Before any DDS entity, thread or child exists (network_isolation.hpp).
-  const IsolationOutcome isolation = IsolateNetwork(config.runtime.network_isolation);
-  if (!isolation.isolated &&
-      config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
+  // Before any DDS entity, thread or child exists (network_isolation.hpp). A run on several
+  // hosts must reach them: a private namespace of this machine cannot hold it (Validate refuses
+  // `required` with hosts; `auto` skips it).
+  const bool multi_host = core::config::IsMultiHost(config.hosts);
+  const IsolationOutcome isolation =
+      multi_host ? IsolationOutcome{false, "skipped: the run spans several hosts (hosts:)"}
+                 : IsolateNetwork(config.runtime.network_isolation);
+  if (multi_host && config.runtime.network_isolation == core::config::NetworkIsolation::kAuto) {
+    std::cerr << "swarm: note: runtime.network_isolation auto does not apply to a run on "
+                 "several hosts; DDS uses the hosts' addresses\n";
+  } else if (!isolation.isolated &&
+             config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
     std::cerr << "swarm: warning: the run is not isolated from the network: " << isolation.detail
               << "\n";
   }
@@ -186,8 +194,19 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
                         job.out_dir / "logs" / "openssl.log");
     security_setup_s = std::chrono::duration<double>(Clock::now() - security_started).count();
   }
+  // A run on several hosts: each process binds its host's address and every host is a peer.
+  if (multi_host) {
+    cyclone.peers.clear();
+    for (const core::config::HostConfig& h : config.hosts.machines) {
+      cyclone.peers.push_back(h.address);
+    }
+  }
   const auto xml_for = [&](const std::string& role) {
     wire::CycloneConfigParams p = cyclone;
+    if (multi_host) {
+      p.interface_address =
+          config.hosts.machines.at(static_cast<std::size_t>(ProcessHost(config, role))).address;
+    }
     if (credentials) p.security = credentials->For(role);
     return wire::MakeCycloneConfig(p);
   };

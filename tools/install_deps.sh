@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
   python3-yaml chromium
+  iproute2  # ip netns: the three-host test (tests/integration/swarm_multihost_test.cpp)
 )
 
 missing=()

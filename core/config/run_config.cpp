@@ -87,7 +87,9 @@ ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& c) {
   ConfigIssues issues = Validate(c.scenario, "scenario.");
   for (const ConfigIssues& more :
        {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
-        CheckFields(c.security, "security."), CheckFields(c.deployment, "deployment.")}) {
+        CheckFields(c.security, "security."), CheckFields(c.deployment, "deployment."),
+        CheckFields(c.hosts, "hosts."),
+        ValidateHosts(c.hosts, RobotCount(c.scenario), c.deployment.robots_per_process)}) {
     issues.insert(issues.end(), more.begin(), more.end());
   }
   // An agent must give up on a neighbour before the world gives up on the agent.
@@ -96,6 +98,12 @@ ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& c) {
     issues.push_back(
         {"runtime.neighbour_timeout_ms",
          "must be < runtime.command_timeout_ms (" + std::to_string(r.command_timeout_ms) + ")"});
+  }
+  // The run's private network namespace holds this machine's processes only.
+  if (IsMultiHost(c.hosts) && r.network_isolation == NetworkIsolation::kRequired) {
+    issues.push_back({"runtime.network_isolation",
+                      "required cannot apply to a run on several hosts (hosts.machines): its "
+                      "processes must reach the other hosts; use auto or off"});
   }
   return issues;
 }

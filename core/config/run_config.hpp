@@ -1,7 +1,8 @@
 #pragma once
 /// Run configuration: a scenario plus what to run (episodes, seed, policy), how the learned
 /// policy learns and how the DDS runtime behaves. The YAML file has the sections `scenario`,
-/// `run`, `learning` (optional), `runtime` and `security` (optional).
+/// `run`, `learning` (optional), `runtime`, `security` (optional), `deployment` (optional) and
+/// `hosts` (optional: a run on several hosts, core/config/hosts_config.hpp).
 
 #include <cstdint>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <string_view>
 
 #include "core/config/config_issue.hpp"
+#include "core/config/hosts_config.hpp"
 #include "core/config/learning_config.hpp"
 #include "core/config/scenario_config.hpp"
 
@@ -113,10 +115,11 @@ struct RunConfig {
   RuntimeConfig runtime;
   SecurityConfig security;
   DeploymentConfig deployment;
+  HostsConfig hosts;
 };
 
 /// All problems of a run config, with paths "scenario.*", "run.*", "learning.*", "runtime.*",
-/// "security.*" and "deployment.*"; includes the participant limit (reported on
+/// "security.*", "deployment.*" and "hosts.*"; includes the participant limit (reported on
 /// "scenario.formations").
 ConfigIssues Validate(const RunConfig& config);
 /// Validate without the participant limit: for the in-process transport, which has no DDS

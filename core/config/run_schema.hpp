@@ -1,6 +1,6 @@
 #pragma once
 /// The schema of a whole run config (RunConfig: sections `scenario`, `run`, `learning`,
-/// `runtime`, `security`, `deployment`): every field declared once with key, unit, range and
+/// `runtime`, `security`, `deployment`, `hosts`): every field declared once with key, unit, range and
 /// meaning (core/config/field_info.hpp says how it is used). Include this header for the whole
 /// schema.
 /// Cross-field rules (neighbour vs command timeout, the participant limit) stay in Validate
@@ -75,6 +75,36 @@ void VisitFields(S& d, V& v) {
            "robot agents per swarm-agent process and DDS participant (the last takes the rest)"});
 }
 
+inline constexpr HostLauncher kHostLaunchers[] = {HostLauncher::kLocal, HostLauncher::kSsh,
+                                                  HostLauncher::kNetns};
+inline constexpr EnumSpec<HostLauncher> kHostLauncherSpec{HostLauncherFromName, HostLauncherName,
+                                                          kHostLaunchers};
+
+template <ConfigOf<HostConfig> S, typename V>
+void VisitFields(S& h, V& v) {
+  v.Field(h.name, Plain("name", "the host's name, as world, learner and messages give it")
+                      .NonEmpty()
+                      .Required());
+  v.Field(h.address, Plain("address", "its IPv4 address: DDS binds to it, and every host lists "
+                                      "it as a discovery peer")
+                         .Required());
+  v.Enum(h.launcher,
+         Plain("launcher", "local: the orchestrator's own machine (exactly one); ssh: another "
+                           "machine; netns: a network namespace here (tests)"),
+         kHostLauncherSpec);
+  v.Field(h.target, Plain("target", "ssh: [user@]machine; netns: the namespace; local: empty"));
+  v.Field(h.robots, {"robots", "", Closed(0, std::numeric_limits<int>::max()),
+                     "robot ids (scenario order, from 0) whose agents run here"});
+}
+
+template <ConfigOf<HostsConfig> S, typename V>
+void VisitFields(S& h, V& v) {
+  v.Field(h.world, Plain("world", "the host of the world"));
+  v.Field(h.learner, Plain("learner", "the host of the learner; empty: the world's"));
+  v.StructList(h.machines, Plain("machines", "the hosts; empty: this machine alone, loopback")
+                               .Flow());
+}
+
 template <ConfigOf<RunConfig> S, typename V>
 void VisitFields(S& c, V& v) {
   v.Struct(c.scenario, Plain("scenario", "the task: world, formations, obstacles").Required());
@@ -84,6 +114,8 @@ void VisitFields(S& c, V& v) {
   v.Struct(c.security, Plain("security", "DDS Security (also --secure; --transport dds only)"));
   v.Struct(c.deployment,
            Plain("deployment", "how the robot agents are packed into processes (DDS only)"));
+  v.Struct(c.hosts, Plain("hosts", "a run on several hosts: where world, learner and robots run "
+                                   "(DDS only)"));
 }
 
 }  // namespace swarm::core::config

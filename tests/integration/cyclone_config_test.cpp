@@ -26,6 +26,34 @@ TEST(CycloneConfig, LoopbackUnicastOnly) {
   EXPECT_FALSE(Has(xml, "SPDPInterval"));  // small runs keep the fast defaults
 }
 
+// Without hosts the General and Discovery elements are the loopback ones, word for word.
+TEST(CycloneConfig, OneHostRunKeepsExactlyTheLoopbackElements) {
+  const std::string xml = MakeCycloneConfig({.participants = 6});
+  EXPECT_EQ(xml.substr(0, xml.find("<Internal>")),
+            "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface "
+            "address=\"127.0.0.1\"/></Interfaces><AllowMulticast>false</AllowMulticast>"
+            "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+            "<MaxAutoParticipantIndex>14</MaxAutoParticipantIndex><Peers><Peer "
+            "address=\"127.0.0.1\"/></Peers></Discovery>");
+}
+
+// A run on several hosts: the process's own host address, every host as a unicast peer, still
+// no multicast and no loopback.
+TEST(CycloneConfig, SeveralHostsBindTheHostAddressAndPeerEveryHost) {
+  const std::string xml =
+      MakeCycloneConfig({.participants = 6,
+                         .interface_address = "10.231.0.2",
+                         .peers = {"10.231.0.1", "10.231.0.2", "10.231.0.3"}});
+  EXPECT_TRUE(Has(xml, "<NetworkInterface address=\"10.231.0.2\"/>"));
+  EXPECT_TRUE(Has(xml, "<Peers><Peer address=\"10.231.0.1\"/><Peer address=\"10.231.0.2\"/>"
+                       "<Peer address=\"10.231.0.3\"/></Peers>"));
+  EXPECT_TRUE(Has(xml, "<AllowMulticast>false</AllowMulticast>"));
+  EXPECT_FALSE(Has(xml, "127.0.0.1"));
+  EXPECT_THROW(MakeCycloneConfig({.participants = 6, .peers = {}}), std::invalid_argument);
+  EXPECT_THROW(MakeCycloneConfig({.participants = 6, .interface_address = ""}),
+               std::invalid_argument);
+}
+
 TEST(CycloneConfig, LargeRunsGetTheSwarmTuningAndACappedIndex) {
   const std::string xml = MakeCycloneConfig({.participants = 66, .index_margin = 8});
   EXPECT_TRUE(Has(xml, "<MaxAutoParticipantIndex>74</MaxAutoParticipantIndex>"));
