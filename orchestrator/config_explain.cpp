@@ -39,6 +39,17 @@ std::string Obstacles(const core::config::ScenarioConfig& scenario) {
          ")";
 }
 
+// "; on 3 hosts (world on h1)" for a run with hosts:, else "".
+std::string Hosts(const core::config::HostsConfig& hosts) {
+  if (!core::config::IsMultiHost(hosts)) return "";
+  std::string out = "; on ";
+  out += Counted(hosts.machines.size(), "host", "hosts");
+  out += " (world on ";
+  out += hosts.world;
+  out += ")";
+  return out;
+}
+
 }  // namespace
 
 std::string ConfigSummaryLine(const core::config::RunConfig& config) {
@@ -49,7 +60,7 @@ std::string ConfigSummaryLine(const core::config::RunConfig& config) {
          Counted(s.static_boxes.size(), "static box", "static boxes") + "; " +
          Counted(static_cast<std::size_t>(config.run.episodes), "episode", "episodes") +
          " of policy " + std::string(core::config::PolicyKindName(config.run.policy)) + ", seed " +
-         std::to_string(config.run.seed);
+         std::to_string(config.run.seed) + Hosts(config.hosts);
 }
 
 std::string ExplainConfig(const core::config::RunConfig& config, const std::string& source_yaml) {
