@@ -6,13 +6,6 @@
 # processes, 13 DDS participants, which discover in about 5 s and tick at about 25 ticks/s over
 # DDS on the 2-core machine (docs/benchmarks.md, "Scaling"); 16 per process (64 processes)
 # discovered in 34 s.
-scenario: 1024 formation robots (128 formations of 8), plus 128 obstacles.
-# Four columns of 32 lanes (2 m apart), each lane 14 m long; formations drive along them in
-# alternating directions; dynamic obstacles cross the arena at random. Kinematics, radii, gains
-# and speeds are those of scale_64.yaml and scale_256.yaml (the Fig. 7 scenarios); only the
-# arena, lanes and obstacle count are new (chosen). 16 robots per swarm-agent process: 64 agent
-# processes, 69 DDS participants (the unicast limit is 119, core/config/run_config.hpp).
-# Over DDS on a 2-core machine it does not keep up yet (1.6 ticks/s; docs/benchmarks.md).
 scenario:
   name: scale_1024
   dt_s: 0.2                  # paper VII-D
