@@ -129,9 +129,17 @@ void PutHeader(Writer& w, const CheckpointHeader& h) {
   w.Put<std::int64_t>(h.episodes);
   w.Put<std::uint64_t>(h.seed);
   w.PutString(h.scenario);
+  if (h.threat_gate.enabled) {
+    w.Put<std::uint8_t>(1);
+    w.Put<double>(h.threat_gate.horizon_s);
+    w.Put<double>(h.threat_gate.margin_m);
+  }
 }
 
-CheckpointHeader GetHeader(Reader& r) {
+// The format a header is written in (kCheckpointFormat's comment).
+std::uint32_t FormatOf(const CheckpointHeader& h) { return h.threat_gate.enabled ? 2 : 1; }
+
+CheckpointHeader GetHeader(Reader& r, std::uint32_t format) {
   CheckpointHeader h;
   h.policy = r.GetString();
   h.sharing = r.GetString();
@@ -145,6 +153,12 @@ CheckpointHeader GetHeader(Reader& r) {
   h.episodes = r.Get<std::int64_t>();
   h.seed = r.Get<std::uint64_t>();
   h.scenario = r.GetString();
+  if (format >= 2) {
+    if (r.Get<std::uint8_t>() != 1) r.Fail("corrupt header (threat gate)");
+    h.threat_gate.enabled = true;
+    h.threat_gate.horizon_s = r.Get<double>();
+    h.threat_gate.margin_m = r.Get<double>();
+  }
   if (h.models < 1 || h.models > 100000) r.Fail("corrupt header (model count)");
   return h;
 }
@@ -292,10 +306,11 @@ LearnerProgress GetProgress(Reader& r) {
   return p;
 }
 
-void WriteContainer(const fs::path& path, CheckpointKind kind, const std::string& payload) {
+void WriteContainer(const fs::path& path, std::uint32_t format, CheckpointKind kind,
+                    const std::string& payload) {
   Writer w;
   for (char c : kMagic) w.Put(c);
-  w.Put<std::uint32_t>(kCheckpointFormat);
+  w.Put<std::uint32_t>(format);
   w.Put<std::uint32_t>(static_cast<std::uint32_t>(kind));
   w.Put<std::uint64_t>(payload.size());
   w.Put<std::uint32_t>(Crc32(reinterpret_cast<const unsigned char*>(payload.data()),
@@ -329,8 +344,14 @@ void WriteContainer(const fs::path& path, CheckpointKind kind, const std::string
   }
 }
 
-// Reads and checks the container; returns the kind and the payload.
-std::pair<CheckpointKind, std::string> ReadContainer(const fs::path& path) {
+struct Container {
+  std::uint32_t format;
+  CheckpointKind kind;
+  std::string payload;
+};
+
+// Reads and checks the container.
+Container ReadContainer(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw CheckpointError(file + ": no such checkpoint file");
@@ -345,9 +366,9 @@ std::pair<CheckpointKind, std::string> ReadContainer(const fs::path& path) {
   Reader r(bytes, file);
   for (int i = 0; i < 8; ++i) r.Get<char>();
   const auto format = r.Get<std::uint32_t>();
-  if (format != kCheckpointFormat) {
+  if (format < 1 || format > kCheckpointFormat) {
     throw CheckpointError(file + ": checkpoint format " + std::to_string(format) +
-                          ", this build reads format " + std::to_string(kCheckpointFormat));
+                          ", this build reads formats 1 to " + std::to_string(kCheckpointFormat));
   }
   const auto kind = r.Get<std::uint32_t>();
   if (kind != static_cast<std::uint32_t>(CheckpointKind::kPolicy) &&
@@ -365,7 +386,7 @@ std::pair<CheckpointKind, std::string> ReadContainer(const fs::path& path) {
   if (Crc32(reinterpret_cast<const unsigned char*>(payload.data()), payload.size()) != crc) {
     throw CheckpointError(file + ": corrupt (checksum mismatch)");
   }
-  return {static_cast<CheckpointKind>(kind), std::move(payload)};
+  return {format, static_cast<CheckpointKind>(kind), std::move(payload)};
 }
 
 std::string Join(const std::vector<double>& v) {
@@ -423,7 +444,27 @@ CheckpointHeader MakeHeader(const core::config::RunConfig& c, std::int64_t episo
   h.episodes = episodes;
   h.seed = c.run.seed;
   h.scenario = c.scenario.name;
+  h.threat_gate = c.learning.threat_gate;
+  if (!h.threat_gate.enabled) h.threat_gate = {};  // format 1 records no gate
   return h;
+}
+
+void AdoptThreatGate(const CheckpointHeader& h, core::config::RunConfig* c, const fs::path& file) {
+  core::config::ThreatGateConfig& gate = c->learning.threat_gate;
+  if (!gate.enabled) {
+    gate = h.threat_gate;
+    return;
+  }
+  if (h.threat_gate.enabled && !(h.threat_gate == gate)) {
+    auto describe = [](const core::config::ThreatGateConfig& g) {
+      std::ostringstream out;
+      out << "horizon " << g.horizon_s << " s, margin " << g.margin_m << " m";
+      return out.str();
+    };
+    throw CheckpointError(file.string() + ": was trained with the threat gate at " +
+                          describe(h.threat_gate) + "; the run's learning.threat_gate gives " +
+                          describe(gate));
+  }
 }
 
 void CheckCompatible(const CheckpointHeader& h, const core::config::RunConfig& c,
@@ -464,7 +505,7 @@ void WritePolicyCheckpoint(const fs::path& path, const PolicyCheckpoint& c) {
   PutHeader(w, c.header);
   w.Put<std::uint64_t>(c.models.size());
   for (const learning::QPolicySnapshot& m : c.models) PutSnapshot(w, m);
-  WriteContainer(path, CheckpointKind::kPolicy, w.Bytes());
+  WriteContainer(path, FormatOf(c.header), CheckpointKind::kPolicy, w.Bytes());
 }
 
 void WriteTrainingCheckpoint(const fs::path& path, const TrainingCheckpoint& c) {
@@ -473,11 +514,11 @@ void WriteTrainingCheckpoint(const fs::path& path, const TrainingCheckpoint& c) 
   w.Put<std::uint64_t>(c.models.size());
   for (const learning::QLearnerState& m : c.models) PutLearnerState(w, m);
   PutProgress(w, c.progress);
-  WriteContainer(path, CheckpointKind::kTraining, w.Bytes());
+  WriteContainer(path, FormatOf(c.header), CheckpointKind::kTraining, w.Bytes());
 }
 
 PolicyCheckpoint ReadPolicyCheckpoint(const fs::path& path) {
-  const auto [kind, payload] = ReadContainer(path);
+  const auto [format, kind, payload] = ReadContainer(path);
   if (kind == CheckpointKind::kTraining) {
     const TrainingCheckpoint t = ReadTrainingCheckpoint(path);
     PolicyCheckpoint p{t.header, {}};
@@ -486,7 +527,7 @@ PolicyCheckpoint ReadPolicyCheckpoint(const fs::path& path) {
   }
   Reader r(payload, path.string());
   PolicyCheckpoint c;
-  c.header = GetHeader(r);
+  c.header = GetHeader(r, format);
   const auto n = r.Get<std::uint64_t>();
   if (n != static_cast<std::uint64_t>(c.header.models)) r.Fail("model count differs from header");
   for (std::uint64_t i = 0; i < n; ++i) c.models.push_back(GetSnapshot(r));
@@ -498,13 +539,13 @@ PolicyCheckpoint ReadPolicyCheckpoint(const fs::path& path) {
 }
 
 TrainingCheckpoint ReadTrainingCheckpoint(const fs::path& path) {
-  const auto [kind, payload] = ReadContainer(path);
+  const auto [format, kind, payload] = ReadContainer(path);
   if (kind != CheckpointKind::kTraining) {
     throw CheckpointError(path.string() + ": a policy checkpoint cannot resume training");
   }
   Reader r(payload, path.string());
   TrainingCheckpoint c;
-  c.header = GetHeader(r);
+  c.header = GetHeader(r, format);
   const auto n = r.Get<std::uint64_t>();
   if (n != static_cast<std::uint64_t>(c.header.models)) r.Fail("model count differs from header");
   for (std::uint64_t i = 0; i < n; ++i) c.models.push_back(GetLearnerState(r));

@@ -29,7 +29,10 @@
 
 namespace swarm::learner {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+/// The newest format this build reads and writes. Format 2 adds the threat gate to the header;
+/// a checkpoint trained without the gate is still written as format 1 (the same bytes as before
+/// the gate existed), and a format-1 file reads as trained without it.
+inline constexpr std::uint32_t kCheckpointFormat = 2;
 
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 
@@ -54,6 +57,7 @@ struct CheckpointHeader {
   std::int64_t episodes{0};  ///< episodes trained when it was written
   std::uint64_t seed{0};     ///< the training run's master seed
   std::string scenario;      ///< the training run's scenario name
+  core::config::ThreatGateConfig threat_gate;  ///< the gate it was trained with (format 2)
 };
 
 /// The header a run of `config` would write after `episodes` episodes.
@@ -62,6 +66,13 @@ CheckpointHeader MakeHeader(const core::config::RunConfig& config, std::int64_t 
 /// Throws CheckpointError naming the first difference that makes `header`'s models unusable in
 /// a run of `config` (policy kind, observation, action set, model count).
 void CheckCompatible(const CheckpointHeader& header, const core::config::RunConfig& config,
+                     const std::filesystem::path& file);
+
+/// Before evaluating `header`'s models in a run of `config`: the threat gate they were trained
+/// with is part of the policy. A config without a gate takes the checkpoint's; a config whose
+/// gate is on keeps it if the checkpoint has none (evaluating an ungated policy gated, as the
+/// config asks) and must equal the checkpoint's otherwise (CheckpointError naming both).
+void AdoptThreatGate(const CheckpointHeader& header, core::config::RunConfig* config,
                      const std::filesystem::path& file);
 
 struct PolicyCheckpoint {

@@ -108,6 +108,7 @@ RunJob PrepareEval(const RunOptions& o) {
   overrides.policy = ckpt.header.policy;
   ApplyOverrides(overrides, &job.config);
   learner::CheckCompatible(ckpt.header, job.config, o.checkpoint);
+  learner::AdoptThreatGate(ckpt.header, &job.config, o.checkpoint);
   job.eval = true;
   job.checkpoint_file = fs::absolute(o.checkpoint);
   job.frozen_models = ckpt.models;

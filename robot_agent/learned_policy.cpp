@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/formation/learning_setup.hpp"
+#include "core/formation/threat_gate.hpp"
 
 namespace swarm::robot_agent {
 
@@ -32,6 +33,7 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       formation_cost_(config.learning.formation_cost),
       proximity_cost_(config.learning.proximity_cost),
       proximity_margin_m_(config.learning.proximity_margin_m),
+      threat_gate_(config.learning.threat_gate),
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       local_updates_(!frozen && config.learning.local_posterior_updates),
@@ -127,13 +129,18 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
   }
   cf::BuildObservation(observation_, input.layout, v_max_mps_, s, input.robot_id, input.consensus,
                        &obs_);
-  d.action_index = actor_.Act(obs_, rng);
-  d.correction = actions_.Correction(d.action_index);
-  // Before Complete() of the next tick updates the posterior: zeta as the decision saw it.
-  // NaN (a model without posteriors) stays NaN.
-  const double zeta2 = actor_.LastZeta2(d.action_index);
-  d.zeta = std::isnan(zeta2) ? zeta2 : std::sqrt(std::max(0.0, zeta2));
-  ++stats_.decisions;
+  if (threat_gate_.enabled && !cf::AnyThreat(threat_gate_, s, input.robot_id)) {
+    // Gate closed: the zero correction (checked to exist by the config), zeta stays NaN.
+    ++stats_.gate_closed;
+  } else {
+    d.action_index = actor_.Act(obs_, rng);
+    d.correction = actions_.Correction(d.action_index);
+    // Before Complete() of the next tick updates the posterior: zeta as the decision saw it.
+    // NaN (a model without posteriors) stays NaN.
+    const double zeta2 = actor_.LastZeta2(d.action_index);
+    d.zeta = std::isnan(zeta2) ? zeta2 : std::sqrt(std::max(0.0, zeta2));
+    ++stats_.decisions;
+  }
   if (!frozen_) {
     learning::Transition t;
     t.obs = obs_;

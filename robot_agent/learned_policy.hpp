@@ -22,6 +22,15 @@
 /// -0.01 steps, and a DQN learned exactly that; without the correction cost nothing asks the
 /// policy to leave the formation to the consensus controller when nothing is in the way.
 ///
+/// Threat gate (learning.threat_gate, core/formation/threat_gate.hpp), the same in training and
+/// evaluation: while no body is a threat the robot takes the zero correction (the consensus
+/// command) without asking the model. Such a step is still recorded as a transition with the
+/// zero correction's action index (a valid off-policy transition, so n-step returns stay
+/// contiguous, and the learner learns the value of the states the gate leaves to consensus), and
+/// it updates the posterior like any transition (the learner's posterior refit uses the same
+/// replay), but it is not an exploration decision: IDS, Thompson or epsilon-greedy only choose
+/// while the gate is open.
+///
 /// A frozen policy (evaluation) acts greedily on the posterior means (C51 means for DQN) and
 /// neither records transitions nor updates its posteriors.
 
@@ -46,6 +55,7 @@ struct LearnedPolicyStats {
   std::uint64_t transitions{0};
   std::uint64_t dropped_transitions{0};  ///< decisions whose next snapshot never came
   std::uint64_t neutral_without_model{0};  ///< decisions before any model was installed
+  std::uint64_t gate_closed{0};  ///< steps the threat gate left to the consensus command
 };
 
 class LearnedPolicy {
@@ -93,6 +103,7 @@ class LearnedPolicy {
   double formation_cost_;
   double proximity_cost_;
   double proximity_margin_m_;
+  core::config::ThreatGateConfig threat_gate_;
   double v_max_mps_;
   bool frozen_;
   bool local_updates_;

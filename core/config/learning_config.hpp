@@ -31,6 +31,17 @@ enum class ModelSharing { kShared, kPerRobot };
 std::optional<ModelSharing> ModelSharingFromName(std::string_view name);
 std::string_view ModelSharingName(ModelSharing sharing);
 
+/// The threat gate of the learned policy (core/formation/threat_gate.hpp): the learned correction
+/// only while some body comes within margin_m of clearance within horizon_s, the zero correction
+/// (the consensus command) otherwise. Off by default. A checkpoint records the gate it was trained
+/// with (learner/checkpoint.hpp) and is evaluated with it.
+struct ThreatGateConfig {
+  bool enabled{false};
+  double horizon_s{3.0};  ///< look-ahead of the closest approach [s]
+  double margin_m{0.3};   ///< clearance below which a body is a threat [m]
+  bool operator==(const ThreatGateConfig&) const = default;
+};
+
 struct LearningConfig {
   LearningMode mode{LearningMode::kSync};
   ModelSharing sharing{ModelSharing::kShared};
@@ -65,6 +76,8 @@ struct LearningConfig {
   double formation_cost{0.0};
   double proximity_cost{0.0};
   double proximity_margin_m{0.3};
+  // When the learned correction applies at all.
+  ThreatGateConfig threat_gate;
   // Exploration.
   double ids_lambda{0.1};
   double ids_intrinsic_floor{0.25};

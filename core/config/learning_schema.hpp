@@ -17,6 +17,18 @@ inline constexpr ModelSharing kModelSharings[] = {ModelSharing::kShared, ModelSh
 inline constexpr EnumSpec<ModelSharing> kModelSharingSpec{ModelSharingFromName, ModelSharingName,
                                                           kModelSharings};
 
+template <ConfigOf<ThreatGateConfig> S, typename V>
+void VisitFields(S& g, V& v) {
+  v.Field(g.enabled, Plain("enabled",
+                           "apply the learned correction only while a body is a threat; the "
+                           "consensus command (zero correction) otherwise"));
+  v.Field(g.horizon_s, {"horizon_s", "s", Positive(1e6),
+                        "threat gate: look-ahead of the closest approach of each body"});
+  v.Field(g.margin_m, {"margin_m", "m", Closed(0, 1e3),
+                       "threat gate: a body whose clearance at closest approach is below this is "
+                       "a threat"});
+}
+
 template <ConfigOf<LearningConfig> S, typename V>
 void VisitFields(S& l, V& v) {
   v.Enum(l.mode,
@@ -80,6 +92,9 @@ void VisitFields(S& l, V& v) {
   v.Field(l.proximity_margin_m,
           {"proximity_margin_m", "m", Closed(1e-6, 1e3),
            "clearance below which the proximity cost grows linearly to its full value"});
+  v.Struct(l.threat_gate, Plain("threat_gate",
+                                "when the learned correction applies (core/formation/threat_gate"
+                                ".hpp); off by default"));
   v.Field(l.ids_lambda, {"ids_lambda", "", Closed(0, 1e6), "IDS confidence width, Eq. 10"});
   v.Field(l.ids_intrinsic_floor, {"ids_intrinsic_floor", "", Closed(1e-9, 1e6),
                                   "floor of the Eq. 12 intrinsic variance (Nikolov et al.: 0.25)"});

@@ -1,6 +1,8 @@
 #include "core/config/run_config.hpp"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include "core/config/field_check.hpp"
 #include "core/config/run_schema.hpp"
@@ -89,6 +91,17 @@ ConfigIssues ValidateWithoutParticipantLimit(const RunConfig& c) {
        {CheckFields(c.run, "run."), Validate(c.learning), CheckFields(c.runtime, "runtime."),
         CheckFields(c.security, "security."), CheckFields(c.deployment, "deployment.")}) {
     issues.insert(issues.end(), more.begin(), more.end());
+  }
+  // A closed threat gate drives the zero correction, which the action set must hold.
+  const ActionSetConfig& a = c.scenario.actions;
+  auto has_zero = [](const std::vector<double>& v) {
+    return std::find(v.begin(), v.end(), 0.0) != v.end();
+  };
+  if (c.learning.threat_gate.enabled &&
+      !(has_zero(a.speed_deltas_mps) && has_zero(a.heading_deltas_rad))) {
+    issues.push_back({"learning.threat_gate.enabled",
+                      "needs the zero correction: scenario.actions.speed_deltas_mps and "
+                      "heading_deltas_rad must both contain 0"});
   }
   // An agent must give up on a neighbour before the world gives up on the agent.
   const RuntimeConfig& r = c.runtime;

@@ -76,7 +76,7 @@ struct Command {
   /// Epistemic uncertainty zeta of the chosen action: the square root of its scaled epistemic
   /// variance (Eq. 7) at this observation, from the model's posterior. NaN when there was no
   /// learned decision (a non-learned policy, no model yet, an arrived robot, or a model without
-  /// posteriors such as DQN). Recorded in decisions.csv (world_sim/run_recorder.hpp).
+  /// posteriors such as DQN, or a step the threat gate left to consensus). Recorded in decisions.csv (world_sim/run_recorder.hpp).
   double zeta{std::numeric_limits<double>::quiet_NaN()};
 };
 

@@ -234,6 +234,46 @@ TEST(CheckpointTest, RejectsCorruptTruncatedForeignAndMismatched) {
   fs::remove_all(dir);
 }
 
+TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
+  const core::config::RunConfig plain = SmallRun();
+  core::config::RunConfig gated = plain;
+  gated.learning.threat_gate = {true, 2.0, 0.25};
+  const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_gate_test";
+  fs::remove_all(dir);
+  auto format_of = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes(12, '\0');
+    in.read(bytes.data(), 12);
+    return static_cast<int>(static_cast<unsigned char>(bytes[8]));
+  };
+  // Without the gate: format 1, as before the gate existed, read back as no gate.
+  WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
+  EXPECT_EQ(format_of(PolicyCheckpointPath(dir / "plain")), 1);
+  const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
+  EXPECT_FALSE(p.header.threat_gate.enabled);
+  // With it: format 2, both checkpoints carry the gate.
+  WriteRunCheckpoints(dir / "gated", gated, Learner(gated));
+  EXPECT_EQ(format_of(PolicyCheckpointPath(dir / "gated")), 2);
+  const PolicyCheckpoint g = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "gated"));
+  EXPECT_TRUE(g.header.threat_gate == gated.learning.threat_gate);
+  EXPECT_TRUE(ReadTrainingCheckpoint(TrainingCheckpointPath(dir / "gated")).header.threat_gate ==
+              gated.learning.threat_gate);
+  // Evaluation: a config without a gate takes the checkpoint's (on or off).
+  core::config::RunConfig eval = plain;
+  AdoptThreatGate(g.header, &eval, "g");
+  EXPECT_TRUE(eval.learning.threat_gate == gated.learning.threat_gate);
+  eval = plain;
+  AdoptThreatGate(p.header, &eval, "p");
+  EXPECT_FALSE(eval.learning.threat_gate.enabled);
+  // A gate the config asks for is kept on an ungated checkpoint, refused against another gate.
+  eval = gated;
+  AdoptThreatGate(p.header, &eval, "p");
+  EXPECT_TRUE(eval.learning.threat_gate == gated.learning.threat_gate);
+  eval.learning.threat_gate.margin_m = 0.3;
+  EXPECT_THROW(AdoptThreatGate(g.header, &eval, "g"), CheckpointError);
+  fs::remove_all(dir);
+}
+
 TEST(CheckpointTest, Crc32OfAKnownString) {
   const std::string s = "123456789";  // the standard CRC-32 check value
   EXPECT_EQ(Crc32(reinterpret_cast<const unsigned char*>(s.data()), s.size()), 0xCBF43926u);

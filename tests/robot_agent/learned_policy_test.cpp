@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/formation/action_set.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
@@ -117,6 +119,55 @@ TEST(LearnedPolicyTest, FrozenPolicyRecordsNothingAndRefusesAModelThatDoesNotFit
   core::config::RunConfig bigger = c;
   bigger.learning.observation_bodies = 3;
   EXPECT_THROW(agent.Learned()->Install(Model(bigger)), std::invalid_argument);
+}
+
+TEST(LearnedPolicyTest, ThreatGateLeavesSafeStepsToConsensusAndRecordsThem) {
+  // Robot 0 at (-0.9, -0.3) driving +x at 0.5 m/s at tick 1, the obstacle at (2, 0) coming at
+  // 0.4 m/s: 2.9 m apart along x, closing at 0.9 m/s. With a 3 s look-ahead it comes within
+  // 0.16 m of clearance (a threat); with 1 s it is still 1.8 m away (none). Robot 1 keeps 0.4 m.
+  core::config::RunConfig off = TwoRobots();
+  core::config::RunConfig open = off;
+  open.learning.threat_gate = {true, 3.0, 0.3};
+  core::config::RunConfig closed = off;
+  closed.learning.threat_gate = {true, 1.0, 0.3};
+  std::vector<cf::Command> first;
+  for (const core::config::RunConfig* c : {&off, &open, &closed}) {
+    RobotAgent agent(c->scenario, 0, MakePolicy(c->run.policy, *c), 1);
+    agent.Learned()->Install(Model(off));
+    first.push_back(agent.Act(Snap(0, 1, -0.01, false, false), {}));
+    agent.Act(Snap(0, 2, -0.01, false, false), {});
+    const std::vector<core::learning::Transition> t = agent.Learned()->TakeExperience();
+    ASSERT_EQ(t.size(), 1u);
+    EXPECT_EQ(t[0].action, first.back().action_index);
+    const LearnedPolicyStats& stats = agent.Learned()->Stats();
+    EXPECT_EQ(stats.gate_closed, c == &closed ? 2u : 0u);
+    EXPECT_EQ(stats.decisions, c == &closed ? 0u : 2u);
+  }
+  // Open: the model decides exactly as without the gate. Closed: the zero correction.
+  EXPECT_EQ(first[1].action_index, first[0].action_index);
+  EXPECT_EQ(first[2].action_index, Neutral(off));
+  const core::control::UnicycleCommand zero =
+      cf::ActionSet(off.scenario.actions).Correction(Neutral(off));
+  EXPECT_EQ(zero.v_mps, 0.0);
+  EXPECT_EQ(zero.dpsi_rad, 0.0);
+  EXPECT_TRUE(std::isnan(first[2].zeta));
+}
+
+TEST(LearnedPolicyTest, ThreatGateNeedsTheZeroCorrection) {
+  auto gate_issues = [](const core::config::RunConfig& c) {
+    int n = 0;
+    for (const core::config::ConfigIssue& i : core::config::Validate(c)) {
+      n += i.field == "learning.threat_gate.enabled";
+    }
+    return n;
+  };
+  core::config::RunConfig c = TwoRobots();
+  c.learning.threat_gate.enabled = true;
+  EXPECT_EQ(gate_issues(c), 0);
+  c.scenario.actions.speed_deltas_mps = {-0.25, 0.25};  // no dv = 0
+  EXPECT_EQ(gate_issues(c), 1);
+  c.learning.threat_gate.enabled = false;
+  EXPECT_EQ(gate_issues(c), 0);
 }
 
 TEST(ExperienceOutboxTest, NumbersBatchesAndFlagsTheLastOnePerEpisode) {
