@@ -282,8 +282,8 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
   // The root, scenario and its 6 sub-mappings, a formation, a robot, obstacles, a mix entry, a
-  // box, run, learning, runtime, security, deployment.
-  EXPECT_EQ(mappings, 18);
+  // box, run, learning and its threat_gate, runtime, security, deployment.
+  EXPECT_EQ(mappings, 19);
 }
 
 }  // namespace
