@@ -133,6 +133,8 @@ void PutHeader(Writer& w, const CheckpointHeader& h) {
     w.Put<std::uint8_t>(1);
     w.Put<double>(h.threat_gate.horizon_s);
     w.Put<double>(h.threat_gate.margin_m);
+    w.Put<double>(h.threat_gate.hold_s);
+    w.Put<std::uint8_t>(h.threat_gate.moving_only ? 1 : 0);
   }
 }
 
@@ -158,6 +160,8 @@ CheckpointHeader GetHeader(Reader& r, std::uint32_t format) {
     h.threat_gate.enabled = true;
     h.threat_gate.horizon_s = r.Get<double>();
     h.threat_gate.margin_m = r.Get<double>();
+    h.threat_gate.hold_s = r.Get<double>();
+    h.threat_gate.moving_only = r.Get<std::uint8_t>() != 0;
   }
   if (h.models < 1 || h.models > 100000) r.Fail("corrupt header (model count)");
   return h;
@@ -458,7 +462,8 @@ void AdoptThreatGate(const CheckpointHeader& h, core::config::RunConfig* c, cons
   if (h.threat_gate.enabled && !(h.threat_gate == gate)) {
     auto describe = [](const core::config::ThreatGateConfig& g) {
       std::ostringstream out;
-      out << "horizon " << g.horizon_s << " s, margin " << g.margin_m << " m";
+      out << "horizon " << g.horizon_s << " s, margin " << g.margin_m << " m, hold " << g.hold_s
+          << " s" << (g.moving_only ? ", moving bodies only" : "");
       return out.str();
     };
     throw CheckpointError(file.string() + ": was trained with the threat gate at " +

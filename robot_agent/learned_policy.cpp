@@ -7,7 +7,6 @@
 #include <utility>
 
 #include "core/formation/learning_setup.hpp"
-#include "core/formation/threat_gate.hpp"
 
 namespace swarm::robot_agent {
 
@@ -33,7 +32,7 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       formation_cost_(config.learning.formation_cost),
       proximity_cost_(config.learning.proximity_cost),
       proximity_margin_m_(config.learning.proximity_margin_m),
-      threat_gate_(config.learning.threat_gate),
+      threat_gate_(config.learning.threat_gate, config.scenario.dt_s),
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       local_updates_(!frozen && config.learning.local_posterior_updates),
@@ -129,7 +128,7 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
   }
   cf::BuildObservation(observation_, input.layout, v_max_mps_, s, input.robot_id, input.consensus,
                        &obs_);
-  if (threat_gate_.enabled && !cf::AnyThreat(threat_gate_, s, input.robot_id)) {
+  if (!threat_gate_.Open(s, input.robot_id)) {
     // Gate closed: the zero correction (checked to exist by the config), zeta stays NaN.
     ++stats_.gate_closed;
   } else {

@@ -41,6 +41,7 @@
 #include "core/config/run_config.hpp"
 #include "core/formation/action_set.hpp"
 #include "core/formation/observation.hpp"
+#include "core/formation/threat_gate.hpp"
 #include "core/learning/q_actor.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
 #include "core/learning/transition.hpp"
@@ -103,7 +104,7 @@ class LearnedPolicy {
   double formation_cost_;
   double proximity_cost_;
   double proximity_margin_m_;
-  core::config::ThreatGateConfig threat_gate_;
+  core::formation::ThreatGate threat_gate_;
   double v_max_mps_;
   bool frozen_;
   bool local_updates_;

@@ -39,6 +39,8 @@ struct ThreatGateConfig {
   bool enabled{false};
   double horizon_s{3.0};  ///< look-ahead of the closest approach [s]
   double margin_m{0.3};   ///< clearance below which a body is a threat [m]
+  double hold_s{0.0};     ///< the gate stays open this long after the last threat [s]
+  bool moving_only{false};  ///< a standing body is a threat only once within margin_m
   bool operator==(const ThreatGateConfig&) const = default;
 };
 

@@ -27,6 +27,11 @@ void VisitFields(S& g, V& v) {
   v.Field(g.margin_m, {"margin_m", "m", Closed(0, 1e3),
                        "threat gate: a body whose clearance at closest approach is below this is "
                        "a threat"});
+  v.Field(g.hold_s, {"hold_s", "s", Closed(0, 1e6),
+                     "threat gate: stays open this long after the last tick with a threat"});
+  v.Field(g.moving_only, Plain("moving_only",
+                               "threat gate: a standing body (speed 0) is a threat only once "
+                               "within margin_m, not for its closest approach"));
 }
 
 template <ConfigOf<LearningConfig> S, typename V>

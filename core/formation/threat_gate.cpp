@@ -1,6 +1,7 @@
 #include "core/formation/threat_gate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace swarm::core::formation {
@@ -19,9 +20,30 @@ bool AnyThreat(const config::ThreatGateConfig& gate, const WorldSnapshot& snapsh
   }
   const BodyState& robot = snapshot.bodies[static_cast<std::size_t>(robot_id)];
   return std::any_of(snapshot.bodies.begin(), snapshot.bodies.end(), [&](const BodyState& b) {
-    return b.id != robot_id &&
-           ClosestApproachClearance(robot, b, gate.horizon_s) < gate.margin_m;
+    if (b.id == robot_id) return false;
+    const bool standing = gate.moving_only && b.v_mps.squaredNorm() == 0.0;
+    return ClosestApproachClearance(robot, b, standing ? 0.0 : gate.horizon_s) < gate.margin_m;
   });
+}
+
+ThreatGate::ThreatGate(const config::ThreatGateConfig& config, double dt_s)
+    : config_(config),
+      hold_ticks_(dt_s > 0.0 ? static_cast<int>(std::ceil(config.hold_s / dt_s - 1e-9)) : 0) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("ThreatGate: dt_s must be > 0");
+}
+
+bool ThreatGate::Open(const WorldSnapshot& snapshot, int robot_id) {
+  if (!config_.enabled) return true;
+  if (snapshot.episode != episode_) {
+    episode_ = snapshot.episode;
+    any_threat_ = false;
+  }
+  if (AnyThreat(config_, snapshot, robot_id)) {
+    any_threat_ = true;
+    last_threat_tick_ = snapshot.tick;
+    return true;
+  }
+  return any_threat_ && snapshot.tick - last_threat_tick_ <= hold_ticks_;
 }
 
 }  // namespace swarm::core::formation

@@ -10,6 +10,9 @@
 /// This is the observation's closest-approach pair (t_cpa, c_cpa; core/formation/observation.hpp)
 /// with the gate's own horizon, taken over every other body (robots and obstacles), not only the
 /// nearest k. A body already within the margin is a threat at t* = 0 whatever its motion.
+/// With moving_only a standing body (speed exactly 0) is a threat only once within the margin.
+/// With hold_s > 0 the gate stays open for hold_s after the last tick with a threat (hysteresis:
+/// a dodge that has just cleared the margin is not handed back to consensus at once).
 
 #include "core/config/learning_config.hpp"
 #include "core/formation/types.hpp"
@@ -23,5 +26,22 @@ double ClosestApproachClearance(const BodyState& robot, const BodyState& other, 
 /// True if some body of `snapshot` other than robot `robot_id` is a threat to it (file comment).
 /// Throws std::invalid_argument if robot_id is not a body of the snapshot.
 bool AnyThreat(const config::ThreatGateConfig& gate, const WorldSnapshot& snapshot, int robot_id);
+
+/// The gate of one robot over the ticks of its episodes (the hold needs the last threat's tick).
+class ThreatGate {
+ public:
+  /// dt_s: the scenario's tick length [s], > 0 (std::invalid_argument otherwise).
+  ThreatGate(const config::ThreatGateConfig& config, double dt_s);
+  /// Whether the learned correction applies at this snapshot: always if the gate is disabled,
+  /// else if some body is a threat now or was at a tick of this episode within hold_s.
+  bool Open(const WorldSnapshot& snapshot, int robot_id);
+
+ private:
+  config::ThreatGateConfig config_;
+  int hold_ticks_;
+  int episode_{-1};
+  int last_threat_tick_{0};
+  bool any_threat_{false};
+};
 
 }  // namespace swarm::core::formation

@@ -237,7 +237,7 @@ TEST(CheckpointTest, RejectsCorruptTruncatedForeignAndMismatched) {
 TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
   const core::config::RunConfig plain = SmallRun();
   core::config::RunConfig gated = plain;
-  gated.learning.threat_gate = {true, 2.0, 0.25};
+  gated.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_gate_test";
   fs::remove_all(dir);
   auto format_of = [](const fs::path& file) {

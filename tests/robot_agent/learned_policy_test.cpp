@@ -127,9 +127,9 @@ TEST(LearnedPolicyTest, ThreatGateLeavesSafeStepsToConsensusAndRecordsThem) {
   // 0.16 m of clearance (a threat); with 1 s it is still 1.8 m away (none). Robot 1 keeps 0.4 m.
   core::config::RunConfig off = TwoRobots();
   core::config::RunConfig open = off;
-  open.learning.threat_gate = {true, 3.0, 0.3};
+  open.learning.threat_gate = {true, 3.0, 0.3, 0.0, false};
   core::config::RunConfig closed = off;
-  closed.learning.threat_gate = {true, 1.0, 0.3};
+  closed.learning.threat_gate = {true, 1.0, 0.3, 0.0, false};
   std::vector<cf::Command> first;
   for (const core::config::RunConfig* c : {&off, &open, &closed}) {
     RobotAgent agent(c->scenario, 0, MakePolicy(c->run.policy, *c), 1);

@@ -22,7 +22,9 @@ WorldSnapshot Scene(const BodyState& other) {
   return s;
 }
 
-config::ThreatGateConfig Gate(double horizon_s, double margin_m) { return {true, horizon_s, margin_m}; }
+config::ThreatGateConfig Gate(double horizon_s, double margin_m) {
+  return {true, horizon_s, margin_m, 0.0, false};
+}
 
 TEST(ThreatGateTest, HeadOnWithinTheHorizonIsAThreat) {
   // 2 m ahead, closing at 1 m/s: they meet at t = 2 s, clearance 0 - 0.2 = -0.2 m.
@@ -82,6 +84,45 @@ TEST(ThreatGateTest, JudgesEveryOtherBodyAndNeverTheRobotItself) {
   s.bodies.push_back(far_threat);
   EXPECT_TRUE(AnyThreat(Gate(3.0, 0.3), s, 0));  // the second other body decides
   EXPECT_THROW(AnyThreat(Gate(3.0, 0.3), s, 3), std::invalid_argument);
+}
+
+TEST(ThreatGateTest, MovingOnlyJudgesAStandingBodyByItsClearanceNow) {
+  // Standing 1.5 m ahead: the robot reaches it at t = 3 s (clearance -0.2 m), a threat; with
+  // moving_only it is judged at t = 0 (clearance 1.3 m) and is not, until within the margin.
+  config::ThreatGateConfig gate = Gate(3.0, 0.3);
+  const BodyState standing = Obstacle({1.5, 0.0}, {0.0, 0.0});
+  EXPECT_TRUE(AnyThreat(gate, Scene(standing), 0));
+  gate.moving_only = true;
+  EXPECT_FALSE(AnyThreat(gate, Scene(standing), 0));
+  EXPECT_TRUE(AnyThreat(gate, Scene(Obstacle({0.45, 0.0}, {0.0, 0.0})), 0));
+  EXPECT_TRUE(AnyThreat(gate, Scene(Obstacle({2.0, 0.0}, {-0.5, 0.0})), 0));  // moving: as before
+}
+
+TEST(ThreatGateTest, HoldKeepsTheGateOpenAfterTheLastThreat) {
+  config::ThreatGateConfig config = Gate(3.0, 0.3);
+  config.hold_s = 0.4;  // two ticks of 0.2 s
+  ThreatGate gate(config, 0.2);
+  auto at = [](int episode, int tick, bool threat) {
+    WorldSnapshot s = Scene(threat ? Obstacle({2.0, 0.0}, {-0.5, 0.0})
+                                   : Obstacle({-2.0, 0.0}, {-0.5, 0.0}));
+    s.episode = episode;
+    s.tick = tick;
+    return s;
+  };
+  EXPECT_FALSE(gate.Open(at(0, 0, false), 0));  // no threat yet this episode
+  EXPECT_TRUE(gate.Open(at(0, 1, true), 0));
+  EXPECT_TRUE(gate.Open(at(0, 2, false), 0));   // held: 1 tick after the threat
+  EXPECT_TRUE(gate.Open(at(0, 3, false), 0));   // held: 2 ticks
+  EXPECT_FALSE(gate.Open(at(0, 4, false), 0));  // 3 ticks: closed
+  EXPECT_FALSE(gate.Open(at(1, 2, false), 0));  // a new episode forgets the threat
+  // Without a hold it closes at once; a disabled gate is always open.
+  config.hold_s = 0.0;
+  ThreatGate no_hold(config, 0.2);
+  EXPECT_TRUE(no_hold.Open(at(0, 1, true), 0));
+  EXPECT_FALSE(no_hold.Open(at(0, 2, false), 0));
+  config.enabled = false;
+  EXPECT_TRUE(ThreatGate(config, 0.2).Open(at(0, 0, false), 0));
+  EXPECT_THROW(ThreatGate(config, 0.0), std::invalid_argument);
 }
 
 }  // namespace
