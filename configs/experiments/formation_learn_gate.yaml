@@ -3,8 +3,10 @@
 # to 4250) is continued from its 4250-episode checkpoint with this config. Changes from
 # formation_learn.yaml: learning.threat_gate on (the learned correction only while a body comes
 # within margin_m of clearance within horizon_s; the consensus command otherwise) and run.episodes.
-# Tried with horizon 3 s (these values) and 2 s to episode 4625: it does not reach the bar (opposite
-# and side collide in over 90 % of validation episodes); not the shipped recipe.
+# Tried with horizon 3 s (these values) and 2 s to episode 4625 (opposite and side collide in over
+# 90 % of validation episodes), and with {horizon_s: 8.0, margin_m: 0.3, hold_s: 2.0,
+# moving_only: true} to 4750 (validation 99 / 91 / 59.5 %). None reaches the bar; not the shipped
+# recipe.
 scenario:
   name: formation_fig7_mix
   dt_s: 0.2                  # paper VII-D: every time step is 0.2 s
