@@ -16,6 +16,7 @@
 
 #include "idl/cyclone_config.hpp"
 #include "process_runner.hpp"
+#include "run_equality.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -44,19 +45,6 @@ ProcessResult Swarm(const std::vector<std::string>& args, seconds timeout = seco
   argv.insert(argv.end(), args.begin(), args.end());
   argv.insert(argv.end(), {"--progress", "off"});
   return RunProcess(argv, timeout);
-}
-
-// The run files that must not depend on how the robots are deployed.
-void ExpectSameResults(const std::string& a, const std::string& b, const std::string& what) {
-  for (const char* f : {"/episodes.csv", "/trajectories.csv"}) {
-    const std::string x = ReadFile(a + f);
-    EXPECT_FALSE(x.empty()) << what << f;
-    EXPECT_TRUE(x == ReadFile(b + f)) << what << ": " << f << " differs";
-  }
-  // Only a learned policy's run has decisions.
-  EXPECT_EQ(fs::exists(a + "/decisions.csv"), fs::exists(b + "/decisions.csv")) << what;
-  EXPECT_TRUE(ReadFile(a + "/decisions.csv") == ReadFile(b + "/decisions.csv"))
-      << what << ": decisions.csv differs";
 }
 
 // The honest counters of a DDS run whose results are to equal the in-process run's.

@@ -22,6 +22,7 @@
 #include "idl/cyclone_config.hpp"
 #include "orchestrator/host_launch.hpp"
 #include "process_runner.hpp"
+#include "run_equality.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -145,17 +146,6 @@ std::string LearningText() {
          "  learning_starts: 50\n  replay_capacity: 5000\n  refit_samples: 2000\n"
          "  publish_every_episodes: 1\n  checkpoint_every_episodes: 2\n  sync_timeout_s: 60\n"
          "deployment:\n  robots_per_process: 2\n";
-}
-
-void ExpectSameResults(const std::string& a, const std::string& b, const std::string& what) {
-  for (const char* f : {"/episodes.csv", "/trajectories.csv"}) {
-    const std::string x = ReadFile(a + f);
-    EXPECT_FALSE(x.empty()) << what << f;
-    EXPECT_TRUE(x == ReadFile(b + f)) << what << ": " << f << " differs";
-  }
-  EXPECT_EQ(fs::exists(a + "/decisions.csv"), fs::exists(b + "/decisions.csv")) << what;
-  EXPECT_TRUE(ReadFile(a + "/decisions.csv") == ReadFile(b + "/decisions.csv"))
-      << what << ": decisions.csv differs";
 }
 
 class SwarmMultiHost : public ::testing::Test {
