@@ -2,9 +2,10 @@
 """Draw a run folder's trajectories in the style of the paper's Fig. 7.
 
 One panel per episode (the first N, default 3): every body's path (formation robots solid in blue
-shades, dynamic obstacles dashed in red shades), a circle at each start, a small dot at each end
-of a path, a star at each robot's goal, the bodies' discs at a few time instants (fainter for
-earlier times), the arena walls, and a red X on every robot that ended its episode in a collision.
+shades, dynamic obstacles dashed in red shades), a circle at each start (with the body's id, up to
+64 bodies), a small dot at each end of a path, a star at each robot's goal, the bodies' discs at a
+few time instants (fainter for earlier times), the arena walls, and a red X on every robot that
+ended its episode in a collision.
 The figure title names the scenario, policy, seed and transport (and "showing N of M episodes"
 when it shows fewer than the run has); each panel's title gives the episode's outcome from
 episodes.csv. Every panel has the same, equal axes.
@@ -24,6 +25,7 @@ import sys
 from collections import defaultdict
 
 DEFAULT_RADIUS_M = 0.1  # paper VII-D safe radius, used when config.yaml cannot be read
+MAX_LABELLED_BODIES = 64  # above this, body ids at the starts are unreadable: left out
 TRAJECTORY_HEADER = ["episode", "tick", "robot_id", "kind", "x", "y", "vx", "vy", "heading"]
 
 
@@ -181,6 +183,7 @@ def bounds(episodes, shown, layout, pad=0.3):
 
 
 def plot_episode(plt, ax, episode, bodies, layout, outcome, instants, limits):
+    from matplotlib.collections import LineCollection, PatchCollection
     from matplotlib.patches import Circle, Rectangle
 
     robots = sorted(i for i, b in bodies.items() if b["kind"] == "robot")
@@ -195,25 +198,46 @@ def plot_episode(plt, ax, episode, bodies, layout, outcome, instants, limits):
                                lw=2.5 if walls else 0.8, ls="-" if walls else "--"))
     for (cx, cy), (sx, sy) in layout.get("boxes", []):
         ax.add_patch(Rectangle((cx - sx / 2, cy - sy / 2), sx, sy, color="0.6"))
+    # One collection per kind of mark (not an artist per body): a 1024-robot run has 1152
+    # bodies, and an artist each made the figure take about a minute.
+    label_ids = len(bodies) <= MAX_LABELLED_BODIES
+    paths, path_colors, path_styles = [], [], []
+    starts, ends, goals, discs = ([], []), ([], []), ([], []), ([], [])
     for group, cmap in ((robots, blues), (obstacles, reds)):
         for n, body_id in enumerate(group):
             b = bodies[body_id]
             color = cmap(n / max(len(group) - 1, 1) * 0.8)
             is_robot = b["kind"] == "robot"
             radius = radius_of(layout, body_id, b["kind"])
-            ax.plot(b["x"], b["y"], color=color, lw=1.2, ls="-" if is_robot else "--")
-            ax.plot(b["x"][0], b["y"][0], "o", color=color, ms=4, mfc="none")
-            ax.plot(b["x"][-1], b["y"][-1], ".", color=color, ms=5)
-            ax.annotate(str(body_id), (b["x"][0], b["y"][0]), fontsize=7, color=color,
-                        xytext=(3, 3), textcoords="offset points")
+            paths.append(list(zip(b["x"], b["y"])))
+            path_colors.append(color)
+            path_styles.append("-" if is_robot else "--")
+            starts[0].append((b["x"][0], b["y"][0]))
+            starts[1].append(color)
+            ends[0].append((b["x"][-1], b["y"][-1]))
+            ends[1].append(color)
+            if label_ids:
+                ax.annotate(str(body_id), (b["x"][0], b["y"][0]), fontsize=7, color=color,
+                            xytext=(3, 3), textcoords="offset points")
+            index = {t: k for k, t in enumerate(b["t"])}
             for m in marks:
-                if m in b["t"]:
-                    k = b["t"].index(m)
+                if m in index:
+                    k = index[m]
                     alpha = 0.15 + 0.6 * (m / max(last_tick, 1))
-                    ax.add_patch(Circle((b["x"][k], b["y"][k]), radius, color=color, alpha=alpha,
-                                        lw=0))
+                    discs[0].append(Circle((b["x"][k], b["y"][k]), radius))
+                    discs[1].append(color[:3] + (alpha,))
             if is_robot and body_id in layout["goals"]:
-                ax.plot(*layout["goals"][body_id], "*", color=color, ms=8)
+                goals[0].append(layout["goals"][body_id])
+                goals[1].append(color)
+    ax.add_collection(PatchCollection(discs[0], facecolors=discs[1], linewidths=0))
+    ax.add_collection(LineCollection(paths, colors=path_colors, linestyles=path_styles, lw=1.2))
+    for (points, colors), marker, size, filled in ((starts, "o", 4, False), (ends, ".", 5, True),
+                                                   (goals, "*", 8, True)):
+        if points:
+            xs, ys = zip(*points)
+            ax.scatter(xs, ys, s=size ** 2, marker=marker, zorder=3,
+                       facecolors=colors if filled else "none", edgecolors=colors,
+                       linewidths=1.0 if not filled else 0)
     end = outcome[0] if outcome else "outcome unknown"
     if end == "collision":
         for i in colliding_robots(bodies, layout):
