@@ -30,8 +30,9 @@ TEST(CycloneConfig, LoopbackUnicastOnly) {
 TEST(CycloneConfig, OneHostRunKeepsExactlyTheLoopbackElements) {
   const std::string xml = MakeCycloneConfig({.participants = 6});
   EXPECT_EQ(xml.substr(0, xml.find("<Internal>")),
-            "<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface "
-            "address=\"127.0.0.1\"/></Interfaces><AllowMulticast>false</AllowMulticast>"
+            "<CycloneDDS><Domain id=\"any\"><General><Interfaces>"
+            "<NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
+            "<AllowMulticast>false</AllowMulticast>"
             "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
             "<MaxAutoParticipantIndex>14</MaxAutoParticipantIndex><Peers><Peer "
             "address=\"127.0.0.1\"/></Peers></Discovery>");
