@@ -41,11 +41,14 @@ TEST(CycloneConfig, OneHostRunKeepsExactlyTheLoopbackElements) {
 // A run on several hosts: the process's own host address, every host as a unicast peer, still
 // no multicast and no loopback.
 TEST(CycloneConfig, SeveralHostsBindTheHostAddressAndPeerEveryHost) {
+  // Addresses of the kind the multi-host test gives its namespaces (they exist nowhere else);
+  // only the XML text is built here, nothing binds them.
+  const std::string interface_address = "10.231.0.2";
   const std::string xml =
       MakeCycloneConfig({.participants = 6,
-                         .interface_address = "10.231.0.2",
+                         .interface_address = interface_address,
                          .peers = {"10.231.0.1", "10.231.0.2", "10.231.0.3"}});
-  EXPECT_TRUE(Has(xml, "<NetworkInterface address=\"10.231.0.2\"/>"));
+  EXPECT_TRUE(Has(xml, "<NetworkInterface address=\"" + interface_address + "\"/>"));
   EXPECT_TRUE(Has(xml, "<Peers><Peer address=\"10.231.0.1\"/><Peer address=\"10.231.0.2\"/>"
                        "<Peer address=\"10.231.0.3\"/></Peers>"));
   EXPECT_TRUE(Has(xml, "<AllowMulticast>false</AllowMulticast>"));

@@ -137,7 +137,8 @@ TEST(SwarmHosts, LearningWithTwoRobotsPerProcessEqualsInproc) {
   EXPECT_EQ(m["processes"], 4);  // world + 2 agent processes + learner
   ExpectCleanDdsRun(m, "bnl-ids, K=2");
   EXPECT_EQ(m["learner"]["final_version"], 4);
-  // Every robot has its own policy and model subscription: each installed the last version.
+  // Every robot has its own policy, installed from its process's one model reader: each
+  // installed the last version.
   for (const auto& [log, robots] : {std::pair{"agents_0-1", std::vector<int>{0, 1}},
                                     std::pair{"agents_2-3", std::vector<int>{2, 3}}}) {
     const std::string text = ReadFile(dir + "/dds/logs/" + log + ".log");
