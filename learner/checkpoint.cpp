@@ -116,6 +116,12 @@ class Reader {
   std::size_t at_{0};
 };
 
+// The format a header is written in (kCheckpointFormat's comment).
+std::uint32_t FormatOf(const CheckpointHeader& h) {
+  if (h.safety_shield.enabled) return 3;
+  return h.threat_gate.enabled ? 2 : 1;
+}
+
 void PutHeader(Writer& w, const CheckpointHeader& h) {
   w.PutString(h.policy);
   w.PutString(h.sharing);
@@ -129,17 +135,21 @@ void PutHeader(Writer& w, const CheckpointHeader& h) {
   w.Put<std::int64_t>(h.episodes);
   w.Put<std::uint64_t>(h.seed);
   w.PutString(h.scenario);
+  const std::uint32_t format = FormatOf(h);
+  if (format == 2) w.Put<std::uint8_t>(1);
+  if (format == 3) w.Put<std::uint8_t>(h.threat_gate.enabled ? 1 : 0);
   if (h.threat_gate.enabled) {
-    w.Put<std::uint8_t>(1);
     w.Put<double>(h.threat_gate.horizon_s);
     w.Put<double>(h.threat_gate.margin_m);
     w.Put<double>(h.threat_gate.hold_s);
     w.Put<std::uint8_t>(h.threat_gate.moving_only ? 1 : 0);
   }
+  if (format == 3) {
+    w.Put<std::uint8_t>(1);
+    w.Put<double>(h.safety_shield.horizon_s);
+    w.Put<double>(h.safety_shield.margin_m);
+  }
 }
-
-// The format a header is written in (kCheckpointFormat's comment).
-std::uint32_t FormatOf(const CheckpointHeader& h) { return h.threat_gate.enabled ? 2 : 1; }
 
 CheckpointHeader GetHeader(Reader& r, std::uint32_t format) {
   CheckpointHeader h;
@@ -156,12 +166,21 @@ CheckpointHeader GetHeader(Reader& r, std::uint32_t format) {
   h.seed = r.Get<std::uint64_t>();
   h.scenario = r.GetString();
   if (format >= 2) {
-    if (r.Get<std::uint8_t>() != 1) r.Fail("corrupt header (threat gate)");
-    h.threat_gate.enabled = true;
+    const auto gate = r.Get<std::uint8_t>();
+    if (gate > 1 || (format == 2 && gate != 1)) r.Fail("corrupt header (threat gate)");
+    h.threat_gate.enabled = gate == 1;
+  }
+  if (h.threat_gate.enabled) {
     h.threat_gate.horizon_s = r.Get<double>();
     h.threat_gate.margin_m = r.Get<double>();
     h.threat_gate.hold_s = r.Get<double>();
     h.threat_gate.moving_only = r.Get<std::uint8_t>() != 0;
+  }
+  if (format >= 3) {
+    if (r.Get<std::uint8_t>() != 1) r.Fail("corrupt header (safety shield)");
+    h.safety_shield.enabled = true;
+    h.safety_shield.horizon_s = r.Get<double>();
+    h.safety_shield.margin_m = r.Get<double>();
   }
   if (h.models < 1 || h.models > 100000) r.Fail("corrupt header (model count)");
   return h;
@@ -449,27 +468,46 @@ CheckpointHeader MakeHeader(const core::config::RunConfig& c, std::int64_t episo
   h.seed = c.run.seed;
   h.scenario = c.scenario.name;
   h.threat_gate = c.learning.threat_gate;
-  if (!h.threat_gate.enabled) h.threat_gate = {};  // format 1 records no gate
+  if (!h.threat_gate.enabled) h.threat_gate = {};  // formats 1 and 3 may record no gate
+  h.safety_shield = c.learning.safety_shield;
+  if (!h.safety_shield.enabled) h.safety_shield = {};  // formats 1 and 2 record no shield
   return h;
 }
 
-void AdoptThreatGate(const CheckpointHeader& h, core::config::RunConfig* c, const fs::path& file) {
-  core::config::ThreatGateConfig& gate = c->learning.threat_gate;
-  if (!gate.enabled) {
-    gate = h.threat_gate;
+namespace {
+
+std::string Describe(const core::config::ThreatGateConfig& g) {
+  std::ostringstream out;
+  out << "the threat gate at horizon " << g.horizon_s << " s, margin " << g.margin_m
+      << " m, hold " << g.hold_s << " s" << (g.moving_only ? ", moving bodies only" : "");
+  return out.str();
+}
+
+std::string Describe(const core::config::SafetyShieldConfig& g) {
+  std::ostringstream out;
+  out << "the safety shield at horizon " << g.horizon_s << " s, margin " << g.margin_m << " m";
+  return out.str();
+}
+
+// One filter of AdoptTrainedFilters: `run` (the config's) adopts `trained` (the checkpoint's).
+template <typename Filter>
+void Adopt(const Filter& trained, Filter* run, const std::string& field, const fs::path& file) {
+  if (!run->enabled) {
+    *run = trained;
     return;
   }
-  if (h.threat_gate.enabled && !(h.threat_gate == gate)) {
-    auto describe = [](const core::config::ThreatGateConfig& g) {
-      std::ostringstream out;
-      out << "horizon " << g.horizon_s << " s, margin " << g.margin_m << " m, hold " << g.hold_s
-          << " s" << (g.moving_only ? ", moving bodies only" : "");
-      return out.str();
-    };
-    throw CheckpointError(file.string() + ": was trained with the threat gate at " +
-                          describe(h.threat_gate) + "; the run's learning.threat_gate gives " +
-                          describe(gate));
+  if (trained.enabled && !(trained == *run)) {
+    throw CheckpointError(file.string() + ": was trained with " + Describe(trained) +
+                          "; the run's " + field + " gives " + Describe(*run));
   }
+}
+
+}  // namespace
+
+void AdoptTrainedFilters(const CheckpointHeader& h, core::config::RunConfig* c,
+                         const fs::path& file) {
+  Adopt(h.threat_gate, &c->learning.threat_gate, "learning.threat_gate", file);
+  Adopt(h.safety_shield, &c->learning.safety_shield, "learning.safety_shield", file);
 }
 
 void CheckCompatible(const CheckpointHeader& h, const core::config::RunConfig& c,

@@ -29,10 +29,12 @@
 
 namespace swarm::learner {
 
-/// The newest format this build reads and writes. Format 2 adds the threat gate to the header;
-/// a checkpoint trained without the gate is still written as format 1 (the same bytes as before
-/// the gate existed), and a format-1 file reads as trained without it.
-inline constexpr std::uint32_t kCheckpointFormat = 2;
+/// The newest format this build reads and writes. Format 2 adds the threat gate to the header,
+/// format 3 the safety shield (and a flag saying whether the gate follows). A checkpoint is
+/// written in the oldest format that holds its header: trained with neither, format 1 (the same
+/// bytes as before either existed); with the gate only, format 2; with the shield, format 3. A
+/// format-1 file reads as trained without both, a format-2 file as trained without the shield.
+inline constexpr std::uint32_t kCheckpointFormat = 3;
 
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 
@@ -57,7 +59,9 @@ struct CheckpointHeader {
   std::int64_t episodes{0};  ///< episodes trained when it was written
   std::uint64_t seed{0};     ///< the training run's master seed
   std::string scenario;      ///< the training run's scenario name
-  core::config::ThreatGateConfig threat_gate;  ///< the gate it was trained with (format 2)
+  core::config::ThreatGateConfig threat_gate;  ///< the gate it was trained with (formats 2, 3)
+  core::config::SafetyShieldConfig safety_shield;  ///< the shield it was trained with (format 3)
+  bool operator==(const CheckpointHeader&) const = default;
 };
 
 /// The header a run of `config` would write after `episodes` episodes.
@@ -68,12 +72,13 @@ CheckpointHeader MakeHeader(const core::config::RunConfig& config, std::int64_t 
 void CheckCompatible(const CheckpointHeader& header, const core::config::RunConfig& config,
                      const std::filesystem::path& file);
 
-/// Before evaluating `header`'s models in a run of `config`: the threat gate they were trained
-/// with is part of the policy. A config without a gate takes the checkpoint's; a config whose
-/// gate is on keeps it if the checkpoint has none (evaluating an ungated policy gated, as the
-/// config asks) and must equal the checkpoint's otherwise (CheckpointError naming both).
-void AdoptThreatGate(const CheckpointHeader& header, core::config::RunConfig* config,
-                     const std::filesystem::path& file);
+/// Before evaluating `header`'s models in a run of `config`: the threat gate and the safety
+/// shield they were trained with are part of the policy. For each of the two, a config without
+/// it takes the checkpoint's; a config that turns it on keeps its own if the checkpoint has none
+/// (evaluating a policy trained without it with it, as the config asks) and must equal the
+/// checkpoint's otherwise (CheckpointError naming both).
+void AdoptTrainedFilters(const CheckpointHeader& header, core::config::RunConfig* config,
+                         const std::filesystem::path& file);
 
 struct PolicyCheckpoint {
   CheckpointHeader header;

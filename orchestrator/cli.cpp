@@ -114,6 +114,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
       ->required()
       ->check(NamesAFolder());
   eval->add_flag("--force", o.force, kForceHelp);
+  eval->add_flag("--no-shield", o.no_shield,
+                 "evaluate without the safety shield the checkpoint was trained with (to measure "
+                 "what the shield does)");
   eval->add_option("--seed", o.seed,
                    "master seed (default: the config's run.seed; use one the policy never saw)")
       ->transform(WholeNumber64());
@@ -142,6 +145,17 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
                        std::to_string(kDefaultReplayEpisodes) + ")")
       ->check(CLI::PositiveNumber);
 
+  CLI::App* average = app.add_subcommand(
+      "average", "average a training run's policy checkpoints weight by weight into one");
+  average->add_option("run_dir", o.run_dir,
+                      "the training run folder (its config.yaml and checkpoints/learner.ckpt)")
+      ->required();
+  average->add_option("checkpoints", o.parts, "policy checkpoints the run wrote (copies of its "
+                                              "checkpoints/policy.ckpt at chosen episodes)")
+      ->required();
+  average->add_option("--out", o.average_out, "the policy checkpoint to write")->required();
+  average->add_flag("--force", o.force, "replace --out if it exists");
+
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
   if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
   if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
@@ -154,6 +168,7 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
              : report->parsed()    ? CliCommand::Verb::kReport
              : eval->parsed()      ? CliCommand::Verb::kEval
              : replay->parsed()    ? CliCommand::Verb::kReplay
+             : average->parsed()   ? CliCommand::Verb::kAverage
                                    : CliCommand::Verb::kRun;
   return cmd;
 }

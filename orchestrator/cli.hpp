@@ -4,11 +4,13 @@
 ///             [--seed N] [--progress auto|on|off]
 ///   swarm run --resume RUN_DIR [--transport dds|inproc] [--episodes N] [--progress ...]
 ///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
-///             [--episodes N] [--seed N] [--progress ...]
+///             [--episodes N] [--seed N] [--no-shield] [--progress ...]
 ///   swarm validate CONFIG [--explain]   (--explain: the resolved config, defaults marked)
 ///   swarm report RUN_DIR        (the end-of-run summary of a finished run folder)
 ///   swarm config-reference      (prints docs/config.md, generated from the config schema)
 ///   swarm replay RUN_DIR [--episodes N]   (rewrites RUN_DIR/replay.html, orchestrator/replay_page.hpp)
+///   swarm average RUN_DIR CKPT... --out FILE [--force]   (weight average of a run's policy
+///             checkpoints, learner/checkpoint_average.hpp)
 ///   swarm --version
 ///
 /// `swarm` alone or with an unknown command lists the commands; an unknown command or option is
@@ -27,6 +29,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "core/config/run_config.hpp"
 
@@ -46,12 +49,15 @@ struct RunOptions {
   std::string progress{"auto"};       ///< live progress line: auto (if a terminal), on, off
   std::filesystem::path resume;       ///< run: continue this run folder from its checkpoint
   std::filesystem::path checkpoint;   ///< eval: the frozen policy
+  bool no_shield{false};              ///< eval: turn the checkpoint's safety shield off
   bool explain{false};                ///< validate: print the resolved config, defaults marked
-  std::filesystem::path run_dir;      ///< report: the finished run folder
+  std::filesystem::path run_dir;      ///< report: the finished run folder; average: the run
+  std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
+  std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReport, kReplay };
+  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReport, kReplay, kAverage };
   Verb verb{Verb::kRun};
   RunOptions options;
 };

@@ -5,7 +5,8 @@
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
 // frozen policy; both end with the summary table of orchestrator/run_summary.hpp, which
 // `swarm report RUN_DIR` prints for a finished run folder. `swarm replay RUN_DIR` rewrites a run
-// folder's replay.html. `swarm validate CONFIG --explain` prints the resolved config with its
+// folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
+// a run's policy checkpoints. `swarm validate CONFIG --explain` prints the resolved config with its
 // defaults marked. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
 // before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
 // 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force; not a
@@ -20,11 +21,13 @@
 #include <iterator>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "core/config/config_reference.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "idl/files/config_loader.hpp"
 #include "learner/checkpoint.hpp"
+#include "learner/checkpoint_average.hpp"
 #include "orchestrator/cli.hpp"
 #include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
@@ -162,6 +165,32 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   return 0;
 }
 
+// swarm average (learner/checkpoint_average.hpp). The run folder is read under its lock, so not
+// while a run writes it.
+int Average(const orch::RunOptions& o) {
+  if (fs::exists(o.average_out) && !o.force) {
+    std::cerr << "swarm average: " << o.average_out.string()
+              << " exists (--force replaces it)\n";
+    return 2;
+  }
+  orch::RunFolderLock lock;
+  lock.Take(o.run_dir, /*create=*/false);
+  const swarm::core::config::RunConfig config = rf::LoadRunConfig(o.run_dir / "config.yaml");
+  const swarm::learner::TrainingCheckpoint run =
+      swarm::learner::ReadTrainingCheckpoint(swarm::learner::TrainingCheckpointPath(o.run_dir));
+  std::vector<swarm::learner::PolicyCheckpoint> parts;
+  for (const fs::path& p : o.parts) parts.push_back(swarm::learner::ReadPolicyCheckpoint(p));
+  const swarm::learner::PolicyCheckpoint mean =
+      swarm::learner::AverageCheckpoints(config, run, parts, o.parts);
+  swarm::learner::WritePolicyCheckpoint(o.average_out, mean);
+  std::cout << "swarm: " << o.average_out.string() << ": the mean of " << parts.size()
+            << (parts.size() == 1 ? " checkpoint of " : " checkpoints of ") << o.run_dir.string() << " (episodes";
+  for (const swarm::learner::PolicyCheckpoint& p : parts) std::cout << " " << p.header.episodes;
+  std::cout << "), version " << mean.models.front().version << ", posteriors refit on the run's "
+            << "replay after episode " << run.header.episodes << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -195,6 +224,7 @@ int main(int argc, char** argv) {
       std::cout << cmd.options.config.string() << ": ok\n";
       return 0;
     }
+    if (cmd.verb == orch::CliCommand::Verb::kAverage) return Average(cmd.options);
     if (cmd.verb == orch::CliCommand::Verb::kReport) {
       std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(cmd.options.run_dir));
       return 0;

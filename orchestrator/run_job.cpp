@@ -109,7 +109,8 @@ RunJob PrepareEval(const RunOptions& o) {
   overrides.policy = ckpt.header.policy;
   ApplyOverrides(overrides, &job.config);
   learner::CheckCompatible(ckpt.header, job.config, o.checkpoint);
-  learner::AdoptThreatGate(ckpt.header, &job.config, o.checkpoint);
+  learner::AdoptTrainedFilters(ckpt.header, &job.config, o.checkpoint);
+  if (o.no_shield) job.config.learning.safety_shield.enabled = false;
   job.eval = true;
   job.checkpoint_file = fs::absolute(o.checkpoint);
   job.frozen_models = ckpt.models;

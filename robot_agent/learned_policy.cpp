@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/formation/learning_setup.hpp"
+#include "core/formation/safety_shield.hpp"
 
 namespace swarm::robot_agent {
 
@@ -33,6 +34,7 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       proximity_cost_(config.learning.proximity_cost),
       proximity_margin_m_(config.learning.proximity_margin_m),
       threat_gate_(config.learning.threat_gate, config.scenario.dt_s),
+      safety_shield_(config.learning.safety_shield),
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       local_updates_(!frozen && config.learning.local_posterior_updates),
@@ -132,7 +134,12 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     // Gate closed: the zero correction (checked to exist by the config), zeta stays NaN.
     ++stats_.gate_closed;
   } else {
-    d.action_index = actor_.Act(obs_, rng);
+    const int chosen = actor_.Act(obs_, rng);
+    const cf::ShieldChoice shielded =
+        cf::ShieldAction(safety_shield_, s, input.robot_id, input.scenario.unicycle,
+                         input.consensus, actions_, actor_.LastDecision().value, chosen);
+    if (shielded.vetoed) ++stats_.shield_vetoes;
+    d.action_index = shielded.action;
     d.correction = actions_.Correction(d.action_index);
     // Before Complete() of the next tick updates the posterior: zeta as the decision saw it.
     // NaN (a model without posteriors) stays NaN.

@@ -31,6 +31,11 @@
 /// replay), but it is not an exploration decision: IDS, Thompson or epsilon-greedy only choose
 /// while the gate is open.
 ///
+/// Safety shield (learning.safety_shield, core/formation/safety_shield.hpp), the same in training
+/// and evaluation: when the model's choice is predicted to collide within the shield's horizon,
+/// the robot takes the best-valued action that is not. The transition records the action taken,
+/// so the learner learns the values of the shielded behaviour.
+///
 /// A frozen policy (evaluation) acts greedily on the posterior means (C51 means for DQN) and
 /// neither records transitions nor updates its posteriors.
 
@@ -57,6 +62,7 @@ struct LearnedPolicyStats {
   std::uint64_t dropped_transitions{0};  ///< decisions whose next snapshot never came
   std::uint64_t neutral_without_model{0};  ///< decisions before any model was installed
   std::uint64_t gate_closed{0};  ///< steps the threat gate left to the consensus command
+  std::uint64_t shield_vetoes{0};  ///< decisions the safety shield replaced
 };
 
 class LearnedPolicy {
@@ -105,6 +111,7 @@ class LearnedPolicy {
   double proximity_cost_;
   double proximity_margin_m_;
   core::formation::ThreatGate threat_gate_;
+  core::config::SafetyShieldConfig safety_shield_;
   double v_max_mps_;
   bool frozen_;
   bool local_updates_;

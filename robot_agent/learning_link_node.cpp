@@ -130,6 +130,10 @@ void LearningLink::Report() const {
                "experience writes, {} batches unsent",
                robot_id_, installs_, policy_->Version(), sync_timeouts_, deferred_writes_,
                outbox_.Ready());
+  const LearnedPolicyStats& stats = policy_->Stats();
+  spdlog::info("agent {}: {} model decisions, {} of them vetoed by the safety shield; {} steps "
+               "left to consensus by the threat gate",
+               robot_id_, stats.decisions, stats.shield_vetoes, stats.gate_closed);
 }
 
 }  // namespace swarm::robot_agent

@@ -4,25 +4,12 @@
 #include <cmath>
 #include <limits>
 
+#include "core/control/time_to_collision.hpp"
+
 namespace swarm::robot_agent {
 
 namespace cf = core::formation;
 namespace cc = core::control;
-
-namespace {
-
-// Earliest t >= 0 with |rel + w t| <= reach, or +infinity (none, or only while separating).
-double TimeToCollision(const Eigen::Vector2d& rel, const Eigen::Vector2d& w, double reach) {
-  const double c = rel.squaredNorm() - reach * reach;
-  const double b = rel.dot(w);  // half of the quadratic's linear coefficient
-  if (c <= 0.0) return b < 0.0 ? 0.0 : std::numeric_limits<double>::infinity();
-  const double a = w.squaredNorm();
-  const double disc = b * b - a * c;
-  if (a <= 0.0 || b >= 0.0 || disc < 0.0) return std::numeric_limits<double>::infinity();
-  return (-b - std::sqrt(disc)) / a;
-}
-
-}  // namespace
 
 PolicyDecision ConsensusPolicy::Decide(const PolicyInput& /*input*/, core::math::Rng& /*rng*/) {
   return {};
@@ -39,7 +26,7 @@ PolicyDecision ScriptedPolicy::Decide(const PolicyInput& input, core::math::Rng&
     for (const cf::BodyState& b : input.snapshot.bodies) {
       if (b.id == input.robot_id) continue;
       const double reach = self.radius_m + b.radius_m + config.margin_m;
-      t_c = std::min(t_c, TimeToCollision(b.p_m - self.p_m, b.v_mps - v, reach));
+      t_c = std::min(t_c, cc::TimeToCollision(b.p_m - self.p_m, b.v_mps - v, reach));
     }
     return t_c <= config.horizon_s ? t_c : std::numeric_limits<double>::infinity();
   };

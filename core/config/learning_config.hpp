@@ -44,6 +44,18 @@ struct ThreatGateConfig {
   bool operator==(const ThreatGateConfig&) const = default;
 };
 
+/// The safety shield of the learned policy (core/formation/safety_shield.hpp): an action whose
+/// command, the other bodies keeping their velocities, would bring the robot within margin_m of
+/// clearance of some body within horizon_s is vetoed, and the best-valued action that would not
+/// is taken instead. Off by default. A checkpoint records the shield it was trained with
+/// (learner/checkpoint.hpp) and is evaluated with it.
+struct SafetyShieldConfig {
+  bool enabled{false};
+  double horizon_s{1.0};  ///< look-ahead of the predicted collision [s]
+  double margin_m{0.05};  ///< clearance wanted beyond the sum of the radii [m]
+  bool operator==(const SafetyShieldConfig&) const = default;
+};
+
 struct LearningConfig {
   LearningMode mode{LearningMode::kSync};
   ModelSharing sharing{ModelSharing::kShared};
@@ -80,6 +92,8 @@ struct LearningConfig {
   double proximity_margin_m{0.3};
   // When the learned correction applies at all.
   ThreatGateConfig threat_gate;
+  // Which of the model's actions may be taken.
+  SafetyShieldConfig safety_shield;
   // Exploration.
   double ids_lambda{0.1};
   double ids_intrinsic_floor{0.25};

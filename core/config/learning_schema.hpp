@@ -34,6 +34,17 @@ void VisitFields(S& g, V& v) {
                                "within margin_m, not for its closest approach"));
 }
 
+template <ConfigOf<SafetyShieldConfig> S, typename V>
+void VisitFields(S& g, V& v) {
+  v.Field(g.enabled, Plain("enabled",
+                           "veto the model's actions predicted to collide within horizon_s and "
+                           "take the best-valued one that is not"));
+  v.Field(g.horizon_s, {"horizon_s", "s", Positive(1e6),
+                        "safety shield: look-ahead of the predicted collision"});
+  v.Field(g.margin_m, {"margin_m", "m", Closed(0, 1e3),
+                       "safety shield: clearance wanted beyond the sum of the radii"});
+}
+
 template <ConfigOf<LearningConfig> S, typename V>
 void VisitFields(S& l, V& v) {
   v.Enum(l.mode,
@@ -100,6 +111,9 @@ void VisitFields(S& l, V& v) {
   v.Struct(l.threat_gate, Plain("threat_gate",
                                 "when the learned correction applies (core/formation/threat_gate"
                                 ".hpp); off by default"));
+  v.Struct(l.safety_shield, Plain("safety_shield",
+                                  "which of the model's actions may be taken "
+                                  "(core/formation/safety_shield.hpp); off by default"));
   v.Field(l.ids_lambda, {"ids_lambda", "", Closed(0, 1e6), "IDS confidence width, Eq. 10"});
   v.Field(l.ids_intrinsic_floor, {"ids_intrinsic_floor", "", Closed(1e-9, 1e6),
                                   "floor of the Eq. 12 intrinsic variance (Nikolov et al.: 0.25)"});

@@ -131,6 +131,15 @@ QTrainStats QLearner::Train(int steps, math::Rng& rng) {
 
 const QPolicySnapshot& QLearner::Publish() {
   target_.MutableNet().MutableParams() = online_.Net().Params();
+  return PublishTarget();
+}
+
+const QPolicySnapshot& QLearner::PublishNetwork(const math::MlpParams& network) {
+  target_.MutableNet().Import(network);
+  return PublishTarget();
+}
+
+const QPolicySnapshot& QLearner::PublishTarget() {
   if (config_.bayesian) RefitPosteriors();
   ++latest_.version;
   latest_.transitions = replay_.TotalAdded();

@@ -87,6 +87,12 @@ class QLearner {
   /// theta^- <- theta, posterior refit, version + 1 (file comment). Returns the new snapshot.
   const QPolicySnapshot& Publish();
 
+  /// Publishes `network` in place of theta: theta^- <- network, posterior refit on its features,
+  /// version + 1, as Publish() does with theta. The online network, the optimiser and the replay
+  /// buffer are unchanged. For a weight average of earlier snapshots (core/math/param_average.hpp;
+  /// learner/checkpoint_average.hpp). Throws std::invalid_argument if network's shape differs.
+  const QPolicySnapshot& PublishNetwork(const math::MlpParams& network);
+
   /// The last published snapshot.
   const QPolicySnapshot& Latest() const { return latest_; }
 
@@ -103,6 +109,8 @@ class QLearner {
   void Restore(const QLearnerState& state);
 
  private:
+  // The tail of Publish and PublishNetwork once theta^- is set: refit, version + 1, snapshot.
+  const QPolicySnapshot& PublishTarget();
   void RefitPosteriors();
   // gamma^steps of a stored transition, 0 if terminal.
   double BootstrapDiscount(int slot) const;

@@ -9,6 +9,7 @@
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
 #include "learner/checkpoint.hpp"
+#include "learner/checkpoint_average.hpp"
 
 namespace swarm::learner {
 namespace {
@@ -260,17 +261,124 @@ TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
               gated.learning.threat_gate);
   // Evaluation: a config without a gate takes the checkpoint's (on or off).
   core::config::RunConfig eval = plain;
-  AdoptThreatGate(g.header, &eval, "g");
+  AdoptTrainedFilters(g.header, &eval, "g");
   EXPECT_TRUE(eval.learning.threat_gate == gated.learning.threat_gate);
   eval = plain;
-  AdoptThreatGate(p.header, &eval, "p");
+  AdoptTrainedFilters(p.header, &eval, "p");
   EXPECT_FALSE(eval.learning.threat_gate.enabled);
   // A gate the config asks for is kept on an ungated checkpoint, refused against another gate.
   eval = gated;
-  AdoptThreatGate(p.header, &eval, "p");
+  AdoptTrainedFilters(p.header, &eval, "p");
   EXPECT_TRUE(eval.learning.threat_gate == gated.learning.threat_gate);
   eval.learning.threat_gate.margin_m = 0.3;
-  EXPECT_THROW(AdoptThreatGate(g.header, &eval, "g"), CheckpointError);
+  EXPECT_THROW(AdoptTrainedFilters(g.header, &eval, "g"), CheckpointError);
+  fs::remove_all(dir);
+}
+
+TEST(CheckpointTest, RecordsTheSafetyShieldAndEvaluationAdoptsIt) {
+  const core::config::RunConfig plain = SmallRun();
+  core::config::RunConfig shielded = plain;
+  shielded.learning.safety_shield = {true, 1.25, 0.07};
+  core::config::RunConfig both = shielded;
+  both.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
+  const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_shield_test";
+  fs::remove_all(dir);
+  auto format_of = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes(12, '\0');
+    in.read(bytes.data(), 12);
+    return static_cast<int>(static_cast<unsigned char>(bytes[8]));
+  };
+  // The shield alone, and with the gate: format 3, both kinds read back with what was written.
+  for (const core::config::RunConfig* c : {&shielded, &both}) {
+    const fs::path run = dir / (c == &both ? "both" : "shielded");
+    WriteRunCheckpoints(run, *c, Learner(*c));
+    EXPECT_EQ(format_of(PolicyCheckpointPath(run)), 3);
+    for (const CheckpointHeader& h : {ReadPolicyCheckpoint(PolicyCheckpointPath(run)).header,
+                                      ReadTrainingCheckpoint(TrainingCheckpointPath(run)).header}) {
+      EXPECT_TRUE(h.safety_shield == c->learning.safety_shield);
+      EXPECT_TRUE(h.threat_gate == c->learning.threat_gate);
+    }
+  }
+  // Without it (format 1) the header reads as no shield.
+  WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
+  const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
+  EXPECT_FALSE(p.header.safety_shield.enabled);
+  // Evaluation adopts the checkpoint's shield, keeps one the config asks for on an unshielded
+  // checkpoint, and refuses a different one, naming both.
+  const PolicyCheckpoint s = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "shielded"));
+  core::config::RunConfig eval = plain;
+  AdoptTrainedFilters(s.header, &eval, "s");
+  EXPECT_TRUE(eval.learning.safety_shield == shielded.learning.safety_shield);
+  eval = shielded;
+  AdoptTrainedFilters(p.header, &eval, "p");
+  EXPECT_TRUE(eval.learning.safety_shield == shielded.learning.safety_shield);
+  eval.learning.safety_shield.horizon_s = 2.0;
+  try {
+    AdoptTrainedFilters(s.header, &eval, "s.ckpt");
+    ADD_FAILURE() << "a different shield was accepted";
+  } catch (const CheckpointError& e) {
+    EXPECT_NE(std::string(e.what()).find("horizon 1.25 s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("learning.safety_shield gives"), std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CheckpointAverageTest, AveragesTheWeightsAndRefitsThePosteriorsOnTheRunsReplay) {
+  const core::config::RunConfig c = SmallRun();
+  Learner learner(c);
+  const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_average_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Versions 1 and 2 are published after episodes 1 and 3; a copy of the policy checkpoint is
+  // kept after each, as a run's checkpoints would be.
+  std::vector<fs::path> files;
+  bool published = false;
+  for (int e = 0; e < 4; ++e) {
+    learner.Receive(Batch(c, 0, e, 0, true, 7));
+    learner.Receive(Batch(c, 1, e, 0, true, 7));
+    learner.ProcessCompleteEpisodes(&published);
+    if (e % 2 == 1) {
+      WriteRunCheckpoints(dir / "run", c, learner);
+      files.push_back(dir / ("part" + std::to_string(e) + ".ckpt"));
+      fs::copy_file(PolicyCheckpointPath(dir / "run"), files.back());
+    }
+  }
+  const TrainingCheckpoint run = ReadTrainingCheckpoint(TrainingCheckpointPath(dir / "run"));
+  const std::vector<PolicyCheckpoint> parts = {ReadPolicyCheckpoint(files[0]),
+                                               ReadPolicyCheckpoint(files[1])};
+  ASSERT_EQ(parts[1].models[0].version, 2u);
+  const PolicyCheckpoint mean = AverageCheckpoints(c, run, parts, files);
+  EXPECT_TRUE(mean.header == run.header);
+  ASSERT_EQ(mean.models.size(), 1u);
+  const core::learning::QPolicySnapshot& m = mean.models[0];
+  EXPECT_EQ(m.version, 3u);  // one after the run's last
+  const std::vector<float>& a = parts[0].models[0].network.values;
+  const std::vector<float>& b = parts[1].models[0].network.values;
+  ASSERT_EQ(m.network.values.size(), a.size());
+  for (std::size_t i : {std::size_t{0}, a.size() / 2, a.size() - 1}) {
+    EXPECT_EQ(m.network.values[i], static_cast<float>((double{a[i]} + double{b[i]}) / 2.0));
+  }
+  // The posteriors are refit on the averaged network's features: not the last part's.
+  EXPECT_NE(m.posteriors[3].phi_y, parts[1].models[0].posteriors[3].phi_y);
+  // The average of the one checkpoint the run has just published is that checkpoint again: its
+  // network, and the posteriors that publication refit on the same replay.
+  const PolicyCheckpoint same = AverageCheckpoints(c, run, {parts[1]}, {files[1]});
+  EXPECT_EQ(same.models[0].network.values, b);
+  for (std::size_t k = 0; k < parts[1].models[0].posteriors.size(); ++k) {
+    EXPECT_EQ(same.models[0].posteriors[k].phi_y, parts[1].models[0].posteriors[k].phi_y);
+    EXPECT_EQ(same.models[0].posteriors[k].precision_cholesky,
+              parts[1].models[0].posteriors[k].precision_cholesky);
+  }
+  // Refusals: nothing to average, a part of another run, a config the run does not fit.
+  EXPECT_THROW(AverageCheckpoints(c, run, {}, {}), CheckpointError);
+  PolicyCheckpoint foreign = parts[0];
+  foreign.header.seed = 99;
+  EXPECT_THROW(AverageCheckpoints(c, run, {foreign}, {"foreign.ckpt"}), CheckpointError);
+  core::config::RunConfig other = c;
+  other.learning.observation_bodies = 2;
+  EXPECT_THROW(AverageCheckpoints(other, run, parts, files), CheckpointError);
   fs::remove_all(dir);
 }
 

@@ -9,6 +9,7 @@
 #include "core/formation/action_set.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
+#include "core/formation/safety_shield.hpp"
 #include "core/learning/q_learner.hpp"
 #include "robot_agent/experience_outbox.hpp"
 #include "robot_agent/robot_agent.hpp"
@@ -151,6 +152,49 @@ TEST(LearnedPolicyTest, ThreatGateLeavesSafeStepsToConsensusAndRecordsThem) {
   EXPECT_EQ(zero.v_mps, 0.0);
   EXPECT_EQ(zero.dpsi_rad, 0.0);
   EXPECT_TRUE(std::isnan(first[2].zeta));
+}
+
+TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
+  // Robot 0 heading +x, a 0.7 m margin (reach 0.9 m) and an unbounded horizon, in two scenes
+  // taken in turn. Ahead: the obstacle stands 1 m ahead on the robot's line, so every command
+  // that moves the robot passes within reach of it (the largest turn, 0.2 pi, leaves it
+  // 1 m x sin(0.63) = 0.59 m off the path) and only stopping is safe. Behind: it comes from 1 m
+  // behind at 0.45 m/s, so stopping or driving slower is caught and only full speed is safe.
+  // No action is safe in both, so the model's choices cannot all be. Frozen policies, one model:
+  // the shielded one must take the unshielded one's choice whenever that is safe, and a safe
+  // action otherwise.
+  core::config::RunConfig off = TwoRobots();
+  core::config::RunConfig on = off;
+  on.learning.safety_shield = {true, 1e6, 0.7};
+  auto scene = [](int tick) {
+    cf::WorldSnapshot s = Snap(0, tick, -0.01, false, false);
+    const bool ahead = tick % 2 == 1;
+    s.bodies[2].p_m = s.bodies[0].p_m + Eigen::Vector2d(ahead ? 1.0 : -1.0, 0.0);
+    s.bodies[2].v_mps = Eigen::Vector2d(ahead ? 0.0 : 0.45, 0.0);
+    return s;
+  };
+  RobotAgent plain(off.scenario, 0, MakePolicy(off.run.policy, off, true), 1);
+  RobotAgent shielded(on.scenario, 0, MakePolicy(on.run.policy, on, true), 1);
+  plain.Learned()->Install(Model(off));
+  shielded.Learned()->Install(Model(off));
+  std::uint64_t unsafe_choices = 0;
+  for (int tick = 1; tick <= 12; ++tick) {
+    const cf::WorldSnapshot s = scene(tick);
+    const cf::Command a = plain.Act(s, {});
+    const cf::Command b = shielded.Act(s, {});
+    auto collision_time = [&](const cf::Command& c) {
+      return cf::PredictedCollisionTime(s, 0, {c.speed_mps, c.heading_change_rad}, 0.7);
+    };
+    EXPECT_TRUE(std::isinf(collision_time(b))) << "tick " << tick;
+    if (std::isinf(collision_time(a))) {
+      EXPECT_EQ(b.action_index, a.action_index) << "tick " << tick;
+    } else {
+      ++unsafe_choices;
+    }
+  }
+  EXPECT_GT(unsafe_choices, 0u);
+  EXPECT_EQ(shielded.Learned()->Stats().shield_vetoes, unsafe_choices);
+  EXPECT_EQ(plain.Learned()->Stats().shield_vetoes, 0u);
 }
 
 TEST(LearnedPolicyTest, ThreatGateNeedsTheZeroCorrection) {

@@ -283,8 +283,9 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
   // The root, scenario and its 6 sub-mappings, a formation, a robot, obstacles, a mix entry, a
-  // box, run, learning and its threat_gate, runtime, security, deployment, hosts and a host.
-  EXPECT_EQ(mappings, 21);
+  // box, run, learning and its threat_gate and safety_shield, runtime, security, deployment, hosts
+  // and a host.
+  EXPECT_EQ(mappings, 22);
 }
 
 }  // namespace
