@@ -2,12 +2,15 @@
 # Trains the shipped formation policy (models/bnl_ids_formation.ckpt, models/README.md) from scratch:
 # stage 1 plays episodes 0-3999 of configs/experiments/formation_learn.yaml; stage 2 puts
 # configs/experiments/formation_learn_stage2.yaml in place of the run's config.yaml and resumes the
-# same run (learner, replay buffer and optimiser as the checkpoint left them) to episode 4250.
+# same run (learner, replay buffer and optimiser as the checkpoint left them) to episode 4250;
+# stage 3 does the same with configs/experiments/formation_learn_stage3.yaml (safety shield on,
+# formation cost 0.1) to episode 6000, keeping the policy checkpoint at 5000, 5250, 5500, 5750 and
+# 6000 episodes; `swarm average` then writes their weight average, DIR/policy_average.ckpt.
 # Usage: tools/train_formation_policy.sh [--out DIR] [--transport inproc|dds]
 #   --out DIR        run folder (default runs/formation_policy; overwritten)
 #   --transport T    inproc (default, one process) or dds (world, 4 agents and the learner as
 #                    processes); both give the same bytes in sync mode
-# Prints the SHA-256 of DIR/checkpoints/policy.ckpt. Exit 2 on bad arguments.
+# Prints the SHA-256 of DIR/policy_average.ckpt. Exit 2 on bad arguments.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/runs/formation_policy
@@ -16,7 +19,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --transport) transport=${2:?--transport needs inproc or dds}; shift 2 ;;
-    -h|--help) sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_formation_policy: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -28,4 +31,13 @@ swarm=$root/build/bin/swarm
     --episodes 4000 --transport "$transport"
 cp "$root/configs/experiments/formation_learn_stage2.yaml" "$out/config.yaml"
 "$swarm" run --resume "$out" --episodes 4250 --transport "$transport"
-sha256sum "$out/checkpoints/policy.ckpt"
+cp "$root/configs/experiments/formation_learn_stage3.yaml" "$out/config.yaml"
+mkdir -p "$out/averaged"
+parts=()
+for episodes in 5000 5250 5500 5750 6000; do
+  "$swarm" run --resume "$out" --episodes "$episodes" --transport "$transport"
+  cp "$out/checkpoints/policy.ckpt" "$out/averaged/policy_$episodes.ckpt"
+  parts+=("$out/averaged/policy_$episodes.ckpt")
+done
+"$swarm" average "$out" "${parts[@]}" --out "$out/policy_average.ckpt" --force
+sha256sum "$out/policy_average.ckpt"

@@ -1,10 +1,12 @@
 // The learning loop over loopback DDS (issue 6): agents act with the learned policy and stream
 // experience, the learner trains and broadcasts versions, sync mode equals the in-process twin
 // byte for byte, a restarted agent or learner rejoins, checkpoints resume runs and evaluate
-// frozen policies, and bad checkpoints are refused before anything starts.
+// frozen policies, averaged checkpoints evaluate like any other, and bad checkpoints are
+// refused before anything starts.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -228,9 +230,62 @@ TEST(SwarmLearning, ShippedPolicyAvoidsTheObstaclesOnEveryPattern) {
                                    "--episodes", "20", "--seed", "1001", "--transport", "inproc"});
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const nlohmann::json m = ReadJson(out + "/metrics.json");
-    EXPECT_GE(m["success_rate"].get<double>(), 0.75) << pattern;
-    EXPECT_LE(m["collision_rate"].get<double>(), 0.25) << pattern;
+    EXPECT_GE(m["success_rate"].get<double>(), 0.85) << pattern;
+    EXPECT_LE(m["collision_rate"].get<double>(), 0.15) << pattern;
+    // The run adopted the safety shield the checkpoint was trained with (format 3).
+    EXPECT_NE(ReadFile(out + "/config.yaml").find("  safety_shield:\n    enabled: true\n"),
+              std::string::npos);
   }
+  fs::remove_all(dir);
+}
+
+TEST(SwarmLearning, AveragedCheckpointsOfAShieldedRunEvaluateWithTheShieldOrWithout) {
+  const std::string dir = MakeTempDir("learn-average");
+  const std::string config = LearningConfig(
+      dir, "bnl-ids", "  safety_shield: {enabled: true, horizon_s: 1.0, margin_m: 0.0}\n");
+  const std::string run = dir + "/run";
+  ASSERT_EQ(
+      Swarm({"run", config, "--out", run, "--episodes", "2", "--transport", "inproc"}).exit_code,
+      0);
+  fs::copy_file(run + "/checkpoints/policy.ckpt", dir + "/p2.ckpt");
+  ASSERT_EQ(Swarm({"run", "--resume", run, "--episodes", "4", "--transport", "inproc"}).exit_code,
+            0);
+  fs::copy_file(run + "/checkpoints/policy.ckpt", dir + "/p4.ckpt");
+  auto average = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {kSwarm, "average"});
+    return RunProcess(args, seconds(60));
+  };
+  const std::string avg = dir + "/avg.ckpt";
+  const ProcessResult ok = average({run, dir + "/p2.ckpt", dir + "/p4.ckpt", "--out", avg});
+  ASSERT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("the mean of 2 checkpoints"), std::string::npos) << ok.output;
+  // The average is a checkpoint of the run like any other: evaluation adopts its shield, and
+  // --no-shield turns it off.
+  for (const bool shield : {true, false}) {
+    std::vector<std::string> args = {"eval", kOpposite, "--checkpoint", avg, "--out",
+                                     dir + (shield ? "/eval" : "/eval_off"), "--episodes", "2",
+                                     "--seed", "1001", "--transport", "inproc"};
+    if (!shield) args.push_back("--no-shield");
+    const ProcessResult r = Swarm(args);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::string expect =
+        std::string("  safety_shield:\n    enabled: ") + (shield ? "true" : "false") + "\n";
+    EXPECT_NE(ReadFile(dir + (shield ? "/eval" : "/eval_off") + "/config.yaml").find(expect),
+              std::string::npos);
+  }
+  // Refusals, each exit 2 with one line: --out exists, a part that is no checkpoint, no run.
+  std::ofstream(dir + "/junk.ckpt") << "not a checkpoint";
+  const std::vector<std::vector<std::string>> bad = {
+      {run, dir + "/p2.ckpt", "--out", avg},
+      {run, dir + "/junk.ckpt", "--out", dir + "/x.ckpt"},
+      {dir + "/nowhere", dir + "/p2.ckpt", "--out", dir + "/y.ckpt"}};
+  for (const std::vector<std::string>& args : bad) {
+    const ProcessResult r = average(args);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  }
+  EXPECT_FALSE(fs::exists(dir + "/x.ckpt"));
+  EXPECT_FALSE(fs::exists(dir + "/y.ckpt"));
   fs::remove_all(dir);
 }
 
