@@ -56,6 +56,14 @@ cf::ExperienceBatch Batch(const core::config::RunConfig& c, int robot, int episo
   return b;
 }
 
+// The format version a checkpoint file was written in (the u32 after the 8-byte magic).
+int FileFormat(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes(12, '\0');
+  in.read(bytes.data(), 12);
+  return static_cast<int>(static_cast<unsigned char>(bytes[8]));
+}
+
 TEST(LearnerTest, ProcessesEpisodesInOrderOnlyWhenEveryRobotIsComplete) {
   const core::config::RunConfig c = SmallRun();
   Learner learner(c);
@@ -241,20 +249,14 @@ TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
   gated.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_gate_test";
   fs::remove_all(dir);
-  auto format_of = [](const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes(12, '\0');
-    in.read(bytes.data(), 12);
-    return static_cast<int>(static_cast<unsigned char>(bytes[8]));
-  };
   // Without the gate: format 1, as before the gate existed, read back as no gate.
   WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
-  EXPECT_EQ(format_of(PolicyCheckpointPath(dir / "plain")), 1);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "plain")), 1);
   const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
   EXPECT_FALSE(p.header.threat_gate.enabled);
   // With it: format 2, both checkpoints carry the gate.
   WriteRunCheckpoints(dir / "gated", gated, Learner(gated));
-  EXPECT_EQ(format_of(PolicyCheckpointPath(dir / "gated")), 2);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "gated")), 2);
   const PolicyCheckpoint g = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "gated"));
   EXPECT_TRUE(g.header.threat_gate == gated.learning.threat_gate);
   EXPECT_TRUE(ReadTrainingCheckpoint(TrainingCheckpointPath(dir / "gated")).header.threat_gate ==
@@ -283,17 +285,11 @@ TEST(CheckpointTest, RecordsTheSafetyShieldAndEvaluationAdoptsIt) {
   both.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_shield_test";
   fs::remove_all(dir);
-  auto format_of = [](const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes(12, '\0');
-    in.read(bytes.data(), 12);
-    return static_cast<int>(static_cast<unsigned char>(bytes[8]));
-  };
   // The shield alone, and with the gate: format 3, both kinds read back with what was written.
   for (const core::config::RunConfig* c : {&shielded, &both}) {
     const fs::path run = dir / (c == &both ? "both" : "shielded");
     WriteRunCheckpoints(run, *c, Learner(*c));
-    EXPECT_EQ(format_of(PolicyCheckpointPath(run)), 3);
+    EXPECT_EQ(FileFormat(PolicyCheckpointPath(run)), 3);
     for (const CheckpointHeader& h : {ReadPolicyCheckpoint(PolicyCheckpointPath(run)).header,
                                       ReadTrainingCheckpoint(TrainingCheckpointPath(run)).header}) {
       EXPECT_TRUE(h.safety_shield == c->learning.safety_shield);
