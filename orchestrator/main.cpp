@@ -173,6 +173,11 @@ int Average(const orch::RunOptions& o) {
               << " exists (--force replaces it)\n";
     return 2;
   }
+  const fs::path folder = fs::absolute(o.average_out).parent_path();
+  if (!fs::is_directory(folder)) {
+    std::cerr << "swarm average: --out: no folder " << folder.string() << "\n";
+    return 2;
+  }
   orch::RunFolderLock lock;
   lock.Take(o.run_dir, /*create=*/false);
   const swarm::core::config::RunConfig config = rf::LoadRunConfig(o.run_dir / "config.yaml");
@@ -184,7 +189,8 @@ int Average(const orch::RunOptions& o) {
       swarm::learner::AverageCheckpoints(config, run, parts, o.parts);
   swarm::learner::WritePolicyCheckpoint(o.average_out, mean);
   std::cout << "swarm: " << o.average_out.string() << ": the mean of " << parts.size()
-            << (parts.size() == 1 ? " checkpoint of " : " checkpoints of ") << o.run_dir.string() << " (episodes";
+            << (parts.size() == 1 ? " checkpoint of " : " checkpoints of ") << o.run_dir.string()
+            << " (episodes";
   for (const swarm::learner::PolicyCheckpoint& p : parts) std::cout << " " << p.header.episodes;
   std::cout << "), version " << mean.models.front().version << ", posteriors refit on the run's "
             << "replay after episode " << run.header.episodes << "\n";

@@ -278,7 +278,8 @@ TEST(SwarmLearning, AveragedCheckpointsOfAShieldedRunEvaluateWithTheShieldOrWith
   const std::vector<std::vector<std::string>> bad = {
       {run, dir + "/p2.ckpt", "--out", avg},
       {run, dir + "/junk.ckpt", "--out", dir + "/x.ckpt"},
-      {dir + "/nowhere", dir + "/p2.ckpt", "--out", dir + "/y.ckpt"}};
+      {dir + "/nowhere", dir + "/p2.ckpt", "--out", dir + "/y.ckpt"},
+      {run, dir + "/p2.ckpt", "--out", dir + "/no/such/folder/z.ckpt"}};
   for (const std::vector<std::string>& args : bad) {
     const ProcessResult r = average(args);
     EXPECT_EQ(r.exit_code, 2) << r.output;

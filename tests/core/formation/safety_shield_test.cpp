@@ -53,7 +53,8 @@ TEST(SafetyShieldTest, ReplacesACollidingChoiceByTheBestValuedSafeAction) {
   // (5), then the right turn (3).
   Eigen::VectorXd values(6);
   values << -0.9, -0.8, -0.7, -0.3, 0.0, -0.2;
-  const ShieldChoice c = ShieldAction(Shield(1.5), s, 0, Limits(), Straight(), Actions(), values, 4);
+  const ShieldChoice c =
+      ShieldAction(Shield(1.5), s, 0, Limits(), Straight(), Actions(), values, 4);
   EXPECT_TRUE(c.vetoed);
   EXPECT_EQ(c.action, 5);
   // A horizon shorter than the predicted collision keeps the choice.
@@ -78,7 +79,8 @@ TEST(SafetyShieldTest, WhenEveryActionCollidesTakesTheLatestCollision) {
   const WorldSnapshot s = Scene({0.35, 0.0}, {-1.0, 0.0});
   Eigen::VectorXd values = Eigen::VectorXd::Zero(6);
   values[4] = 1.0;
-  const ShieldChoice c = ShieldAction(Shield(2.0), s, 0, Limits(), Straight(), Actions(), values, 4);
+  const ShieldChoice c =
+      ShieldAction(Shield(2.0), s, 0, Limits(), Straight(), Actions(), values, 4);
   EXPECT_TRUE(c.vetoed);
   EXPECT_EQ(c.action, 0);
 }
