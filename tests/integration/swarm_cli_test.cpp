@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -28,13 +29,6 @@ const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kSmall =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_no_obstacles.yaml";
 const std::string kShipped = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";
-
-ProcessResult Swarm(const std::vector<std::string>& args) {
-  std::vector<std::string> argv = {kSwarm};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--progress", "off"});
-  return RunProcess(argv, seconds(60));
-}
 
 // The refusal contract: exit 2 and exactly one line that contains every one of `words`.
 void ExpectRefused(const ProcessResult& r, const std::vector<std::string>& words,

@@ -16,6 +16,7 @@
 
 #include "idl/cyclone_config.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 #include "run_equality.hpp"
 
 namespace swarm::integration {
@@ -38,13 +39,6 @@ std::string Config(const std::string& dir, const std::string& scenario, const st
 
 std::string Deployment(int k) {
   return "deployment:\n  robots_per_process: " + std::to_string(k) + "\n";
-}
-
-ProcessResult Swarm(const std::vector<std::string>& args, seconds timeout = seconds(180)) {
-  std::vector<std::string> argv = {kSwarm};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--progress", "off"});
-  return RunProcess(argv, timeout);
 }
 
 // The honest counters of a DDS run whose results are to equal the in-process run's.

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -59,13 +60,6 @@ std::vector<std::string> Column(const std::string& path, std::size_t col) {
     out.push_back(cell);
   }
   return out;
-}
-
-ProcessResult Swarm(const std::vector<std::string>& args, seconds timeout = seconds(180)) {
-  std::vector<std::string> argv = {kSwarm};
-  argv.insert(argv.end(), args.begin(), args.end());
-  argv.insert(argv.end(), {"--progress", "off"});
-  return RunProcess(argv, timeout);
 }
 
 TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
