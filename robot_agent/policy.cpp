@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/control/time_to_collision.hpp"
+#include "core/formation/safety_shield.hpp"
 
 namespace swarm::robot_agent {
 
@@ -21,13 +21,7 @@ PolicyDecision ScriptedPolicy::Decide(const PolicyInput& input, core::math::Rng&
 
   // Smallest time to collision over all other bodies if the robot drives command u.
   auto time_to_collision = [&](const cc::UnicycleCommand& u) {
-    const Eigen::Vector2d v = cc::HeadingVelocity(self.heading_rad + u.dpsi_rad, u.v_mps);
-    double t_c = std::numeric_limits<double>::infinity();
-    for (const cf::BodyState& b : input.snapshot.bodies) {
-      if (b.id == input.robot_id) continue;
-      const double reach = self.radius_m + b.radius_m + config.margin_m;
-      t_c = std::min(t_c, cc::TimeToCollision(b.p_m - self.p_m, b.v_mps - v, reach));
-    }
+    const double t_c = cf::PredictedCollisionTime(input.snapshot, self, u, config.margin_m);
     return t_c <= config.horizon_s ? t_c : std::numeric_limits<double>::infinity();
   };
   if (!std::isfinite(time_to_collision(input.consensus))) return {};

@@ -8,20 +8,15 @@
 
 namespace swarm::core::formation {
 
-double PredictedCollisionTime(const WorldSnapshot& snapshot, int robot_id,
+double PredictedCollisionTime(const WorldSnapshot& snapshot, const BodyState& self,
                               const control::UnicycleCommand& command, double margin_m) {
-  const auto self = std::find_if(snapshot.bodies.begin(), snapshot.bodies.end(),
-                                 [&](const BodyState& b) { return b.id == robot_id; });
-  if (self == snapshot.bodies.end()) {
-    throw std::invalid_argument("PredictedCollisionTime: robot is not a body of the snapshot");
-  }
   const Eigen::Vector2d v =
-      control::HeadingVelocity(self->heading_rad + command.dpsi_rad, command.v_mps);
+      control::HeadingVelocity(self.heading_rad + command.dpsi_rad, command.v_mps);
   double t = std::numeric_limits<double>::infinity();
   for (const BodyState& b : snapshot.bodies) {
-    if (b.id == robot_id) continue;
-    t = std::min(t, control::TimeToCollision(b.p_m - self->p_m, b.v_mps - v,
-                                             self->radius_m + b.radius_m + margin_m));
+    if (b.id == self.id) continue;
+    t = std::min(t, control::TimeToCollision(b.p_m - self.p_m, b.v_mps - v,
+                                             self.radius_m + b.radius_m + margin_m));
   }
   return t;
 }
@@ -34,9 +29,14 @@ ShieldChoice ShieldAction(const config::SafetyShieldConfig& shield, const WorldS
   if (values.size() != n) throw std::invalid_argument("ShieldAction: one value per action");
   if (chosen < 0 || chosen >= n) throw std::invalid_argument("ShieldAction: choice out of range");
   if (!shield.enabled) return {chosen, false};
+  const auto self = std::find_if(snapshot.bodies.begin(), snapshot.bodies.end(),
+                                 [&](const BodyState& b) { return b.id == robot_id; });
+  if (self == snapshot.bodies.end()) {
+    throw std::invalid_argument("ShieldAction: robot is not a body of the snapshot");
+  }
   auto collision_time = [&](int a) {
     return PredictedCollisionTime(
-        snapshot, robot_id, control::CombineCommands(limits, consensus, actions.Correction(a)),
+        snapshot, *self, control::CombineCommands(limits, consensus, actions.Correction(a)),
         shield.margin_m);
   };
   if (collision_time(chosen) >= shield.horizon_s) return {chosen, false};

@@ -24,10 +24,11 @@
 
 namespace swarm::core::formation {
 
-/// t_a of the file comment [s] for robot robot_id driving `command` (already combined and
-/// clamped); +infinity if no body ever comes within reach. Throws std::invalid_argument if
-/// robot_id is not a body of the snapshot.
-double PredictedCollisionTime(const WorldSnapshot& snapshot, int robot_id,
+/// t_a of the file comment [s] for body `self` of the snapshot driving `command` (already
+/// combined and clamped), against every other body (those whose id differs from self's);
+/// +infinity if none ever comes within reach. The scripted rule (robot_agent/policy.hpp) uses it
+/// too.
+double PredictedCollisionTime(const WorldSnapshot& snapshot, const BodyState& self,
                               const control::UnicycleCommand& command, double margin_m);
 
 struct ShieldChoice {
@@ -37,7 +38,8 @@ struct ShieldChoice {
 
 /// The action the shield lets robot robot_id take (file comment). values: the model's value of
 /// each action (|A| x 1), chosen: the model's choice. With the shield disabled: {chosen, false}.
-/// Throws std::invalid_argument if values has the wrong size or chosen is out of range.
+/// Throws std::invalid_argument if values has the wrong size, chosen is out of range, or robot_id
+/// is not a body of the snapshot.
 ShieldChoice ShieldAction(const config::SafetyShieldConfig& shield, const WorldSnapshot& snapshot,
                           int robot_id, const control::UnicycleLimits& limits,
                           const control::UnicycleCommand& consensus, const ActionSet& actions,

@@ -183,7 +183,8 @@ TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
     const cf::Command a = plain.Act(s, {});
     const cf::Command b = shielded.Act(s, {});
     auto collision_time = [&](const cf::Command& c) {
-      return cf::PredictedCollisionTime(s, 0, {c.speed_mps, c.heading_change_rad}, 0.7);
+      return cf::PredictedCollisionTime(s, s.bodies[0], {c.speed_mps, c.heading_change_rad},
+                                        0.7);
     };
     EXPECT_TRUE(std::isinf(collision_time(b))) << "tick " << tick;
     if (std::isinf(collision_time(a))) {

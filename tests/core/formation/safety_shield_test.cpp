@@ -40,11 +40,10 @@ TEST(SafetyShieldTest, PredictsTheCommandsCollisionTime) {
   // An obstacle standing 0.75 m ahead: reach 0.25 m, so driving straight at 0.5 m/s the gap
   // closes in 1 s; stopped, never.
   const WorldSnapshot s = Scene({0.75, 0.0}, {0.0, 0.0});
-  EXPECT_NEAR(PredictedCollisionTime(s, 0, {0.5, 0.0}, 0.05), 1.0, 1e-12);
-  EXPECT_TRUE(std::isinf(PredictedCollisionTime(s, 0, {0.0, 0.0}, 0.05)));
+  EXPECT_NEAR(PredictedCollisionTime(s, s.bodies[0], {0.5, 0.0}, 0.05), 1.0, 1e-12);
+  EXPECT_TRUE(std::isinf(PredictedCollisionTime(s, s.bodies[0], {0.0, 0.0}, 0.05)));
   // Turned by 0.5 rad first: the path passes 0.75 sin(0.5) = 0.36 m > 0.25 m from it.
-  EXPECT_TRUE(std::isinf(PredictedCollisionTime(s, 0, {0.5, 0.5}, 0.05)));
-  EXPECT_THROW(PredictedCollisionTime(s, 7, {0.5, 0.0}, 0.05), std::invalid_argument);
+  EXPECT_TRUE(std::isinf(PredictedCollisionTime(s, s.bodies[0], {0.5, 0.5}, 0.05)));
 }
 
 TEST(SafetyShieldTest, ReplacesACollidingChoiceByTheBestValuedSafeAction) {
@@ -85,13 +84,17 @@ TEST(SafetyShieldTest, WhenEveryActionCollidesTakesTheLatestCollision) {
   EXPECT_EQ(c.action, 0);
 }
 
-TEST(SafetyShieldTest, RejectsMismatchedValuesAndChoices) {
+TEST(SafetyShieldTest, RejectsMismatchedValuesChoicesAndRobots) {
   const WorldSnapshot s = Scene({3.0, 0.0}, {0.0, 0.0});
   EXPECT_THROW(ShieldAction(Shield(1.0), s, 0, Limits(), Straight(), Actions(),
                             Eigen::VectorXd::Zero(5), 0),
                std::invalid_argument);
   EXPECT_THROW(ShieldAction(Shield(1.0), s, 0, Limits(), Straight(), Actions(),
                             Eigen::VectorXd::Zero(6), 6),
+               std::invalid_argument);
+  // A robot that is not a body of the snapshot.
+  EXPECT_THROW(ShieldAction(Shield(1.0), s, 7, Limits(), Straight(), Actions(),
+                            Eigen::VectorXd::Zero(6), 0),
                std::invalid_argument);
 }
 
