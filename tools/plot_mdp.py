@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
 """Plots a `bnl-bench mdp` result folder: greedy evaluation return against environment steps and
-against training wall time (mean +- std over seeds, thin lines per seed).
+against training wall time (mean +- std over seeds, thin lines per seed), and, where the folder
+has an exploration.csv, what the exploration did per evaluation interval.
 
 Usage: /usr/bin/python3 tools/plot_mdp.py RUN_DIR [RUN_DIR ...] [--out FILE]
-With one folder the plot goes to RUN_DIR/plots/returns.png; with several (e.g. one per algorithm
-on the same env) they share the axes and --out names the file (default: returns.png)."""
+With one folder the plots go to RUN_DIR/plots/returns.png and RUN_DIR/plots/exploration.png; with
+several (e.g. one per algorithm on the same env) they share the axes and --out names the returns
+file (default: returns.png; the exploration plot goes beside it as exploration.png)."""
 import argparse
+import csv
+import math
 import os
+import statistics
 import sys
 
 from bench_run_folder import load_run
@@ -19,6 +24,69 @@ except ImportError:
     sys.exit("plot_mdp.py: matplotlib is missing; install python3-matplotlib and use /usr/bin/python3")
 
 
+EXPLORATION_PANELS = [
+    ("distinct_states_per_episode", "distinct states per episode", False),
+    ("non_greedy_share", "share of non-greedy decisions", False),
+    ("zeta2_p50", "median zeta² of the chosen action (Eq. 7)", True),
+    ("rho2_p50", "median rho² of the chosen action (Eq. 12)", True),
+    ("noise_variance_p50", "median b/(a-1) of the chosen action", True),
+    ("ratio_p50", "median IDS ratio of the chosen action", True),
+]
+
+
+def load_exploration(run_dir):
+    """{column: {step: [value per seed]}} of RUN_DIR/exploration.csv, or None without one."""
+    path = os.path.join(run_dir, "exploration.csv")
+    if not os.path.exists(path):
+        return None
+    table = {}
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            step = int(row["step"])
+            for key, value in row.items():
+                if key not in ("seed", "step"):
+                    table.setdefault(key, {}).setdefault(step, []).append(float(value))
+    return table
+
+
+def seed_mean(values):
+    finite = [v for v in values if not math.isnan(v)]
+    return statistics.fmean(finite) if finite else math.nan
+
+
+def plot_exploration(loaded, tables, out):
+    """One panel per EXPLORATION_PANELS entry: the mean over seeds per evaluation interval."""
+    fig, axes = plt.subplots(2, 3, figsize=(14, 7))
+    drawn = False
+    for (s, _), table in zip(loaded, tables):
+        if table is None:
+            continue
+        for ax, (column, title, log) in zip(axes.flat, EXPLORATION_PANELS):
+            points = sorted((step, seed_mean(v)) for step, v in table.get(column, {}).items())
+            points = [(x, y) for x, y in points if not math.isnan(y) and (y > 0 or not log)]
+            if points:
+                ax.plot(*zip(*points), marker=".", label=s["algo"])
+                drawn = True
+            ax.set_title(title, fontsize=9)
+            if log and points:
+                ax.set_yscale("log")
+    if not drawn:
+        plt.close(fig)
+        return None
+    s0 = loaded[0][0]
+    seeds = s0["seeds"]
+    fig.suptitle(f"{s0['env']}: exploration per evaluation interval "
+                 f"(mean over {seeds} seed{'s' if seeds != 1 else ''})")
+    for ax in axes.flat:
+        ax.set_xlabel("environment steps")
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("runs", nargs="+")
@@ -27,7 +95,7 @@ def main():
     loaded = [load_run(r, "plot_mdp.py") for r in a.runs]
     fig, (ax_steps, ax_time) = plt.subplots(1, 2, figsize=(11, 4))
     for s, d in loaded:
-        label = f"{s['algo']} ({s['seeds']} seeds)"
+        label = f"{s['algo']} ({s['seeds']} seed{'s' if s['seeds'] != 1 else ''})"
         lo = [m - e for m, e in zip(d["mean"], d["std"])]
         hi = [m + e for m, e in zip(d["mean"], d["std"])]
         line, = ax_steps.plot(d["step"], d["mean"], label=label)
@@ -39,7 +107,9 @@ def main():
                 ax_steps.plot(d["step"], y, color=line.get_color(), lw=0.6, alpha=0.5)
     s0 = loaded[0][0]
     noise = " with reward noise" if s0.get("config", {}).get("reward_noise") else ""
-    fig.suptitle(f"{s0['env']}{noise}: greedy evaluation return (mean ± std over seeds)")
+    seeds = s0["seeds"]
+    spread = "mean ± std over seeds" if seeds != 1 else "one seed"
+    fig.suptitle(f"{s0['env']}{noise}: greedy evaluation return ({spread})")
     threshold = s0.get("reward_threshold")
     for ax in (ax_steps, ax_time):
         if threshold is not None:
@@ -59,6 +129,11 @@ def main():
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(out)
+    tables = [load_exploration(r) for r in a.runs]
+    exploration = plot_exploration(loaded, tables,
+                                   os.path.join(os.path.dirname(out) or ".", "exploration.png"))
+    if exploration:
+        print(exploration)
 
 
 if __name__ == "__main__":

@@ -56,6 +56,13 @@ core::math::CategoricalSupport SupportFor(const std::string& env) {
   return s;
 }
 
+// A default for --help: "1", "0.1", "2e-03".
+std::string Number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 void CheckOptions(const MdpOptions& o) {
   if (!core::envs::MakeDiscreteEnv(o.env)) {
     throw UsageError("unknown env '" + o.env + "'; expected one of " +
@@ -76,9 +83,12 @@ void CheckOptions(const MdpOptions& o) {
   for (int h : o.hidden_sizes) {
     if (h < 1) throw UsageError("--hidden-sizes must be positive integers");
   }
-  for (double v : {o.lr, o.ids_lambda, o.prior_lambda, o.epsilon_anneal_fraction}) {
+  for (double v :
+       {o.lr, o.ids_lambda, o.ids_p, o.prior_lambda, o.epsilon_anneal_fraction, o.epsilon_end}) {
     if (!std::isfinite(v)) throw UsageError("hyperparameter overrides must be finite");
   }
+  if (o.ids_p == 0.0) throw UsageError("--ids-p must be > 0");
+  if (o.epsilon_end > 1.0) throw UsageError("--epsilon-end must be in [0, 1]");
 }
 
 learning::MdpAgentConfig MakeConfig(const MdpOptions& o, learning::MdpAlgorithm algo) {
@@ -101,10 +111,20 @@ learning::MdpAgentConfig MakeConfig(const MdpOptions& o, learning::MdpAlgorithm 
       lr0, lr0 * 1e-2, std::max<std::int64_t>(1, train_calls * base.train_steps)};
   learning::MdpInformationDirected ids;
   if (o.ids_lambda >= 0.0) ids.ids.lambda = o.ids_lambda;
-  base.exploration = ids;
+  if (o.ids_p > 0.0) ids.ids.regret_exponent = o.ids_p;
+  if (!o.ids_scale.empty()) ids.ids.scale = *core::math::PosteriorScaleFromName(o.ids_scale);
+  learning::MdpThompson ts;
+  if (o.ts_interval >= 0) ts.resample_interval = o.ts_interval;
+  if (!o.ts_scale.empty()) ts.scale = *core::math::PosteriorScaleFromName(o.ts_scale);
+  if (algo == learning::MdpAlgorithm::kBnlTs) {
+    base.exploration = ts;
+  } else {
+    base.exploration = ids;
+  }
   learning::MdpEpsilonGreedy eps;
   const double fraction = o.epsilon_anneal_fraction > 0.0 ? o.epsilon_anneal_fraction : 0.1;
   eps.anneal_transitions = std::max<std::int64_t>(1, static_cast<std::int64_t>(fraction * o.steps));
+  if (o.epsilon_end >= 0.0) eps.epsilon_end = o.epsilon_end;
   return learning::MakeMdpAgentConfig(algo, base, eps);
 }
 
@@ -163,6 +183,8 @@ nlohmann::json SharedSettings(const MdpOptions& o, const AgentConfig& c) {
                       {"target_update_interval", c.target_update_interval}};
   if (const auto* ids = std::get_if<learning::MdpInformationDirected>(&c.exploration)) {
     j["ids_lambda"] = ids->ids.lambda;
+    j["ids_regret_exponent"] = ids->ids.regret_exponent;
+    j["ids_scale"] = core::math::PosteriorScaleName(ids->ids.scale);
     j["ids_intrinsic_floor"] = ids->intrinsic_floor;
   }
   return j;
@@ -195,6 +217,7 @@ nlohmann::json Settings(const MdpOptions& o, const learning::MdpAgentConfig& c) 
   }
   if (const auto* ts = std::get_if<learning::MdpThompson>(&c.exploration)) {
     j["thompson_resample_interval"] = ts->resample_interval;
+    j["thompson_scale"] = core::math::PosteriorScaleName(ts->scale);
   }
   return j;
 }
@@ -269,10 +292,28 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
   cmd->add_option("--hidden-sizes", o->hidden_sizes,
                   "hidden layer widths, e.g. 64,64 (default: 64,64, paper §VII-B)")
       ->delimiter(',');
-  cmd->add_option("--ids-lambda", o->ids_lambda, "IDS confidence width, Eq. 10 (default 0.1)");
+  cmd->add_option("--ids-lambda", o->ids_lambda,
+                  "IDS confidence width, Eq. 10 (default " + Number(learning::kMdpIdsLambda) + ")");
+  cmd->add_option("--ids-p", o->ids_p,
+                  "IDS regret exponent p of Delta^p / I (default " +
+                      Number(learning::kMdpIdsRegretExponent) + ")");
+  cli::Choice(cmd->add_option("--ids-scale", o->ids_scale,
+                              "IDS epistemic variance: unit = phi' Sigma phi (Eq. 7), "
+                              "noise-scaled = times b/(a-1)"),
+              {"unit", "noise-scaled"},
+              std::string(core::math::PosteriorScaleName(learning::kMdpIdsScale)));
+  cmd->add_option("--ts-interval", o->ts_interval,
+                  "bnl-ts: decisions between posterior draws, 0 = once per episode (default " +
+                      std::to_string(learning::kMdpThompsonInterval) + ")");
+  cli::Choice(cmd->add_option("--ts-scale", o->ts_scale,
+                              "bnl-ts draws: unit = N(mu, Sigma), noise-scaled = sigma^2 ~ "
+                              "IG(a, b) too"),
+              {"unit", "noise-scaled"},
+              std::string(core::math::PosteriorScaleName(learning::kMdpThompsonScale)));
   cmd->add_option("--prior-lambda", o->prior_lambda, "posterior prior precision (default 1)");
   cmd->add_option("--epsilon-anneal-fraction", o->epsilon_anneal_fraction,
-                  "DQN: fraction of the run over which epsilon decays 1 -> 0.01 (default 0.1)");
+                  "DQN: fraction of the run over which epsilon decays 1 -> epsilon-end (default 0.1)");
+  cmd->add_option("--epsilon-end", o->epsilon_end, "DQN: final epsilon (default 0.01)");
   cmd->add_option("--heads", o->heads, "boot-dqn, boot-ids: bootstrapped Q-heads K (default 10)");
   cli::Choice(cmd->add_option("--boot-mask", o->boot_mask,
                               "boot-dqn, boot-ids: bootstrap mask, Bernoulli(0.5) or Poisson(1)"),
@@ -305,6 +346,9 @@ int RunAndReport(const MdpOptions& o, const Config& config, const nlohmann::json
   const nlohmann::json summary = Summary(o, runs, settings_json);
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");
+  std::vector<SeedExploration> exploration;
+  for (const MdpRun& r : runs) exploration.push_back({r.seed, r.exploration});
+  WriteExplorationCsv(exploration, fs::path(o.out) / "exploration.csv");
   PlotRun("plot_mdp.py", fs::path(o.out));
   std::printf("%-8s %s seeds=%d steps=%d final return %.1f +- %.1f, solved %d/%d, %.0f steps/s\n",
               o.algo.c_str(), o.env.c_str(), o.seeds, o.steps, summary["final_mean"].get<double>(),

@@ -34,8 +34,13 @@ struct MdpOptions {
   int n_step{-1};
   std::vector<int> hidden_sizes;
   double ids_lambda{-1.0};
+  double ids_p{-1.0};          ///< IDS regret exponent p
+  std::string ids_scale;       ///< "unit" | "noise-scaled" (empty: the default)
+  int ts_interval{-1};         ///< BNL-TS: decisions between draws (0: once per episode)
+  std::string ts_scale;        ///< BNL-TS draws: "unit" | "noise-scaled"
   double prior_lambda{-1.0};
   double epsilon_anneal_fraction{-1.0};
+  double epsilon_end{-1.0};
   int heads{-1};                        ///< Bootstrapped DQN / IDS: K (default 10)
   std::string boot_mask{"bernoulli"};  ///< bernoulli (p = 0.5) | poisson
 };

@@ -1,7 +1,9 @@
 #include "bench/bnl_bench/mdp_run.hpp"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
+#include <variant>
 
 #include "core/envs/discrete_env.hpp"
 #include "core/envs/reward_noise.hpp"
@@ -14,6 +16,7 @@ namespace {
 namespace envs = core::envs;
 namespace learning = core::learning;
 using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Stream ids under the run's master seed.
 enum Stream : std::uint64_t {
@@ -67,6 +70,20 @@ double Evaluate(const learning::BootstrappedMdpAgent& agent, const std::string& 
       env_name, episodes, seed);
 }
 
+// The chosen action's statistics at the agent's last decision (exploration_log.hpp).
+learning::DecisionRecord LastDecision(const learning::MdpAgent& agent) {
+  return agent.Actor().LastRecord();
+}
+
+learning::DecisionRecord LastDecision(const learning::BootstrappedMdpAgent& agent, int chosen) {
+  const learning::DecisionWorkspace& ws = agent.LastDecision();
+  const bool ids =
+      std::holds_alternative<learning::MdpInformationDirected>(agent.Config().exploration);
+  const auto a = static_cast<Eigen::Index>(chosen);
+  return {chosen != agent.LastGreedy(), ids ? ws.zeta2[a] : kNaN, ids ? ws.sigma2[a] : kNaN, kNaN,
+          ids ? agent.LastRatio() : kNaN};
+}
+
 // The training loop shared by both agent families.
 template <typename Agent, typename Config>
 MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t seed,
@@ -87,8 +104,15 @@ MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t
   Eigen::VectorXf obs = envs::Reset(env, reset_rng);
   agent.StartEpisode(action_rng);
   learning::Transition t;
+  learning::ExplorationLog exploration;
   for (int step = 1; step <= settings.steps; ++step) {
+    exploration.Visit(envs::DiscreteStateKey(env));
     const int action = agent.Act(obs, action_rng);
+    if constexpr (std::is_same_v<Agent, learning::MdpAgent>) {
+      exploration.Decision(LastDecision(agent));
+    } else {
+      exploration.Decision(LastDecision(agent, action));
+    }
     const envs::EnvStep s = envs::Step(env, action);
     t.obs = obs;
     t.action = action;
@@ -100,6 +124,7 @@ MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t
     agent.Observe(t, minibatch_rng);
     if (s.terminated || s.truncated) {
       agent.EndEpisode();
+      exploration.EndEpisode();
       ++run.training_episodes;
       obs = envs::Reset(env, reset_rng);
       agent.StartEpisode(action_rng);
@@ -111,6 +136,7 @@ MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t
       train_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       const double ret = Evaluate(agent, settings.env, settings.eval_episodes, seed);
       run.evals.push_back({step, train_seconds, ret});
+      run.exploration.push_back(exploration.Close(step));
       if (run.first_solved_step < 0 && ret >= threshold) run.first_solved_step = step;
       started = Clock::now();
     }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/bnl_bench/eval_curve.hpp"
+#include "bench/bnl_bench/exploration_csv.hpp"
 #include "core/learning/bootstrapped_mdp_agent.hpp"
 #include "core/learning/mdp_agent.hpp"
 
@@ -23,6 +24,8 @@ struct MdpRunSettings {
 struct MdpRun {
   std::uint64_t seed{0};
   std::vector<EvalPoint> evals;  ///< in step order; the last one is at `steps`
+  /// What the exploration did between evaluations: one interval per EvalPoint, same steps.
+  std::vector<core::learning::ExplorationInterval> exploration;
   int training_episodes{0};
   double train_seconds{0.0};
   int nonfinite_steps{0};

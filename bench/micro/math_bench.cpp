@@ -51,7 +51,7 @@ void BM_BlrPredict(benchmark::State& state) {
   for (auto _ : state) {
     double mean = 0.0;
     double zeta2 = 0.0;
-    f.model.PredictScaled(f.phi.col(k), &mean, &zeta2, &ws);
+    f.model.Predict(f.phi.col(k), PosteriorScale::kNoiseScaled, &mean, &zeta2, &ws);
     benchmark::DoNotOptimize(mean);
     benchmark::DoNotOptimize(zeta2);
     k = (k + 1) % kFeaturePool;

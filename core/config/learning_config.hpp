@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "core/config/config_issue.hpp"
+#include "core/learning/mdp_exploration_defaults.hpp"
+#include "core/math/bayes_linreg.hpp"
 
 namespace swarm::core::config {
 
@@ -94,10 +96,13 @@ struct LearningConfig {
   ThreatGateConfig threat_gate;
   // Which of the model's actions may be taken.
   SafetyShieldConfig safety_shield;
-  // Exploration.
-  double ids_lambda{0.1};
+  // Exploration (the MDP defaults of core/learning/mdp_exploration_defaults.hpp).
+  double ids_lambda{learning::kMdpIdsLambda};
+  double ids_regret_exponent{learning::kMdpIdsRegretExponent};
+  math::PosteriorScale ids_scale{learning::kMdpIdsScale};
   double ids_intrinsic_floor{0.25};
-  int thompson_resample_interval{0};
+  int thompson_resample_interval{learning::kMdpThompsonInterval};
+  math::PosteriorScale thompson_scale{learning::kMdpThompsonScale};
   double epsilon_start{1.0};
   double epsilon_end{0.05};
   std::int64_t epsilon_anneal_transitions{50000};

@@ -13,6 +13,10 @@ namespace swarm::core::config {
 inline constexpr LearningMode kLearningModes[] = {LearningMode::kSync, LearningMode::kAsync};
 inline constexpr EnumSpec<LearningMode> kLearningModeSpec{LearningModeFromName, LearningModeName,
                                                           kLearningModes};
+inline constexpr math::PosteriorScale kPosteriorScales[] = {math::PosteriorScale::kUnit,
+                                                           math::PosteriorScale::kNoiseScaled};
+inline constexpr EnumSpec<math::PosteriorScale> kPosteriorScaleSpec{
+    math::PosteriorScaleFromName, math::PosteriorScaleName, kPosteriorScales};
 inline constexpr ModelSharing kModelSharings[] = {ModelSharing::kShared, ModelSharing::kPerRobot};
 inline constexpr EnumSpec<ModelSharing> kModelSharingSpec{ModelSharingFromName, ModelSharingName,
                                                           kModelSharings};
@@ -115,10 +119,21 @@ void VisitFields(S& l, V& v) {
                                   "which of the model's actions may be taken "
                                   "(core/formation/safety_shield.hpp); off by default"));
   v.Field(l.ids_lambda, {"ids_lambda", "", Closed(0, 1e6), "IDS confidence width, Eq. 10"});
+  v.Field(l.ids_regret_exponent, {"ids_regret_exponent", "", Closed(1e-3, 10),
+                                  "IDS: p of the ratio Delta^p / I (Eq. 9-11)"});
+  v.Enum(l.ids_scale,
+         Plain("ids_scale",
+               "IDS epistemic variance: unit = phi' Sigma phi (Eq. 7), noise-scaled = times "
+               "b/(a-1) (the bandit's)"),
+         kPosteriorScaleSpec);
   v.Field(l.ids_intrinsic_floor, {"ids_intrinsic_floor", "", Closed(1e-9, 1e6),
                                   "floor of the Eq. 12 intrinsic variance (Nikolov et al.: 0.25)"});
   v.Field(l.thompson_resample_interval, {"thompson_resample_interval", "decisions", Closed(0, 1e9),
                                          "BNL-TS weight redraws (0: once per episode)"});
+  v.Enum(l.thompson_scale,
+         Plain("thompson_scale",
+               "BNL-TS draws: unit = w ~ N(mu, Sigma), noise-scaled = also sigma^2 ~ IG(a, b)"),
+         kPosteriorScaleSpec);
   v.Field(l.epsilon_start,
           {"epsilon_start", "", Closed(0, 1), "DQN: initial exploration probability"});
   v.Field(l.epsilon_end, {"epsilon_end", "", Closed(0, 1), "DQN: final exploration probability"});

@@ -76,6 +76,19 @@ Eigen::VectorXd StateVector(const DiscreteEnv& env) {
   return std::visit([](const auto& e) { return e.StateVector(); }, env);
 }
 
+std::optional<std::uint64_t> DiscreteStateKey(const DiscreteEnv& env) {
+  const auto* door_key = std::get_if<DoorKey>(&env);
+  if (door_key == nullptr) return std::nullopt;
+  // Every field but the last (step_count) is a small non-negative integer or -1 (the key's cell
+  // while carried): 5 bits each (grids up to 16 x 16 + 1) pack 9 fields into 45 bits.
+  const Eigen::VectorXd v = door_key->StateVector();
+  std::uint64_t key = 0;
+  for (Eigen::Index i = 0; i + 1 < v.size(); ++i) {
+    key = (key << 5) | static_cast<std::uint64_t>(static_cast<int>(v[i]) + 1);
+  }
+  return key;
+}
+
 void SetStateVector(DiscreteEnv& env, const Eigen::Ref<const Eigen::VectorXd>& v) {
   std::visit([&](auto& e) { e.SetStateVector(v); }, env);
 }

@@ -5,6 +5,7 @@
 /// DoorKey under its ids MiniGrid-DoorKey-{5x5,6x6,8x8,16x16}-v0 and the short names
 /// DoorKey-5x5, DoorKey-6x6, DoorKey-8x8, DoorKey-16x16.
 
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -41,6 +42,10 @@ EnvStep Step(DiscreteEnv& env, int action);
 std::span<const std::string_view> StateFields(const DiscreteEnv& env);
 /// The full state (StateFields(env).size() x 1).
 Eigen::VectorXd StateVector(const DiscreteEnv& env);
+/// A key of the env's discrete state where it has one (DoorKey: layout, door, key, carrying and
+/// agent pose, everything but step_count; two states have the same key iff they are equal), for
+/// counting the distinct states an episode visits. nullopt for the continuous-state envs.
+std::optional<std::uint64_t> DiscreteStateKey(const DiscreteEnv& env);
 /// Sets the full state and restarts the time limit (DoorKey: the limit counts from the state's
 /// step_count); v must have StateFields(env).size() entries and be a valid state of the env
 /// (std::invalid_argument otherwise).

@@ -42,11 +42,13 @@ learning::MdpExploration MakeExploration(config::PolicyKind kind, const config::
     case config::PolicyKind::kBnlIds: {
       learning::MdpInformationDirected ids;
       ids.ids.lambda = l.ids_lambda;
+      ids.ids.regret_exponent = l.ids_regret_exponent;
+      ids.ids.scale = l.ids_scale;
       ids.intrinsic_floor = l.ids_intrinsic_floor;
       return ids;
     }
     case config::PolicyKind::kBnlTs:
-      return learning::MdpThompson{l.thompson_resample_interval};
+      return learning::MdpThompson{l.thompson_resample_interval, l.thompson_scale};
     default:
       return learning::MdpEpsilonGreedy{l.epsilon_start, l.epsilon_end,
                                         l.epsilon_anneal_transitions};

@@ -77,14 +77,14 @@ BootstrappedMdpAgentConfig MakeBootstrappedMdpAgentConfig(MdpAlgorithm algorithm
 int BootstrappedIdsDecide(const MdpInformationDirected& rule,
                           const Eigen::Ref<const Eigen::MatrixXf>& values,
                           const Eigen::Ref<const Eigen::VectorXd>& distribution_variance,
-                          DecisionWorkspace* ws) {
+                          DecisionWorkspace* ws, double* ratio) {
   if (values.rows() != distribution_variance.size()) {
     throw std::invalid_argument(
         "BootstrappedIdsDecide: head values and return variances differ in |A|");
   }
   EnsembleStatistics(values, &ws->mean, &ws->zeta2);
   IntrinsicVariance(distribution_variance, ws->zeta2, rule.intrinsic_floor, &ws->sigma2);  // Eq. 12
-  return IdsDecide(rule.ids, ws->mean, ws->zeta2, ws->sigma2);  // Eq. 9-11
+  return IdsDecide(rule.ids, ws->mean, ws->zeta2, ws->sigma2, ratio);  // Eq. 9-11
 }
 
 int EnsembleGreedyAction(const BootstrappedQNetwork& network,
@@ -123,8 +123,14 @@ int BootstrappedMdpAgent::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math
       distribution_variance_[a] =
           math::CategoricalVariance(network.Support(), network.Probs(forward_, a, 0));
     }
-    return BootstrappedIdsDecide(*ids, head_values_, distribution_variance_, &ws_);
+    const int chosen =
+        BootstrappedIdsDecide(*ids, head_values_, distribution_variance_, &ws_, &last_ratio_);
+    last_greedy_ = Argmax(ws_.mean);  // the ensemble mean
+    return chosen;
   }
+  ws_.mean.setZero(network.NumActions());
+  for (int k = 0; k < network.NumHeads(); ++k) ws_.mean += forward_.HeadValues(k, 0).cast<double>();
+  last_greedy_ = Argmax(ws_.mean);  // ties and scale as EnsembleGreedyAction's
   ws_.value = forward_.HeadValues(acting_head_, 0).cast<double>();
   return Argmax(ws_.value);
 }

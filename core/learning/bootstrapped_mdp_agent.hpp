@@ -64,11 +64,11 @@ BootstrappedMdpAgentConfig MakeBootstrappedMdpAgentConfig(MdpAlgorithm algorithm
 /// The Bootstrapped IDS decision at one state. values is |A| x K (column k = Q_k(x, .)),
 /// distribution_variance |A| x 1 (Var Z(x, a) of the C51 head). Writes ws->mean (mu),
 /// ws->zeta2 (ensemble variance) and ws->sigma2 (Eq. 12, floored) and returns
-/// IdsDecide(rule.ids, mu, zeta2, sigma2). Sizes are checked (std::invalid_argument).
+/// IdsDecide(rule.ids, mu, zeta2, sigma2, ratio). Sizes are checked (std::invalid_argument).
 int BootstrappedIdsDecide(const MdpInformationDirected& rule,
                           const Eigen::Ref<const Eigen::MatrixXf>& values,
                           const Eigen::Ref<const Eigen::VectorXd>& distribution_variance,
-                          DecisionWorkspace* ws);
+                          DecisionWorkspace* ws, double* ratio = nullptr);
 
 /// argmax_a of the ensemble mean (1/K) sum_k Q_k(obs, a) (lowest index on ties): the
 /// evaluation rule. ws->mean holds the means afterwards.
@@ -93,10 +93,15 @@ class BootstrappedMdpAgent {
   void EndEpisode();
 
   const BootstrappedQLearner& Learner() const { return learner_; }
+  const BootstrappedMdpAgentConfig& Config() const { return config_; }
   /// The head Bootstrapped DQN follows this episode.
   int ActingHead() const { return acting_head_; }
   /// mu, zeta^2 and sigma^2 of the last Bootstrapped IDS decision (|A| each).
   const DecisionWorkspace& LastDecision() const { return ws_; }
+  /// The last decision's greedy action (argmax of the online ensemble mean) and, for Bootstrapped
+  /// IDS, the chosen action's Delta^p / I (0 for Bootstrapped DQN).
+  int LastGreedy() const { return last_greedy_; }
+  double LastRatio() const { return last_ratio_; }
   std::int64_t Steps() const { return steps_; }
   int NonfiniteSteps() const { return nonfinite_steps_; }
 
@@ -109,6 +114,8 @@ class BootstrappedMdpAgent {
   NStepAccumulator n_step_;
   std::vector<Transition> ready_;
   int acting_head_{0};
+  int last_greedy_{0};
+  double last_ratio_{0.0};
   std::int64_t steps_{0};
   int nonfinite_steps_{0};
   // Decision buffers.

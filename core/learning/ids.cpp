@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "core/math/information_gain.hpp"
+
 namespace swarm::core::learning {
 
 void Validate(const InformationDirected& ids) {
@@ -24,7 +26,7 @@ void Validate(const InformationDirected& ids) {
 
 int IdsDecide(const InformationDirected& ids, const Eigen::Ref<const Eigen::VectorXd>& mean,
               const Eigen::Ref<const Eigen::VectorXd>& zeta2,
-              const Eigen::Ref<const Eigen::VectorXd>& sigma2) {
+              const Eigen::Ref<const Eigen::VectorXd>& sigma2, double* ratio) {
   const Eigen::Index n = mean.size();
   if (n < 1 || zeta2.size() != n || sigma2.size() != n) {
     throw std::invalid_argument("IdsDecide: mean, zeta2 and sigma2 must have the same size >= 1");
@@ -36,20 +38,24 @@ int IdsDecide(const InformationDirected& ids, const Eigen::Ref<const Eigen::Vect
   }
   int best = 0;
   double best_ratio = std::numeric_limits<double>::infinity();
+  const bool linear = ids.regret_exponent == 1.0;
   const bool squared = ids.regret_exponent == 2.0;
   for (Eigen::Index a = 0; a < n; ++a) {
     const double lower = mean[a] - ids.lambda * std::sqrt(zeta2[a]);
     const double delta = std::max(0.0, max_upper - lower);
-    const double info =
-        std::log1p(zeta2[a] / std::max(sigma2[a], ids.sigma2_floor)) + ids.info_offset;
-    // The square is the default; std::pow only for other exponents (it costs ~20 ns).
-    const double regret = squared ? delta * delta : std::pow(delta, ids.regret_exponent);
-    const double ratio = regret / info;
-    if (ratio < best_ratio) {
-      best_ratio = ratio;
+    const double info = math::IdsInformationGain(
+        zeta2[a], std::max(sigma2[a], ids.sigma2_floor), ids.info_offset);
+    // p = 1 and p = 2 without std::pow (it costs ~20 ns).
+    const double regret = linear    ? delta
+                          : squared ? delta * delta
+                                    : std::pow(delta, ids.regret_exponent);
+    const double a_ratio = regret / info;
+    if (a_ratio < best_ratio) {
+      best_ratio = a_ratio;
       best = static_cast<int>(a);
     }
   }
+  if (ratio != nullptr) *ratio = best_ratio;
   return best;
 }
 
@@ -62,7 +68,7 @@ int SelectIds(const InformationDirected& ids, std::span<const math::BayesLinReg>
   ws->sigma2.resize(n);
   for (Eigen::Index a = 0; a < n; ++a) {
     const math::BayesLinReg& arm = arms[static_cast<std::size_t>(a)];
-    arm.PredictScaled(phi, &ws->mean[a], &ws->zeta2[a], &ws->solve);
+    arm.Predict(phi, ids.scale, &ws->mean[a], &ws->zeta2[a], &ws->solve);
     ws->sigma2[a] = arm.NoiseVariance();
   }
   return IdsDecide(ids, ws->mean, ws->zeta2, ws->sigma2);

@@ -100,14 +100,20 @@ MdpAgent::MdpAgent(int obs_dim, int num_actions, const MdpAgentConfig& config,
 void MdpAgent::EndEpisode() {
   ready_.clear();
   n_step_.Flush(&ready_);
-  for (const Transition& r : ready_) learner_.Add(r);
+  Absorb();
+}
+
+void MdpAgent::Absorb() {
+  for (const Transition& r : ready_) {
+    learner_.Add(r);
+    if (config_.local_posterior_updates) actor_.UpdatePosterior(r);
+  }
 }
 
 void MdpAgent::Observe(const Transition& t, math::Rng& rng) {
   ready_.clear();
   n_step_.Push(t, &ready_);
-  for (const Transition& r : ready_) learner_.Add(r);
-  if (config_.local_posterior_updates) actor_.UpdatePosterior(t);
+  Absorb();
   ++steps_;
   if (learner_.Replay().TotalAdded() >= config_.learning_starts &&
       steps_ % config_.train_interval == 0) {

@@ -6,7 +6,8 @@
 /// Per environment step, Observe(t):
 ///   1. the learner stores t in its replay buffer (as n-step transitions when n_step > 1;
 ///      EndEpisode flushes the last ones of a truncated episode);
-///   2. the actor absorbs t by a rank-one update of its posteriors (BNL variants);
+///   2. the actor absorbs the same (n-step) transitions by rank-one updates of its posteriors
+///      (BNL variants), so its targets are the learner's refit targets;
 ///   3. after `learning_starts` transitions, every `train_interval` steps the learner takes
 ///      `train_steps` minibatch steps;
 ///   4. every `target_update_interval` steps the learner publishes (target sync + posterior
@@ -80,6 +81,7 @@ class MdpAgent {
   void EndEpisode();
 
   const QLearner& Learner() const { return learner_; }
+  const MdpAgentConfig& Config() const { return config_; }
   const QActor& Actor() const { return actor_; }
   /// Environment steps observed.
   std::int64_t Steps() const { return steps_; }
@@ -87,6 +89,10 @@ class MdpAgent {
   int NonfiniteSteps() const { return nonfinite_steps_; }
 
  private:
+  // ready_'s n-step transitions into the replay buffer and, by rank-one updates, into the
+  // actor's posteriors: both regress on the same targets.
+  void Absorb();
+
   MdpAgentConfig config_;
   QLearner learner_;
   QActor actor_;

@@ -10,7 +10,7 @@
 ///  - MdpThompson (BNL-TS, after BDQN, Azizzadenesheli et al. 2018): argmax_a mu_a(x) +
 ///    (w_a - E[w_a])' phi(x) with w_a drawn from action a's posterior, i.e. a draw of the value
 ///    with the posterior's spread around the estimate, redrawn every `resample_interval`
-///    decisions.
+///    decisions (every decision by default).
 ///  - MdpEpsilonGreedy (DQN reference): argmax_a mu_a with a uniformly random action with
 ///    probability epsilon, annealed linearly with the learner's transition count.
 ///  - MdpGreedy: argmax_a mu_a, no exploration (evaluation).
@@ -28,22 +28,31 @@
 #include <variant>
 
 #include "core/learning/ids.hpp"
+#include "core/learning/mdp_exploration_defaults.hpp"
 
 namespace swarm::core::learning {
 
 struct MdpInformationDirected {
-  /// lambda, regret exponent and information offset of Eq. 9-11 (Nikolov et al. 2019 defaults).
-  InformationDirected ids{};
+  /// lambda, regret exponent p, information offset and the scale of zeta^2 of Eq. 9-11; the
+  /// noise variance of Eq. 11 is Eq. 12's, not the posterior's.
+  InformationDirected ids{.lambda = kMdpIdsLambda,
+                          .regret_exponent = kMdpIdsRegretExponent,
+                          .scale = kMdpIdsScale};
   /// Floor of the Eq. 12 intrinsic variance (> 0). Eq. 12 subtracts the epistemic variance from
   /// the normalised C51 variance and can reach zero or go negative; Nikolov et al. 2019 floor
   /// the normalised return variance at 0.25, and so does this default (DESIGN.md §6).
   double intrinsic_floor{0.25};
 };
 
+/// BNL-TS = BDQN (Azizzadenesheli et al. 2018): a fresh draw of every posterior every
+/// `resample_interval` decisions.
 struct MdpThompson {
-  /// Decisions between fresh weight draws (>= 0); 0 draws once per episode (and at every
-  /// install of a new model), the BDQN practice of holding one sample for a while.
-  int resample_interval{0};
+  /// Decisions between fresh weight draws (>= 0): 1 draws at every decision; 0 draws once per
+  /// episode (and at every install of a new model), a fixed policy for the episode.
+  int resample_interval{kMdpThompsonInterval};
+  /// The covariance the draws use (bayes_linreg.hpp): kUnit draws w ~ N(mu, Lambda^-1),
+  /// kNoiseScaled also draws sigma^2 ~ IG(a, b).
+  math::PosteriorScale scale{kMdpThompsonScale};
 };
 
 struct MdpEpsilonGreedy {

@@ -62,11 +62,12 @@ void QActor::StartEpisode(math::Rng& rng) {
 }
 
 void QActor::DrawThompsonWeights(math::Rng& rng) {
+  const math::PosteriorScale scale = std::get<MdpThompson>(exploration_).scale;
   const int d = network_->FeatureDim();
   thompson_w_.resize(d, static_cast<Eigen::Index>(posteriors_.size()));
   Eigen::VectorXd w;
   for (std::size_t a = 0; a < posteriors_.size(); ++a) {
-    posteriors_[a].SampleWeights(rng, &w);
+    posteriors_[a].SampleWeights(rng, scale, &w);
     thompson_w_.col(static_cast<Eigen::Index>(a)) = w - posteriors_[a].Mean();
   }
   decisions_since_draw_ = 0;
@@ -86,33 +87,37 @@ const Eigen::VectorXd& QActor::FeaturesOf(const Eigen::Ref<const Eigen::VectorXf
 int QActor::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math::Rng& rng) {
   if (!HasModel()) throw std::logic_error("QActor::Act: no model installed");
   const Eigen::VectorXd& phi = FeaturesOf(obs);
-  const int actions = network_->NumActions();
-  const int atoms = network_->Support().atoms;
   ++decisions_since_install_;
-  last_.explored = false;
-  last_.zeta2.setZero();
-  last_.sigma2.setZero();
   // mu_a(x): the C51 means (mdp_exploration.hpp, "Decision").
   last_.value = forward_.means.col(0);
-
-  // Scaled epistemic variances (Eq. 7), for the rules that use them.
-  if (NeedsPosteriors(exploration_)) {
-    double unused_mean = 0.0;
-    for (int a = 0; a < actions; ++a) {
-      posteriors_[static_cast<std::size_t>(a)].PredictScaled(phi, &unused_mean, &last_.zeta2[a],
-                                                             &ws_.solve);
-    }
+  last_.greedy = Argmax(last_.value);
+  last_.ratio = 0.0;
+  last_.zeta2.setZero();
+  last_.sigma2.setZero();
+  last_.chosen = Choose(phi, rng);
+  last_.noise_variance = std::numeric_limits<double>::quiet_NaN();
+  if (!posteriors_.empty()) {
+    const math::BayesLinReg& chosen = posteriors_[static_cast<std::size_t>(last_.chosen)];
+    if (chosen.A() > 1.0) last_.noise_variance = chosen.NoiseVariance();
   }
+  return last_.chosen;
+}
+
+int QActor::Choose(const Eigen::VectorXd& phi, math::Rng& rng) {
+  const int actions = network_->NumActions();
   if (const auto* ids = std::get_if<MdpInformationDirected>(&exploration_)) {
+    EpistemicVariances(phi, ids->ids.scale);
+    const int atoms = network_->Support().atoms;
     distribution_variance_.resize(actions);
     for (int a = 0; a < actions; ++a) {
       distribution_variance_[a] = math::CategoricalVariance(
           network_->Support(), DistributionalQNetwork::Probs(forward_, atoms, a, 0));
     }
     IntrinsicVariance(distribution_variance_, last_.zeta2, ids->intrinsic_floor, &last_.sigma2);
-    return IdsDecide(ids->ids, last_.value, last_.zeta2, last_.sigma2);  // Eq. 9-11
+    return IdsDecide(ids->ids, last_.value, last_.zeta2, last_.sigma2, &last_.ratio);  // Eq. 9-11
   }
   if (const auto* ts = std::get_if<MdpThompson>(&exploration_)) {
+    EpistemicVariances(phi, ts->scale);
     if (thompson_w_.cols() != actions ||
         (ts->resample_interval > 0 && decisions_since_draw_ >= ts->resample_interval)) {
       DrawThompsonWeights(rng);
@@ -123,11 +128,25 @@ int QActor::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math::Rng& rng) {
   }
   if (const auto* eps = std::get_if<MdpEpsilonGreedy>(&exploration_)) {
     const double epsilon = EpsilonAt(*eps, model_transitions_ + decisions_since_install_);
-    const int chosen = EpsilonGreedyChoose(EpsilonGreedy{epsilon}, last_.value, rng);
-    last_.explored = chosen != Argmax(last_.value);
-    return chosen;
+    return EpsilonGreedyChoose(EpsilonGreedy{epsilon}, last_.value, rng);
   }
-  return Argmax(last_.value);
+  return last_.greedy;
+}
+
+void QActor::EpistemicVariances(const Eigen::VectorXd& phi, math::PosteriorScale scale) {
+  double unused_mean = 0.0;
+  for (std::size_t a = 0; a < posteriors_.size(); ++a) {
+    posteriors_[a].Predict(phi, scale, &unused_mean, &last_.zeta2[static_cast<Eigen::Index>(a)],
+                           &ws_.solve);
+  }
+}
+
+DecisionRecord QActor::LastRecord() const {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  const auto a = static_cast<Eigen::Index>(last_.chosen);
+  const bool ids = std::holds_alternative<MdpInformationDirected>(exploration_);
+  return {last_.Explored(), NeedsPosteriors(exploration_) ? last_.zeta2[a] : kNaN,
+          ids ? last_.sigma2[a] : kNaN, last_.noise_variance, ids ? last_.ratio : kNaN};
 }
 
 double QActor::LastZeta2(int action) {
@@ -138,8 +157,8 @@ double QActor::LastZeta2(int action) {
   if (NeedsPosteriors(exploration_)) return last_.zeta2[action];
   double unused_mean = 0.0;
   double zeta2 = 0.0;
-  posteriors_[static_cast<std::size_t>(action)].PredictScaled(phi_, &unused_mean, &zeta2,
-                                                              &ws_.solve);
+  posteriors_[static_cast<std::size_t>(action)].Predict(phi_, math::PosteriorScale::kUnit,
+                                                        &unused_mean, &zeta2, &ws_.solve);
   return zeta2;
 }
 

@@ -20,6 +20,7 @@
 
 #include "core/learning/decision_workspace.hpp"
 #include "core/learning/distributional_q_network.hpp"
+#include "core/learning/exploration_log.hpp"
 #include "core/learning/mdp_exploration.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
 #include "core/learning/transition.hpp"
@@ -28,12 +29,20 @@
 
 namespace swarm::core::learning {
 
-/// What the last Act() computed, per action (|A| x 1 each), for diagnostics and replay views.
+/// What the last Act() computed, per action (|A| x 1 each) and for the chosen action, for the
+/// exploration diagnostics (bench/bnl_bench/exploration_log.hpp) and the replay views.
 struct ActDiagnostics {
   Eigen::VectorXd value;   ///< the values the rule ranked (C51 means, or Thompson draws)
-  Eigen::VectorXd zeta2;   ///< epistemic variance (scaled, Eq. 7); 0 unless IDS or Thompson
+  Eigen::VectorXd zeta2;   ///< epistemic variance (Eq. 7, in the rule's scale); 0 without a rule
+                           ///< that uses posteriors
   Eigen::VectorXd sigma2;  ///< Eq. 12 intrinsic variance (IDS only; else 0)
-  bool explored{false};    ///< epsilon-greedy chose an action other than the greedy one
+  int chosen{0};           ///< the action taken
+  int greedy{0};           ///< argmax of the C51 means (the evaluation rule's action)
+  double ratio{0.0};       ///< the chosen action's Delta^p / I (IDS only; else 0)
+  /// b/(a-1) of the chosen action's posterior (NaN for a model without posteriors)
+  double noise_variance{0.0};
+  /// The rule chose another action than the greedy one.
+  bool Explored() const { return chosen != greedy; }
 };
 
 class QActor {
@@ -62,20 +71,29 @@ class QActor {
   /// No-op for a model without posteriors. Requires a model.
   void UpdatePosterior(const Transition& t);
 
-  /// Scaled epistemic variance zeta^2 (Eq. 7) of `action` at the observation of the last Act(),
-  /// whatever the rule (IDS and Thompson computed it in Act; greedy and epsilon-greedy get one
-  /// O(d^2) solve here). NaN without a model or for a model without posteriors (DQN). Call it
+  /// Epistemic variance zeta^2 (Eq. 7, unit scale for greedy and epsilon-greedy, the rule's
+  /// scale for IDS and Thompson) of `action` at the observation of the last Act(), whatever the
+  /// rule (IDS and Thompson computed it in Act; greedy and epsilon-greedy get one O(d^2) solve
+  /// here). NaN without a model or for a model without posteriors (DQN). Call it
   /// right after Act: UpdatePosterior reuses the feature buffer. Throws std::out_of_range for an
   /// action outside [0, |A|).
   double LastZeta2(int action);
 
   const ActDiagnostics& LastDecision() const { return last_; }
+  /// The chosen action's statistics at the last Act() (exploration_log.hpp): zeta^2 where the
+  /// rule uses posteriors, rho^2 and the ratio for IDS, b/(a-1) where there are posteriors; NaN
+  /// otherwise.
+  DecisionRecord LastRecord() const;
   /// Rank-one updates absorbed since the last Install.
   std::int64_t LocalUpdates() const { return local_updates_; }
   /// The posteriors as they are now (empty without them).
   const std::vector<math::BayesLinReg>& Posteriors() const { return posteriors_; }
 
  private:
+  // The rule's choice at features phi; fills last_'s per-action fields.
+  int Choose(const Eigen::VectorXd& phi, math::Rng& rng);
+  // last_.zeta2 of every action at phi, in `scale`.
+  void EpistemicVariances(const Eigen::VectorXd& phi, math::PosteriorScale scale);
   void DrawThompsonWeights(math::Rng& rng);
   const Eigen::VectorXd& FeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs);
 

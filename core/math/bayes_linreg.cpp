@@ -9,6 +9,16 @@
 #include "core/math/sampling.hpp"
 
 namespace swarm::core::math {
+
+std::optional<PosteriorScale> PosteriorScaleFromName(std::string_view name) {
+  if (name == "unit") return PosteriorScale::kUnit;
+  if (name == "noise-scaled") return PosteriorScale::kNoiseScaled;
+  return std::nullopt;
+}
+
+std::string_view PosteriorScaleName(PosteriorScale scale) {
+  return scale == PosteriorScale::kUnit ? "unit" : "noise-scaled";
+}
 namespace {
 
 bool PositiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
@@ -181,16 +191,15 @@ void BayesLinReg::Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, double* 
   *zeta2 = v.squaredNorm();
 }
 
-void BayesLinReg::PredictScaled(const Eigen::Ref<const Eigen::VectorXd>& phi, double* mean,
-                                double* zeta2_scaled, Eigen::VectorXd* workspace) const {
-  const double sigma2 = NoiseVariance();
-  double zeta2 = 0.0;
-  Predict(phi, mean, &zeta2, workspace);
-  *zeta2_scaled = sigma2 * zeta2;
+void BayesLinReg::Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale,
+                          double* mean, double* zeta2, Eigen::VectorXd* workspace) const {
+  Predict(phi, mean, zeta2, workspace);
+  if (scale == PosteriorScale::kNoiseScaled) *zeta2 *= NoiseVariance();
 }
 
-double BayesLinReg::SampleWeights(Rng& rng, Eigen::VectorXd* w) const {
-  const double sigma2 = SampleInverseGamma(a_, b_, rng);
+double BayesLinReg::SampleWeights(Rng& rng, PosteriorScale scale, Eigen::VectorXd* w) const {
+  const double sigma2 =
+      scale == PosteriorScale::kNoiseScaled ? SampleInverseGamma(a_, b_, rng) : 1.0;
   // w = mu + sigma L^-T z has covariance sigma^2 L^-T L^-1 = sigma^2 Lambda^-1.
   w->resize(config_.dim);
   FillStandardNormal(rng, *w);

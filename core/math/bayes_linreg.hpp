@@ -20,10 +20,28 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include "core/math/rng.hpp"
 
 namespace swarm::core::math {
+
+/// Which covariance of w the epistemic variance and the Thompson draws use (DESIGN.md §6).
+enum class PosteriorScale {
+  /// Sigma = Lambda^-1: zeta^2 = phi' Lambda^-1 phi (paper Eq. 7), draws w ~ N(mu, Lambda^-1).
+  /// The MDP choice: there the noise variance comes from the C51 head (Eq. 12), and b/(a-1)
+  /// collapses with sparse rewards (DoorKey: 1.2 -> 0.0135 in 20k steps).
+  kUnit,
+  /// (b/(a-1)) Lambda^-1: zeta^2 = (b/(a-1)) phi' Lambda^-1 phi, draws sigma^2 ~ IG(a, b) then
+  /// w ~ N(mu, sigma^2 Lambda^-1). The bandit choice, used with sigma^2 = b/(a-1) in Eq. 11 so
+  /// the factor cancels in I and an arm with exactly constant rewards keeps a finite I.
+  kNoiseScaled,
+};
+
+/// "unit" / "noise-scaled" (configs, CLI, summaries); nullopt for anything else.
+std::optional<PosteriorScale> PosteriorScaleFromName(std::string_view name);
+std::string_view PosteriorScaleName(PosteriorScale scale);
 
 /// Prior hyperparameters of BayesLinReg. Defaults: Riquelme et al. 2018 (Showdown NeuralLinear,
 /// DESIGN.md §7): a0 = b0 = 6, lambda = 0.25.
@@ -108,16 +126,22 @@ class BayesLinReg {
   void Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, double* mean, double* zeta2,
                Eigen::VectorXd* workspace) const;
 
-  /// As Predict, but *zeta2 = (b / (a - 1)) phi' Lambda^-1 phi: the epistemic variance scaled
-  /// by the expected noise variance, the form DESIGN.md §6 asks IDS to use together with
-  /// sigma^2 = NoiseVariance(). Requires a > 1 (throws std::logic_error otherwise).
-  void PredictScaled(const Eigen::Ref<const Eigen::VectorXd>& phi, double* mean,
-                     double* zeta2_scaled, Eigen::VectorXd* workspace) const;
+  /// As Predict, with the epistemic variance in `scale`: kUnit gives Predict's phi' Lambda^-1
+  /// phi, kNoiseScaled (b / (a - 1)) phi' Lambda^-1 phi, the epistemic variance scaled by the
+  /// expected noise variance (requires a > 1, std::logic_error otherwise).
+  void Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale, double* mean,
+               double* zeta2, Eigen::VectorXd* workspace) const;
 
-  /// Thompson sample (§IV-A): sigma^2 ~ IG(a, b), then w ~ N(mu, sigma^2 Lambda^-1) computed as
-  /// mu + sigma L^-T z with z ~ N(0, I). Marginally w is Student-t with mean mu and covariance
-  /// b/(a-1) Lambda^-1. *w is resized to d if needed. Returns the drawn sigma^2.
-  double SampleWeights(Rng& rng, Eigen::VectorXd* w) const;
+  /// Thompson sample (§IV-A) of w, computed as mu + sigma L^-T z with z ~ N(0, I):
+  ///  - kNoiseScaled: sigma^2 ~ IG(a, b), so w ~ N(mu, sigma^2 Lambda^-1); marginally w is
+  ///    Student-t with mean mu and covariance b/(a-1) Lambda^-1;
+  ///  - kUnit: sigma^2 = 1, so w ~ N(mu, Lambda^-1) (the Sigma of Eq. 7), nothing drawn for it.
+  /// *w is resized to d if needed. Returns the sigma^2 used.
+  double SampleWeights(Rng& rng, PosteriorScale scale, Eigen::VectorXd* w) const;
+  /// SampleWeights with kNoiseScaled, the paper's §IV-A draw.
+  double SampleWeights(Rng& rng, Eigen::VectorXd* w) const {
+    return SampleWeights(rng, PosteriorScale::kNoiseScaled, w);
+  }
 
   /// Thompson sample of the value w' phi at one feature vector, without storing w's full
   /// distribution: draws w as SampleWeights and returns w' phi. workspace as in Predict.

@@ -1,7 +1,7 @@
 #pragma once
 /// Information gain of observing one more value at a feature vector (paper Eq. 8 / Eq. 11 and
 /// the IDS variant of Nikolov et al. 2019). Pure functions of the two variances; the caller
-/// chooses which epistemic variance (BayesLinReg::Predict or PredictScaled) and which noise
+/// chooses which epistemic variance (BayesLinReg::Predict with its PosteriorScale) and which noise
 /// variance (NoiseVariance(), a sampled sigma^2, or the C51 estimate of Eq. 12) to feed in.
 
 namespace swarm::core::math {

@@ -136,7 +136,7 @@ TEST(BayesLinReg, PredictionsMatchExplicitSigma) {
     EXPECT_NEAR(m.EpistemicVariance(phi, &ws), zeta2_ref, 1e-10 * zeta2_ref);
     EXPECT_NEAR(m.PredictMean(phi), mean, 1e-14);
     double scaled = 0.0;
-    m.PredictScaled(phi, &mean, &scaled, &ws);
+    m.Predict(phi, PosteriorScale::kNoiseScaled, &mean, &scaled, &ws);
     const double noise = f.b / (f.a - 1.0);
     EXPECT_NEAR(m.NoiseVariance(), noise, 1e-10 * noise);
     EXPECT_NEAR(scaled, noise * zeta2_ref, 1e-9 * noise * zeta2_ref);
@@ -268,7 +268,7 @@ TEST(BayesLinReg, ZeroRewardArmKeepsScaledRatioBounded) {
   double zeta2 = 0.0;
   double scaled = 0.0;
   m.Predict(data.phi.col(0), &mean, &zeta2, &ws);
-  m.PredictScaled(data.phi.col(0), &mean, &scaled, &ws);
+  m.Predict(data.phi.col(0), PosteriorScale::kNoiseScaled, &mean, &scaled, &ws);
   EXPECT_NEAR(scaled / m.NoiseVariance(), zeta2, 1e-12);
 }
 
