@@ -102,7 +102,11 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             command.policy_version,
                             command.missing_neighbours,
                             command.dropped_samples,
-                            command.zeta};
+                            command.zeta,
+                            static_cast<int16_t>(command.explored),
+                            command.rho2,
+                            command.noise_variance,
+                            command.ratio};
 }
 
 cf::Command FromWire(const swarm_wire_Command& msg) {
@@ -116,6 +120,10 @@ cf::Command FromWire(const swarm_wire_Command& msg) {
   c.missing_neighbours = msg.missing_neighbours;
   c.dropped_samples = msg.dropped_samples;
   c.zeta = msg.zeta;
+  c.explored = msg.explored;
+  c.rho2 = msg.rho2;
+  c.noise_variance = msg.noise_variance;
+  c.ratio = msg.ratio;
   return c;
 }
 

@@ -32,6 +32,7 @@
 #include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
 #include "orchestrator/progress.hpp"
+#include "orchestrator/exploration_report.hpp"
 #include "orchestrator/replay_page.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_folder_lock.hpp"
@@ -121,6 +122,16 @@ void WriteReplay(const fs::path& run_dir, int episodes) {
   }
 }
 
+// The run folder's exploration.csv and plots/exploration.png for a learned policy, one row per
+// checkpoint interval (orchestrator/exploration_report.hpp); reported, not fatal, like the replay.
+void WriteExploration(const fs::path& run_dir, int interval_episodes) {
+  try {
+    orch::WriteExplorationReport(ExeDir(), run_dir, interval_episodes);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm: exploration.csv not written: " << e.what() << "\n";
+  }
+}
+
 int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
   // Nothing has started yet; from here on the run folder exists, and the lock comes before
   // anything else is written into it.
@@ -159,6 +170,7 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   }
   orch::PlotTrajectories(ExeDir(), job.out_dir);
   WriteReplay(job.out_dir, orch::kDefaultReplayEpisodes);
+  WriteExploration(job.out_dir, job.config.learning.checkpoint_every_episodes);
   std::cout << "swarm: " << report.metrics.ticks << " ticks in " << report.processes
             << (report.processes == 1 ? " process" : " processes") << " -> "
             << job.out_dir.string() << "\n";

@@ -120,8 +120,8 @@ void ReadDecisions(const fs::path& path, int robots, std::map<int, EpisodeData>*
     e.zeta.assign(cells, "null");
   }
   ReadCsv(path, world_sim::kDecisionsHeader, [&](const std::vector<std::string>& c, int line) {
-    if (c.size() != 5) {
-      throw ReplayInputError(path.string() + ":" + std::to_string(line) + ": expected 5 fields");
+    if (c.size() != 9) {
+      throw ReplayInputError(path.string() + ":" + std::to_string(line) + ": expected 9 fields");
     }
     const int episode = IntCell(c[0], path, line);
     if (episode > last_shown) return false;

@@ -78,15 +78,17 @@ void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir) {
+bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir,
+                   const std::string& script_name, const std::vector<std::string>& args) {
   namespace fs = std::filesystem;
   const fs::path python = "/usr/bin/python3";
   const fs::path log = out_dir / "logs" / "plot.log";
   fs::create_directories(out_dir / "plots");
+  fs::create_directories(out_dir / "logs");
   // bin/ sits in build*/ at the top of the source tree, or in an install prefix with share/.
   const std::vector<fs::path> candidates = {
-      exe_dir / ".." / ".." / "tools" / "plot_trajectories.py",
-      exe_dir / ".." / "share" / "bnl-swarm" / "tools" / "plot_trajectories.py"};
+      exe_dir / ".." / ".." / "tools" / script_name,
+      exe_dir / ".." / "share" / "bnl-swarm" / "tools" / script_name};
   fs::path script;
   for (const fs::path& c : candidates) {
     if (fs::exists(c)) {
@@ -95,15 +97,21 @@ bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesyste
     }
   }
   if (!fs::exists(python) || script.empty()) {
-    std::ofstream(log, std::ios::app) << "plot skipped: python3 or plot_trajectories.py missing\n";
+    std::ofstream(log, std::ios::app) << "plot skipped: python3 or " << script_name
+                                      << " missing\n";
     return false;
   }
   if (RunToCompletion({python.string(), "-c", "import matplotlib"}, log) != 0) {
     std::ofstream(log, std::ios::app) << "plot skipped: matplotlib not importable\n";
     return false;
   }
-  return RunToCompletion({python.string(), fs::canonical(script).string(), out_dir.string()},
-                         log) == 0;
+  std::vector<std::string> command{python.string(), fs::canonical(script).string()};
+  command.insert(command.end(), args.begin(), args.end());
+  return RunToCompletion(command, log) == 0;
+}
+
+bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir) {
+  return RunPlotScript(exe_dir, out_dir, "plot_trajectories.py", {out_dir.string()});
 }
 
 }  // namespace swarm::orchestrator

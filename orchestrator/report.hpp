@@ -65,6 +65,13 @@ nlohmann::json MetricsJson(const RunReport& report);
 /// Writes MetricsJson(report). Throws std::runtime_error if the file cannot be written.
 void WriteMetricsJson(const RunReport& report, const std::filesystem::path& path);
 
+/// Runs /usr/bin/python3 tools/SCRIPT ARGS... (the script looked up next to the build tree of
+/// `exe_dir`, or in its install prefix's share/bnl-swarm/tools) when python3 and matplotlib are
+/// available, logging to out_dir/logs/plot.log. Returns false (and leaves a note in that log) if
+/// it could not or the script failed.
+bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir,
+                   const std::string& script, const std::vector<std::string>& args);
+
 /// Draws out_dir/plots/trajectories.png with tools/plot_trajectories.py when /usr/bin/python3
 /// and matplotlib are available (script looked up next to the build tree of `exe_dir`).
 /// Returns false (and leaves a note in out_dir/logs/plot.log) if it could not.

@@ -22,7 +22,8 @@ namespace {
 constexpr const char* kRunOutputs[] = {"config.yaml",      "metrics.json", "episodes.csv",
                                        "trajectories.csv", "logs",         "plots",
                                        "checkpoints",      "security",
-                                       "decisions.csv",    "replay.html"};
+                                       "decisions.csv",    "replay.html",
+                                       "exploration.csv"};
 
 runfiles::ConfigError OutError(const std::string& message) {
   return runfiles::ConfigError("command line", "--out", message);

@@ -145,6 +145,11 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     // NaN (a model without posteriors) stays NaN.
     const double zeta2 = actor_.LastZeta2(d.action_index);
     d.zeta = std::isnan(zeta2) ? zeta2 : std::sqrt(std::max(0.0, zeta2));
+    const learning::DecisionRecord record = actor_.LastRecord();
+    d.explored = record.explored ? 1 : 0;
+    d.rho2 = record.rho2;
+    d.noise_variance = record.noise_variance;
+    d.ratio = record.ratio;
     ++stats_.decisions;
   }
   if (!frozen_) {

@@ -30,6 +30,11 @@ struct PolicyDecision {
   std::uint32_t policy_version{0};
   /// zeta of the chosen action (core/formation/types.hpp Command::zeta), NaN if none.
   double zeta{std::numeric_limits<double>::quiet_NaN()};
+  /// The decision's exploration record (core/formation/types.hpp Command::explored and after).
+  int explored{-1};
+  double rho2{std::numeric_limits<double>::quiet_NaN()};
+  double noise_variance{std::numeric_limits<double>::quiet_NaN()};
+  double ratio{std::numeric_limits<double>::quiet_NaN()};
 };
 
 }  // namespace swarm::robot_agent

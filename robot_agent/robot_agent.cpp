@@ -90,6 +90,10 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   command.action_index = decision.action_index;
   command.policy_version = decision.policy_version;
   command.zeta = decision.zeta;
+  command.explored = decision.explored;
+  command.rho2 = decision.rho2;
+  command.noise_variance = decision.noise_variance;
+  command.ratio = decision.ratio;
   command.missing_neighbours = static_cast<std::uint32_t>(missing_neighbours_ - missing_before);
   return command;
 }

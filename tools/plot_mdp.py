@@ -8,13 +8,11 @@ With one folder the plots go to RUN_DIR/plots/returns.png and RUN_DIR/plots/expl
 several (e.g. one per algorithm on the same env) they share the axes and --out names the returns
 file (default: returns.png; the exploration plot goes beside it as exploration.png)."""
 import argparse
-import csv
-import math
 import os
-import statistics
 import sys
 
 from bench_run_folder import load_run
+import plot_exploration
 
 try:
     import matplotlib
@@ -22,69 +20,6 @@ try:
     import matplotlib.pyplot as plt
 except ImportError:
     sys.exit("plot_mdp.py: matplotlib is missing; install python3-matplotlib and use /usr/bin/python3")
-
-
-EXPLORATION_PANELS = [
-    ("distinct_states_per_episode", "distinct states per episode", False),
-    ("non_greedy_share", "share of non-greedy decisions", False),
-    ("zeta2_p50", "median zeta² of the chosen action (Eq. 7)", True),
-    ("rho2_p50", "median rho² of the chosen action (Eq. 12)", True),
-    ("noise_variance_p50", "median b/(a-1) of the chosen action", True),
-    ("ratio_p50", "median IDS ratio of the chosen action", True),
-]
-
-
-def load_exploration(run_dir):
-    """{column: {step: [value per seed]}} of RUN_DIR/exploration.csv, or None without one."""
-    path = os.path.join(run_dir, "exploration.csv")
-    if not os.path.exists(path):
-        return None
-    table = {}
-    with open(path, newline="") as f:
-        for row in csv.DictReader(f):
-            step = int(row["step"])
-            for key, value in row.items():
-                if key not in ("seed", "step"):
-                    table.setdefault(key, {}).setdefault(step, []).append(float(value))
-    return table
-
-
-def seed_mean(values):
-    finite = [v for v in values if not math.isnan(v)]
-    return statistics.fmean(finite) if finite else math.nan
-
-
-def plot_exploration(loaded, tables, out):
-    """One panel per EXPLORATION_PANELS entry: the mean over seeds per evaluation interval."""
-    fig, axes = plt.subplots(2, 3, figsize=(14, 7))
-    drawn = False
-    for (s, _), table in zip(loaded, tables):
-        if table is None:
-            continue
-        for ax, (column, title, log) in zip(axes.flat, EXPLORATION_PANELS):
-            points = sorted((step, seed_mean(v)) for step, v in table.get(column, {}).items())
-            points = [(x, y) for x, y in points if not math.isnan(y) and (y > 0 or not log)]
-            if points:
-                ax.plot(*zip(*points), marker=".", label=s["algo"])
-                drawn = True
-            ax.set_title(title, fontsize=9)
-            if log and points:
-                ax.set_yscale("log")
-    if not drawn:
-        plt.close(fig)
-        return None
-    s0 = loaded[0][0]
-    seeds = s0["seeds"]
-    fig.suptitle(f"{s0['env']}: exploration per evaluation interval "
-                 f"(mean over {seeds} seed{'s' if seeds != 1 else ''})")
-    for ax in axes.flat:
-        ax.set_xlabel("environment steps")
-        ax.grid(alpha=0.3)
-    axes.flat[0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=100)
-    plt.close(fig)
-    return out
 
 
 def main():
@@ -129,11 +64,16 @@ def main():
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print(out)
-    tables = [load_exploration(r) for r in a.runs]
-    exploration = plot_exploration(loaded, tables,
-                                   os.path.join(os.path.dirname(out) or ".", "exploration.png"))
-    if exploration:
-        print(exploration)
+    # What the exploration did, where the runs wrote exploration.csv (tools/plot_exploration.py).
+    runs = [(s["algo"], plot_exploration.load(os.path.join(r, "exploration.csv"))[1])
+            for (s, _), r in zip(loaded, a.runs)
+            if os.path.exists(os.path.join(r, "exploration.csv"))]
+    if runs:
+        title = f"{s0['env']}: exploration per evaluation interval ({spread})"
+        done = plot_exploration.plot(
+            runs, title, os.path.join(os.path.dirname(out) or ".", "exploration.png"))
+        if done:
+            print(done)
 
 
 if __name__ == "__main__":

@@ -7,9 +7,10 @@
 #                                    [--seeds N] [--threads N] [--quick]
 #   --out DIR      results folder; runs go to DIR/<env>/<algo>/ (a run whose summary.json exists
 #                  is kept, so an interrupted comparison continues where it stopped)
-#   --algos        default bnl-ids,bnl-ts,boot-dqn,boot-ids (BNL-IDS, BDQN, BootDQN, BootIDS)
+#   --algos        default bnl-ids,bnl-ts,boot-dqn,boot-ids,dqn (BNL-IDS, BDQN, BootDQN, BootIDS,
+#                  and DQN as the reference)
 #   --envs         task:steps pairs, default CartPole-v1:50000,Acrobot-v1:50000,
-#                  MountainCar-v0:100000,LunarLander-v2:100000,DoorKey-5x5:100000
+#                  MountainCar-v0:100000,LunarLander-v2:300000,DoorKey-5x5:100000
 #   --seeds N      seeds 0..N-1 (default 5, as the paper)
 #   --threads N    seeds in parallel (default 2)
 #   --quick        2 seeds and a tenth of each budget (minutes; not the paper's numbers)
@@ -18,8 +19,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${BNL_BUILD_DIR:-$root/build}"
-algos="bnl-ids,bnl-ts,boot-dqn,boot-ids"
-envs="CartPole-v1:50000,Acrobot-v1:50000,MountainCar-v0:100000,LunarLander-v2:100000,DoorKey-5x5:100000"
+algos="bnl-ids,bnl-ts,boot-dqn,boot-ids,dqn"
+envs="CartPole-v1:50000,Acrobot-v1:50000,MountainCar-v0:100000,LunarLander-v2:300000,DoorKey-5x5:100000"
 seeds=5
 threads=2
 quick=0
@@ -28,7 +29,7 @@ bad() { echo "run_mdp_comparison.sh: $1 (see --help)" >&2; exit 2; }
 positive() { [[ "$2" =~ ^[1-9][0-9]*$ ]] || bad "$1 needs a positive integer, got '$2'"; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     --out|--algos|--envs|--seeds|--threads)
       [[ $# -ge 2 && -n "$2" ]] || bad "$1 needs a value"
       case "$1" in

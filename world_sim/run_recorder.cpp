@@ -116,6 +116,11 @@ void AppendDecisionRow(std::string* out, int episode, const cf::Command& c) {
   AppendInteger(out, c.action_index);
   out->push_back(',');
   if (!std::isnan(c.zeta)) AppendNumber(out, c.zeta);
+  out->append(c.explored < 0 ? "," : c.explored > 0 ? ",1" : ",0");
+  for (double x : {c.rho2, c.noise_variance, c.ratio}) {
+    out->push_back(',');
+    if (!std::isnan(x)) AppendNumber(out, x);
+  }
 }
 
 std::string DecisionRow(int episode, const cf::Command& c) {

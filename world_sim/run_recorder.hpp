@@ -26,9 +26,13 @@ inline constexpr const char* kEpisodesHeader =
 
 /// Header of decisions.csv (learned policies only): for every command the world applied, the
 /// discrete action the robot's agent chose at that tick and the epistemic uncertainty zeta of
-/// that choice (core/formation/types.hpp Command::zeta; empty when NaN). Ticks with a missing
-/// (held) command have no row.
-inline constexpr const char* kDecisionsHeader = "episode,tick,robot_id,action,zeta";
+/// that choice (core/formation/types.hpp Command::zeta; empty when NaN), then its exploration
+/// record: explored (1: the exploration rule left the greedy action, 0: it did not, empty: no
+/// learned decision), rho2, noise_variance and ratio (Command::explored and after; empty when
+/// NaN). Ticks with a missing (held) command have
+/// no row.
+inline constexpr const char* kDecisionsHeader =
+    "episode,tick,robot_id,action,zeta,explored,rho2,noise_variance,ratio";
 
 /// One trajectories.csv line (without newline) per body of a snapshot; kind is "robot" or
 /// "obstacle", numbers in the shortest form that reads back exactly (std::to_chars), so identical

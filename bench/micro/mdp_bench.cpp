@@ -68,9 +68,21 @@ void BM_MdpDecision(benchmark::State& state, MdpExploration rule) {
     k = (k + 1) % 64;
   }
 }
+// The bandit's IDS settings, the MDP defaults before issue 19 (p = 2, lambda = 0.1, zeta^2
+// scaled by b/(a-1)), against today's defaults in the same run.
+MdpInformationDirected IdsBeforeIssue19() {
+  MdpInformationDirected rule;
+  rule.ids = InformationDirected{};
+  return rule;
+}
 BENCHMARK_CAPTURE(BM_MdpDecision, ids, MdpExploration{MdpInformationDirected{}})
     ->ArgName("hidden")->Arg(64)->Arg(128);
-BENCHMARK_CAPTURE(BM_MdpDecision, thompson_per_step, MdpExploration{MdpThompson{1}})
+BENCHMARK_CAPTURE(BM_MdpDecision, ids_before_issue19, MdpExploration{IdsBeforeIssue19()})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
+BENCHMARK_CAPTURE(BM_MdpDecision, thompson, MdpExploration{MdpThompson{}})
+    ->ArgName("hidden")->Arg(64)->Arg(128);
+BENCHMARK_CAPTURE(BM_MdpDecision, thompson_per_episode_before_issue19,
+                  MdpExploration{MdpThompson{0, math::PosteriorScale::kNoiseScaled}})
     ->ArgName("hidden")->Arg(64)->Arg(128);
 BENCHMARK_CAPTURE(BM_MdpDecision, epsilon_greedy, MdpExploration{MdpEpsilonGreedy{}})
     ->ArgName("hidden")->Arg(64)->Arg(128);

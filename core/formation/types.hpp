@@ -78,6 +78,14 @@ struct Command {
   /// learned decision (a non-learned policy, no model yet, an arrived robot, or a model without
   /// posteriors such as DQN, or a step the threat gate left to consensus). Recorded in decisions.csv (world_sim/run_recorder.hpp).
   double zeta{std::numeric_limits<double>::quiet_NaN()};
+  /// The exploration record of the same decision (core/learning/exploration_log.hpp): whether the
+  /// exploration rule left the greedy action (before the safety shield; 1 yes, 0 no, -1 no learned
+  /// decision), and the chosen action's Eq. 12 intrinsic variance rho^2, posterior noise estimate
+  /// b/(a-1) and IDS ratio Delta^p / I; NaN where the rule has none. Recorded in decisions.csv.
+  int explored{-1};
+  double rho2{std::numeric_limits<double>::quiet_NaN()};
+  double noise_variance{std::numeric_limits<double>::quiet_NaN()};
+  double ratio{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// What a robot publishes to its graph neighbours at tick k (topic swarm/agent_state): its p and

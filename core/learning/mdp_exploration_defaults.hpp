@@ -11,7 +11,7 @@ namespace swarm::core::learning {
 /// docs/results/mdp.md ("Choosing the exploration settings") and shared by `bnl-bench mdp`, the
 /// swarm's learning configs and the library. The bandit's InformationDirected defaults (p = 2,
 /// lambda = 0.1, noise-scaled zeta^2) made IDS greedy here (DESIGN.md §6).
-inline constexpr double kMdpIdsLambda = 1.0;
+inline constexpr double kMdpIdsLambda = 0.1;
 inline constexpr double kMdpIdsRegretExponent = 1.0;
 inline constexpr math::PosteriorScale kMdpIdsScale = math::PosteriorScale::kUnit;
 inline constexpr int kMdpThompsonInterval = 1;

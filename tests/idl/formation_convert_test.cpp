@@ -17,6 +17,10 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   c.missing_neighbours = 2;
   c.dropped_samples = 4;
   c.zeta = 0.1 + 0.7;
+  c.explored = 1;
+  c.rho2 = 0.25;
+  c.noise_variance = 1.0 / 3.0;
+  c.ratio = 17.5;
   const swarm_wire_Command m = ToWire(c, 99, 5);
   EXPECT_EQ(m.run_id, 99u);
   EXPECT_EQ(m.episode, 5);
@@ -30,6 +34,10 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   EXPECT_EQ(back.missing_neighbours, 2u);
   EXPECT_EQ(back.dropped_samples, 4u);
   EXPECT_EQ(back.zeta, c.zeta);
+  EXPECT_EQ(back.explored, 1);
+  EXPECT_EQ(back.rho2, 0.25);
+  EXPECT_EQ(back.noise_variance, c.noise_variance);
+  EXPECT_EQ(back.ratio, 17.5);
 }
 
 }  // namespace

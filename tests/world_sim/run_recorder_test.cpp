@@ -162,6 +162,9 @@ TEST(RunRecorderTest, RecordsDecisionsWithTheirEpisode) {
         std::vector<cf::Command> c{{0, w.Snapshot().tick, 0.1, 0.0, 3, 0},
                                    {1, w.Snapshot().tick, 0.1, 0.0, 4, 0}};
         c[0].zeta = 0.25;  // c[1] keeps NaN: no learned decision
+        c[0].explored = 1;
+        c[0].rho2 = 0.5;
+        c[0].ratio = 2.0;  // noise_variance stays NaN: empty
         rec.RecordCommands(c);
         w.Step(c);
         rec.Record(w.Snapshot());
@@ -180,7 +183,9 @@ TEST(RunRecorderTest, RecordsDecisionsWithTheirEpisode) {
     EXPECT_THROW(rec.RecordCommands(stale), std::invalid_argument);  // tick 0 command at tick 1
   }
   const std::string text = Slurp(dir / "decisions.csv");
-  EXPECT_EQ(text.rfind(std::string(kDecisionsHeader) + "\n0,0,0,3,0.25\n0,0,1,4,\n", 0), 0u);
+  EXPECT_EQ(
+      text.rfind(std::string(kDecisionsHeader) + "\n0,0,0,3,0.25,1,0.5,,2\n0,0,1,4,,,,,\n", 0),
+      0u);
   TruncateResults(dir, 1);
   const std::string cut = Slurp(dir / "decisions.csv");
   EXPECT_EQ(cut.find("\n1,"), std::string::npos);

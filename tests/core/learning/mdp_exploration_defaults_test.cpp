@@ -14,12 +14,12 @@ namespace swarm::core::learning {
 namespace {
 
 // A known action, slightly better, against an untried one that is far more uncertain. With the
-// defaults (p = 1, lambda = 1) and rho^2 = 0.25 (the Eq. 12 floor):
-//   u = (1.0 + 0.01, 0.9 + 1.0) = (1.01, 1.9), l = (0.99, -0.1)
-//   Delta = (1.9 - 0.99, 1.9 + 0.1) = (0.91, 2.0)
+// defaults (p = 1, lambda = 0.1) and rho^2 = 0.25 (the Eq. 12 floor):
+//   u = (1.0 + 0.001, 0.9 + 0.1) = (1.001, 1.0), l = (0.999, 0.8)
+//   Delta = (1.001 - 0.999, 1.001 - 0.8) = (0.002, 0.201)
 //   I = (log(1 + 1e-4 / 0.25) + 1e-5, log(1 + 1 / 0.25) + 1e-5) = (4.0992e-4, 1.60945)
-//   ratio = (2219.95, 1.24266): the untried action.
-// With p = 2 and lambda = 0.1 the known action's ratio is (0.002)^2 / 4.0992e-4 = 0.00976
+//   ratio = (4.879, 0.12489): the untried action.
+// With p = 2 (the bandit's exponent) the known action's ratio is (0.002)^2 / 4.0992e-4 = 0.00976
 // against (0.201)^2 / 1.60945 = 0.0251 for the untried one: greedy.
 TEST(MdpExplorationDefaultsTest, IdsTriesTheUncertainActionOverASlightlyBetterKnownOne) {
   const MdpInformationDirected rule;
@@ -28,7 +28,7 @@ TEST(MdpExplorationDefaultsTest, IdsTriesTheUncertainActionOverASlightlyBetterKn
   const Eigen::Vector2d rho2(0.25, 0.25);
   double ratio = 0.0;
   EXPECT_EQ(IdsDecide(rule.ids, mean, zeta2, rho2, &ratio), 1);
-  EXPECT_NEAR(ratio, 2.0 / (std::log(5.0) + 1e-5), 1e-12);
+  EXPECT_NEAR(ratio, 0.201 / (std::log(5.0) + 1e-5), 1e-12);
 }
 
 // The epistemic variance of an action whose posterior has seen many zero targets (sparse
