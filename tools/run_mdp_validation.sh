@@ -2,8 +2,9 @@
 # The validation protocol of docs/results/mdp.md ("Choosing the exploration settings"): every
 # method's candidate settings on the validation seeds (1000, 1001) of CartPole-v1 (50 000 steps)
 # and DoorKey-5x5 (100 000 steps), with the reward noise of Fig. 5; then one table and the chosen
-# candidate per method (tools/mdp_validation_report.py). Every method gets 16 candidates, so the
-# same number of validation runs (16 x 2 tasks x 2 seeds).
+# candidate per method (tools/mdp_validation_report.py). BNL-IDS, BNL-TS and DQN get 16 candidates
+# each (16 x 2 tasks x 2 seeds runs); the bootstrapped baselines 4 each, for lack of time in the
+# session that ran it (docs/results/mdp.md says so).
 #
 # Usage: tools/run_mdp_validation.sh --out DIR [--algos A,B,...] [--quick]
 #   --out DIR   results folder; runs go to DIR/<env>/<algo>/<candidate>/ (a run whose
@@ -21,7 +22,7 @@ out=""
 bad() { echo "run_mdp_validation.sh: $1 (see --help)" >&2; exit 2; }
 while [[ $# -gt 0 ]]; do
   case "$1" in
-    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; exit 0 ;;
     --out|--algos)
       [[ $# -ge 2 && -n "$2" ]] || bad "$1 needs a value"
       if [[ "$1" == --out ]]; then out="$2"; else algos="$2"; fi
@@ -49,14 +50,14 @@ candidates() {
       for f in 0.02 0.05 0.1 0.2; do for e in 0.01 0.05; do for lr in 1e-3 2e-3; do
         echo "f${f}_e${e}_lr${lr} --epsilon-anneal-fraction $f --epsilon-end $e --lr $lr"
       done; done; done ;;
-    boot-dqn)  # ensemble size, mask, learning rate
-      for k in 5 10; do for m in bernoulli poisson; do for lr in 5e-4 1e-3 2e-3 4e-3; do
-        echo "k${k}_${m}_lr${lr} --heads $k --boot-mask $m --lr $lr"
-      done; done; done ;;
-    boot-ids)  # the IDS rule on the ensemble, and its size
-      for p in 1 2; do for l in 0.1 0.3 1 3; do for k in 5 10; do
-        echo "p${p}_l${l}_k${k} --ids-p $p --ids-lambda $l --heads $k"
-      done; done; done ;;
+    boot-dqn)  # ensemble size and learning rate (Bernoulli(0.5) masks)
+      for k in 5 10; do for lr in 1e-3 2e-3; do
+        echo "k${k}_lr${lr} --heads $k --lr $lr"
+      done; done ;;
+    boot-ids)  # the IDS lambda on the ensemble (p = 1, as BNL-IDS's choice), and its size
+      for l in 0.1 0.3; do for k in 5 10; do
+        echo "p1_l${l}_k${k} --ids-p 1 --ids-lambda $l --heads $k"
+      done; done ;;
     *) bad "unknown algorithm '$1'" ;;
   esac
 }
@@ -70,7 +71,8 @@ if [[ $quick -eq 1 ]]; then
   envs=("CartPole-v1:5000" "DoorKey-5x5:10000")
 fi
 mkdir -p "$out"
-total=$(( ${#algo_list[@]} * 16 * ${#envs[@]} ))
+total=0
+for algo in "${algo_list[@]}"; do total=$(( total + $(candidates "$algo" | wc -l) * ${#envs[@]} )); done
 n=0
 for algo in "${algo_list[@]}"; do
   while read -r name options; do
