@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/learning/ids.hpp"
+#include "core/learning/value_targets.hpp"
 
 namespace swarm::core::learning {
 namespace {
@@ -12,14 +13,6 @@ namespace {
 const BootstrappedMdpAgentConfig& Validated(const BootstrappedMdpAgentConfig& c) {
   Validate(c);
   return c;
-}
-
-int Argmax(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  Eigen::Index best = 0;
-  for (Eigen::Index a = 1; a < v.size(); ++a) {
-    if (v[a] > v[best]) best = a;
-  }
-  return static_cast<int>(best);
 }
 
 void CheckObs(const BootstrappedQNetwork& network, const Eigen::Ref<const Eigen::VectorXf>& obs) {
@@ -95,7 +88,7 @@ int EnsembleGreedyAction(const BootstrappedQNetwork& network,
   ws->mean.setZero(network.NumActions());
   for (int k = 0; k < network.NumHeads(); ++k) ws->mean += f->HeadValues(k, 0).cast<double>();
   ws->mean /= network.NumHeads();
-  return Argmax(ws->mean);
+  return GreedyIndex(ws->mean);
 }
 
 BootstrappedMdpAgent::BootstrappedMdpAgent(int obs_dim, int num_actions,
@@ -125,14 +118,14 @@ int BootstrappedMdpAgent::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math
     }
     const int chosen =
         BootstrappedIdsDecide(*ids, head_values_, distribution_variance_, &ws_, &last_ratio_);
-    last_greedy_ = Argmax(ws_.mean);  // the ensemble mean
+    last_greedy_ = GreedyIndex(ws_.mean);  // the ensemble mean
     return chosen;
   }
   ws_.mean.setZero(network.NumActions());
   for (int k = 0; k < network.NumHeads(); ++k) ws_.mean += forward_.HeadValues(k, 0).cast<double>();
-  last_greedy_ = Argmax(ws_.mean);  // ties and scale as EnsembleGreedyAction's
+  last_greedy_ = GreedyIndex(ws_.mean);  // ties and scale as EnsembleGreedyAction's
   ws_.value = forward_.HeadValues(acting_head_, 0).cast<double>();
-  return Argmax(ws_.value);
+  return GreedyIndex(ws_.value);
 }
 
 void BootstrappedMdpAgent::Store(const std::vector<Transition>& ready) {

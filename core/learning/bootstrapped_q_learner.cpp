@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
+
+#include "core/learning/value_targets.hpp"
 
 namespace swarm::core::learning {
 namespace {
@@ -59,6 +60,8 @@ BootstrappedQLearner::BootstrappedQLearner(int obs_dim, int num_actions,
   slots_.resize(static_cast<std::size_t>(batch));
   x_.resize(obs_dim, batch);
   next_x_.resize(obs_dim, batch);
+  discounts_.resize(batch);
+  next_values_.resize(num_actions);
   dl_dq_.resize(static_cast<Eigen::Index>(NumHeads()) * num_actions, batch);
   dl_dlogits_.resize(
       online_.HasDistributionalHead() ? num_actions * config.network.support.atoms : 0, batch);
@@ -82,10 +85,6 @@ void BootstrappedQLearner::Add(const Transition& t, const Eigen::Ref<const Eigen
   masks_.col(replay_.SlotOfAge(0)) = mask;
 }
 
-double BootstrappedQLearner::BootstrapDiscount(int slot) const {
-  return replay_.Terminal(slot) ? 0.0 : std::pow(config_.discount, replay_.Steps(slot));
-}
-
 double BootstrappedQLearner::HeadLosses() {
   const int batch = config_.batch_size;
   const int actions = NumActions();
@@ -96,12 +95,11 @@ double BootstrappedQLearner::HeadLosses() {
   for (int j = 0; j < batch; ++j) {
     const int slot = slots_[static_cast<std::size_t>(j)];
     const int a = replay_.Action(slot);
-    const double discount = BootstrapDiscount(slot);
     for (int k = 0; k < heads; ++k) {
       const double w = masks_(k, slot);
       if (w == 0.0) continue;  // outside head k's bootstrap sample
-      const double y =
-          replay_.Reward(slot) + discount * target_forward_.HeadValues(k, j).maxCoeff();
+      next_values_ = target_forward_.HeadValues(k, j).cast<double>();
+      const double y = MeanBellmanTarget(replay_.Reward(slot), discounts_[j], next_values_);
       double derivative = 0.0;
       loss += w * Huber(online_forward_.HeadValues(k, j)[a] - y, config_.huber_delta, &derivative) *
               scale;
@@ -122,23 +120,17 @@ double BootstrappedQLearner::DistributionalLoss() {
   double loss = 0.0;
   for (int j = 0; j < batch; ++j) {
     const int slot = slots_[static_cast<std::size_t>(j)];
-    // Eq. 5: a' greedy under the target C51 means; the projected target r + gamma Z^-(x', a').
-    int a_next = 0;
-    double best = -std::numeric_limits<double>::infinity();
+    // Eq. 5-6 (value_targets.hpp): a' greedy under the target C51 means; the cross-entropy of
+    // the taken action's distribution against the projected r + gamma^n Z^-(x', a').
     for (int a = 0; a < actions; ++a) {
-      const double mean = math::CategoricalMean(support, target_.Probs(target_forward_, a, j));
-      if (mean > best) {
-        best = mean;
-        a_next = a;
-      }
+      next_values_[a] = math::CategoricalMean(support, target_.Probs(target_forward_, a, j));
     }
-    math::ProjectBellmanTarget(support, replay_.Reward(slot), BootstrapDiscount(slot),
-                               target_.Probs(target_forward_, a_next, j), &target_m_);
-    // Eq. 6: cross-entropy of the taken action's distribution.
+    const int a_next = GreedyIndex(next_values_);
     const Eigen::Index row = static_cast<Eigen::Index>(replay_.Action(slot)) * atoms;
-    loss += math::SoftmaxCrossEntropy(
-        online_forward_.distributional.Output().col(j).segment(row, atoms), target_m_,
-        &block_grad_);
+    loss += C51Loss(support, replay_.Reward(slot), discounts_[j],
+                    target_.Probs(target_forward_, a_next, j),
+                    online_forward_.distributional.Output().col(j).segment(row, atoms), &target_m_,
+                    &block_grad_);
     dl_dlogits_.col(j).segment(row, atoms) = block_grad_ * inv_batch;
   }
   return loss / batch;
@@ -154,6 +146,8 @@ QTrainStats BootstrappedQLearner::Train(int steps, math::Rng& rng) {
       slots_[static_cast<std::size_t>(j)] = slot;
       x_.col(j) = replay_.Obs(slot);
       next_x_.col(j) = replay_.NextObs(slot);
+      discounts_[j] =
+          BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot));
     }
     target_.Forward(next_x_, &target_forward_);
     online_.Forward(x_, &online_forward_);

@@ -87,8 +87,6 @@ class BootstrappedQLearner {
   double HeadLosses();
   // The C51 loss into dl_dlogits_; returns L_Z.
   double DistributionalLoss();
-  // gamma^steps of a stored transition, 0 if terminal.
-  double BootstrapDiscount(int slot) const;
 
   BootstrappedQLearnerConfig config_;
   BootstrappedQNetwork online_;
@@ -101,8 +99,10 @@ class BootstrappedQLearner {
   std::vector<int> slots_;
   Eigen::MatrixXf x_;
   Eigen::MatrixXf next_x_;
-  Eigen::MatrixXf dl_dq_;       ///< (K |A|) x B
-  Eigen::MatrixXf dl_dlogits_;  ///< (|A| atoms) x B (0 rows without a C51 head)
+  Eigen::VectorXd discounts_;    ///< B x 1 bootstrap discounts of the minibatch
+  Eigen::VectorXd next_values_;  ///< |A| x 1 values of one x' (a Q-head's, or the C51 means)
+  Eigen::MatrixXf dl_dq_;        ///< (K |A|) x B
+  Eigen::MatrixXf dl_dlogits_;   ///< (|A| atoms) x B (0 rows without a C51 head)
   Eigen::VectorXf target_m_;
   Eigen::VectorXf block_grad_;
   Eigen::VectorXf mask_;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/learning/value_targets.hpp"
 #include "core/math/sampling.hpp"
 
 namespace swarm::core::learning {
@@ -166,9 +167,8 @@ void DdpgAgent::FillBatch(const std::vector<int>& slots) {
     next_obs_batch_.col(j) = replay_.NextObs(s);
     critic_in_.col(j) << replay_.Obs(s), actions_.col(s);
     rewards_(j) = static_cast<float>(replay_.Reward(s));
-    discounts_(j) = replay_.Terminal(s)
-                        ? 0.0F
-                        : static_cast<float>(std::pow(config_.discount, replay_.Steps(s)));
+    discounts_(j) = static_cast<float>(
+        BootstrapDiscount(config_.discount, replay_.Steps(s), replay_.Terminal(s)));
   }
 }
 

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/learning/value_targets.hpp"
+
 namespace swarm::core::learning {
 namespace {
 
@@ -70,12 +72,6 @@ void DistributionalQNetwork::Forward(const Eigen::Ref<const Eigen::MatrixXf>& x,
   }
 }
 
-int GreedyAction(const QForward& out, int j) {
-  int best = 0;
-  for (int a = 1; a < out.means.rows(); ++a) {
-    if (out.means(a, j) > out.means(best, j)) best = a;
-  }
-  return best;
-}
+int GreedyAction(const QForward& out, int j) { return GreedyIndex(out.means.col(j)); }
 
 }  // namespace swarm::core::learning

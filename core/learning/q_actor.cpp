@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/learning/epsilon_greedy.hpp"
+#include "core/learning/value_targets.hpp"
 
 namespace swarm::core::learning {
 namespace {
@@ -168,11 +169,11 @@ void QActor::UpdatePosterior(const Transition& t) {
   if (t.action < 0 || t.action >= network_->NumActions()) {
     throw std::invalid_argument("QActor::UpdatePosterior: action out of range");
   }
-  double y = t.reward;
-  if (!t.terminal) {
-    FeaturesOf(t.next_obs);
-    y += std::pow(discount_, t.steps) * forward_.means.col(0).maxCoeff();
-  }
+  // The refit's target (value_targets.hpp) under the same frozen network, so the rank-one and
+  // the refit posteriors of the same transitions agree.
+  FeaturesOf(t.next_obs);
+  const double y = MeanBellmanTarget(t.reward, BootstrapDiscount(discount_, t.steps, t.terminal),
+                                     forward_.means.col(0));
   posteriors_[static_cast<std::size_t>(t.action)].Update(FeaturesOf(t.obs), y);
   ++local_updates_;
 }

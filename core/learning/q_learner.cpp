@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/learning/value_targets.hpp"
 #include "core/math/grad_clip.hpp"
 
 namespace swarm::core::learning {
@@ -55,7 +56,6 @@ QLearner::QLearner(int obs_dim, int num_actions, const QLearnerConfig& config,
   }
   x_.resize(obs_dim, config.batch_size);
   next_x_.resize(obs_dim, config.batch_size);
-  target_probs_.resize(config.network.support.atoms, config.batch_size);
   dl_dy_.resize(DistributionalQNetwork::OutputSize(num_actions, config.network.support.atoms),
                 config.batch_size);
 }
@@ -68,10 +68,6 @@ void QLearner::Add(const Transition& t) {
   replay_.Add(t);
 }
 
-double QLearner::BootstrapDiscount(int slot) const {
-  return replay_.Terminal(slot) ? 0.0 : std::pow(config_.discount, replay_.Steps(slot));
-}
-
 QTrainStats QLearner::Train(int steps, math::Rng& rng) {
   QTrainStats stats;
   if (replay_.Size() == 0) return stats;
@@ -80,7 +76,6 @@ QTrainStats QLearner::Train(int steps, math::Rng& rng) {
   const math::CategoricalSupport& support = config_.network.support;
   std::vector<int> slots(static_cast<std::size_t>(batch));
   double loss_sum = 0.0;
-  Eigen::VectorXf m(atoms);
   for (int step = 0; step < steps; ++step) {
     for (int j = 0; j < batch; ++j) {
       const int slot = replay_.SampleSlot(rng);
@@ -88,29 +83,22 @@ QTrainStats QLearner::Train(int steps, math::Rng& rng) {
       x_.col(j) = replay_.Obs(slot);
       next_x_.col(j) = replay_.NextObs(slot);
     }
-    // Eq. 5: the target distribution r + gamma Z_theta^-(x', a'), a' greedy under theta^-,
-    // projected onto the support (Bellemare et al. 2017, Algorithm 1).
+    // Eq. 5-6 (value_targets.hpp): the target r + gamma^n Z_theta^-(x', a'), a' greedy under
+    // theta^-, against the taken action's distribution; the gradient reaches only its logits.
     target_.Forward(next_x_, &target_forward_);
-    for (int j = 0; j < batch; ++j) {
-      const int slot = slots[static_cast<std::size_t>(j)];
-      const int a_next = GreedyAction(target_forward_, j);
-      const double discount = BootstrapDiscount(slot);
-      math::ProjectBellmanTarget(support, replay_.Reward(slot), discount,
-                                 DistributionalQNetwork::Probs(target_forward_, atoms, a_next, j),
-                                 &m);
-      target_probs_.col(j) = m;
-    }
-    // Eq. 6: cross-entropy of the taken action's distribution against the target; the gradient
-    // reaches only that action's logits.
     online_.Net().Forward(x_, &online_ws_);
     dl_dy_.setZero();
     double loss = 0.0;
     const float inv_batch = 1.0f / static_cast<float>(batch);
     for (int j = 0; j < batch; ++j) {
-      const int a = replay_.Action(slots[static_cast<std::size_t>(j)]);
-      const Eigen::Index row = static_cast<Eigen::Index>(a) * atoms;
-      loss += math::SoftmaxCrossEntropy(online_ws_.Output().col(j).segment(row, atoms),
-                                        target_probs_.col(j), &block_grad_);
+      const int slot = slots[static_cast<std::size_t>(j)];
+      const int a_next = GreedyAction(target_forward_, j);
+      const Eigen::Index row = static_cast<Eigen::Index>(replay_.Action(slot)) * atoms;
+      const double discount =
+          BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot));
+      loss += C51Loss(support, replay_.Reward(slot), discount,
+                      DistributionalQNetwork::Probs(target_forward_, atoms, a_next, j),
+                      online_ws_.Output().col(j).segment(row, atoms), &target_m_, &block_grad_);
       dl_dy_.col(j).segment(row, atoms) = block_grad_ * inv_batch;
     }
     online_.Net().Backward(x_, dl_dy_, &online_ws_, &grad_);
@@ -174,8 +162,10 @@ void QLearner::RefitPosteriors() {
       target_.Forward(next_x.leftCols(len), &target_forward_);
       for (Eigen::Index c = 0; c < len; ++c) {
         const int slot = slots[static_cast<std::size_t>(start + c)];
-        const double bootstrap = BootstrapDiscount(slot);
-        y[start + c] = replay_.Reward(slot) + bootstrap * target_forward_.means.col(c).maxCoeff();
+        y[start + c] = MeanBellmanTarget(
+            replay_.Reward(slot),
+            BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot)),
+            target_forward_.means.col(c));
       }
       target_.Forward(x.leftCols(len), &target_forward_);
       phi.middleCols(start, len) = target_forward_.Features().cast<double>();

@@ -7,12 +7,14 @@
 /// Two clocks:
 ///   - Train(steps): minibatch steps of the C51 cross-entropy on the projected Bellman target
 ///     (Bellemare et al. 2017), with the target network theta^- for the next-state distribution
-///     and its greedy action a' = argmax_a E[Z_theta^-(x', a)] (paper Eq. 5-6).
+///     and its greedy action a' = argmax_a E[Z_theta^-(x', a)] (paper Eq. 5-6; C51Loss in
+///     value_targets.hpp).
 ///   - Publish(): theta^- <- theta, then every action's posterior is refit from scratch on
 ///     (phi_theta^-(x_j), y_j) for the `refit_samples` most recent transitions j with that
 ///     action, y_j = r_j + gamma^n_j (1 - terminal_j) max_a E[Z_theta^-(x'_j, a)] (the mean of
-///     the C51 target, paper §V-B; n_j = 1 unless the transition is an n-step one). The result is
-///     a new QPolicySnapshot version.
+///     the C51 target, paper §V-B, MeanBellmanTarget; n_j = 1 unless the transition is an n-step
+///     one). The result is a new QPolicySnapshot version. The actors' rank-one updates use the
+///     same target (q_actor.hpp).
 ///
 /// Variants are configuration: `bayesian = false` gives the network alone (DQN with a C51 head,
 /// the reference learner); the exploration rule lives in the actor (q_actor.hpp).
@@ -112,8 +114,6 @@ class QLearner {
   // The tail of Publish and PublishNetwork once theta^- is set: refit, version + 1, snapshot.
   const QPolicySnapshot& PublishTarget();
   void RefitPosteriors();
-  // gamma^steps of a stored transition, 0 if terminal.
-  double BootstrapDiscount(int slot) const;
 
   QLearnerConfig config_;
   DistributionalQNetwork online_;
@@ -125,7 +125,7 @@ class QLearner {
   // Minibatch buffers, sized once.
   Eigen::MatrixXf x_;
   Eigen::MatrixXf next_x_;
-  Eigen::MatrixXf target_probs_;  ///< K x B projected targets
+  Eigen::VectorXf target_m_;  ///< K x 1 projected target of one sample
   Eigen::MatrixXf dl_dy_;
   Eigen::VectorXf grad_;
   Eigen::VectorXf block_grad_;
