@@ -38,7 +38,8 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       local_updates_(!frozen && config.learning.local_posterior_updates),
-      actor_(RuleFor(config, kind, frozen)) {
+      actor_(RuleFor(config, kind, frozen)),
+      n_step_(config.learning.n_step, config.learning.discount) {
   for (int a = 0; a < actions_.Size(); ++a) {
     max_dv_mps_ = std::max(max_dv_mps_, std::abs(actions_.Correction(a).v_mps));
     max_dpsi_rad_ = std::max(max_dpsi_rad_, std::abs(actions_.Correction(a).dpsi_rad));
@@ -105,7 +106,9 @@ void LearnedPolicy::Complete(const PolicyInput& input) {
   t.terminal = status.collided || status.at_goal;
   cf::BuildObservation(observation_, input.layout, v_max_mps_, s, input.robot_id,
                        input.consensus, &t.next_obs);
-  if (local_updates_ && actor_.HasModel()) actor_.UpdatePosterior(t);
+  ready_.clear();
+  n_step_.Push(t, &ready_);
+  AbsorbReady();
   outbox_.push_back(std::move(t));
   ++stats_.transitions;
   pending_.reset();
@@ -117,6 +120,7 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
   if (s.episode != episode_) {
     episode_ = s.episode;
     pending_.reset();
+    FlushNStep();  // a no-op unless the last episode's final snapshot was missed
     actor_.StartEpisode(rng);
   }
   PolicyDecision d;
@@ -166,6 +170,18 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
 void LearnedPolicy::EndEpisode(const PolicyInput& final_input) {
   if (!frozen_) Complete(final_input);
   pending_.reset();
+  FlushNStep();
+}
+
+void LearnedPolicy::FlushNStep() {
+  ready_.clear();
+  n_step_.Flush(&ready_);
+  AbsorbReady();
+}
+
+void LearnedPolicy::AbsorbReady() {
+  if (!local_updates_ || !actor_.HasModel()) return;
+  for (const learning::Transition& r : ready_) actor_.UpdatePosterior(r);
 }
 
 std::vector<learning::Transition> LearnedPolicy::TakeExperience() {

@@ -11,6 +11,13 @@
 /// this robot: its value still bootstraps). Once the robot has arrived it keeps the neutral
 /// correction and records nothing more until the next episode.
 ///
+/// Posterior updates: the outbox carries one-step transitions, and the learner turns each
+/// robot's stream into n-step ones (learning.n_step, learning.discount) before it stores and
+/// refits on them. With learning.local_posterior_updates the actor absorbs exactly those n-step
+/// transitions by rank-one updates (core/learning/q_actor.hpp): its own NStepAccumulator over
+/// the same stream, flushed at the episode's end (EndEpisode, or the next episode's first
+/// decision when the final snapshot was missed), as the learner flushes at the last batch.
+///
 /// Training reward: Eq. 16, except that a collision earns learning.collision_reward instead of
 /// the scenario's (-0.25 in the paper), every step costs learning.correction_cost times the
 /// size of the correction taken, |dv| / max|dv| and |dpsi| / max|dpsi| averaged (so the neutral
@@ -47,6 +54,7 @@
 #include "core/formation/action_set.hpp"
 #include "core/formation/observation.hpp"
 #include "core/formation/threat_gate.hpp"
+#include "core/learning/n_step.hpp"
 #include "core/learning/q_actor.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
 #include "core/learning/transition.hpp"
@@ -91,6 +99,10 @@ class LearnedPolicy {
  private:
   // Closes the pending transition with snapshot `input` (if it follows it).
   void Complete(const PolicyInput& input);
+  // Ends the n-step stream (episode end) and absorbs its last windows.
+  void FlushNStep();
+  // Rank-one updates with the n-step transitions in ready_ (if local updates are on).
+  void AbsorbReady();
 
   // Size of a correction in [0, 1] (training reward, file comment).
   double CorrectionSize(int action) const;
@@ -116,6 +128,10 @@ class LearnedPolicy {
   bool frozen_;
   bool local_updates_;
   core::learning::QActor actor_;
+  /// The learner's n-step windows of this robot's stream (learner/learner.hpp), for the rank-one
+  /// updates; ready_ holds the windows the last Push or Flush completed.
+  core::learning::NStepAccumulator n_step_;
+  std::vector<core::learning::Transition> ready_;
   std::optional<core::learning::Transition> pending_;
   int pending_episode_{-1};
   int pending_tick_{-1};

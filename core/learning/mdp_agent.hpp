@@ -50,7 +50,7 @@ struct MdpAgentConfig {
   int train_steps{1};                ///< minibatch steps per train call, >= 1
   int target_update_interval{500};   ///< environment steps between publications, >= 1
   bool local_posterior_updates{true};  ///< rank-one updates between publications (BNL)
-  int n_step{1};  ///< the learner stores n-step transitions (n_step.hpp), >= 1
+  int n_step{1};  ///< the learner stores and the actor absorbs n-step transitions, >= 1
 };
 
 /// Throws std::invalid_argument if a field is out of range or the rule needs posteriors that a
@@ -77,7 +77,8 @@ class MdpAgent {
   }
   /// Steps 1-4 of the file comment. rng draws the minibatches.
   void Observe(const Transition& t, math::Rng& rng);
-  /// The episode ended (terminated or truncated): the pending n-step windows are stored.
+  /// The episode ended (terminated or truncated): the pending n-step windows are stored and
+  /// absorbed (steps 1-2).
   void EndEpisode();
 
   const QLearner& Learner() const { return learner_; }

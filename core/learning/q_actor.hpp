@@ -6,9 +6,12 @@
 /// every step, the network on a slower clock).
 ///
 /// Rank-one target (paper §V-B, Fig. 1): the posterior of action a_t regresses phi(x_t) on the
-/// mean of the C51 target, y_t = r_t + gamma * (1 - terminal) * max_a E[Z(x_{t+1}, a)], with
-/// phi and Z from the same frozen network, so features and targets stay consistent until the
-/// next model arrives.
+/// mean of the C51 target of the n-step transition the learner stores (n_step.hpp),
+/// y_t = r_t + gamma^n (1 - terminal) max_a E[Z(x_{t+n}, a)] (MeanBellmanTarget,
+/// value_targets.hpp), with phi and Z from the same frozen network, so features and targets stay
+/// consistent until the next model arrives. It is the target of the learner's refit
+/// (q_learner.hpp): fed the transitions the learner stores, the actor holds the posteriors a
+/// refit on the same network would give (while they fit in refit_samples).
 ///
 /// One actor per robot (or per environment); everything is deterministic given the snapshot,
 /// the observations and the engine passed in.
@@ -67,8 +70,9 @@ class QActor {
   /// (std::logic_error). rng is used by Thompson and epsilon-greedy only.
   int Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math::Rng& rng);
 
-  /// Rank-one update of action t.action's posterior with (phi(t.obs), y_t) (file comment).
-  /// No-op for a model without posteriors. Requires a model.
+  /// Rank-one update of action t.action's posterior with (phi(t.obs), y_t) (file comment); t is
+  /// an n-step transition (t.steps = n, t.next_obs = x_{t+n}, obs_dim). No-op for a model without
+  /// posteriors. Requires a model.
   void UpdatePosterior(const Transition& t);
 
   /// Epistemic variance zeta^2 (Eq. 7, unit scale for greedy and epsilon-greedy, the rule's

@@ -1,5 +1,6 @@
 // The learned policy's bookkeeping: transitions from consecutive snapshots, the training reward,
-// terminal flags, arrival, frozen evaluation; and the experience outbox's batches.
+// terminal flags, arrival, frozen evaluation, the n-step posterior updates; and the experience
+// outbox's batches.
 #include "robot_agent/learned_policy.hpp"
 
 #include <gtest/gtest.h>
@@ -10,9 +11,11 @@
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
 #include "core/formation/safety_shield.hpp"
+#include "core/learning/n_step.hpp"
 #include "core/learning/q_learner.hpp"
 #include "robot_agent/experience_outbox.hpp"
 #include "robot_agent/robot_agent.hpp"
+#include "tests/core/learning/n_step_agreement.hpp"
 
 namespace swarm::robot_agent {
 namespace {
@@ -109,6 +112,48 @@ TEST(LearnedPolicyTest, SkippedTicksDropTheDecisionAndArrivalEndsRecording) {
   const cf::Command after = agent.Act(Snap(0, 4, 0.0, false, true), {});
   EXPECT_EQ(after.action_index, Neutral(c));
   EXPECT_TRUE(agent.Learned()->TakeExperience().empty());
+}
+
+TEST(LearnedPolicyTest, PosteriorUpdatesUseTheLearnersNStepTransitions) {
+  // Episode 0 loses its final snapshot (its windows close at episode 1's first decision);
+  // episode 1 ends in a collision. The outbox stays one-step; the actor absorbs the n-step
+  // windows (learning.n_step = 3) a learner makes of that stream, so, with no model published in
+  // between, its posteriors are that learner's refit on the same network.
+  const core::config::RunConfig c = TwoRobots();
+  ASSERT_EQ(c.learning.n_step, 3);
+  RobotAgent agent(c.scenario, 0, MakePolicy(c.run.policy, c), 1);
+  LearnedPolicy& policy = *agent.Learned();
+  core::math::Rng init(3);  // Model()'s learner
+  core::learning::QLearner learner(cf::ObservationSize(cf::MakeObservationConfig(c.learning)),
+                                   cf::ActionSet(c.scenario.actions).Size(),
+                                   cf::MakeQLearnerConfig(c.run.policy, c.learning), init);
+  policy.Install(learner.Latest());
+  core::learning::NStepAccumulator n_step(c.learning.n_step, c.learning.discount);
+  std::vector<core::learning::Transition> ready;
+  auto learn = [&](const std::vector<core::learning::Transition>& one_step) {
+    for (const core::learning::Transition& t : one_step) n_step.Push(t, &ready);
+    n_step.Flush(&ready);  // the batch flagged last_of_episode
+  };
+  for (int k = 0; k <= 4; ++k) agent.Act(Snap(0, k, -0.01, false, false), {});
+  agent.Act(Snap(1, 0, 0.0, false, false), {});
+  std::vector<core::learning::Transition> sent = policy.TakeExperience();
+  EXPECT_EQ(sent.size(), 4u);
+  learn(sent);
+  for (int k = 1; k <= 3; ++k) agent.Act(Snap(1, k, -0.01, false, false), {});
+  agent.EndEpisode(Snap(1, 4, -0.25, true, false, cf::EpisodeEnd::kCollision));
+  sent = policy.TakeExperience();
+  ASSERT_EQ(sent.size(), 4u);
+  for (const core::learning::Transition& t : sent) EXPECT_EQ(t.steps, 1);
+  learn(sent);
+  ASSERT_EQ(ready.size(), 8u);
+  EXPECT_EQ(ready[1].steps, 3);
+  EXPECT_TRUE(ready.back().terminal);
+  for (const core::learning::Transition& t : ready) learner.Add(t);
+  EXPECT_EQ(policy.Actor().LocalUpdates(), 8);
+  // To float precision: the refit runs the network on a batch of observations, the actor on one
+  // at a time, and on this observation size Eigen's float matrix-matrix and matrix-vector
+  // products round differently (about 1e-8 relative here; a one-step target is off by O(1)).
+  core::learning::ExpectRankOneIsTheRefit(policy.Actor().Posteriors(), learner.Publish(), 1e-6);
 }
 
 TEST(LearnedPolicyTest, FrozenPolicyRecordsNothingAndRefusesAModelThatDoesNotFit) {

@@ -1,12 +1,17 @@
 // QActor::LastZeta2: the epistemic variance of a chosen action is the same whatever rule chose
 // it (IDS computes it for every action, greedy on demand), and there is none without posteriors.
+// QActor::UpdatePosterior: on the n-step transitions the learner stores, the rank-one posteriors
+// are the learner's refit.
 #include "core/learning/q_actor.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "core/learning/n_step.hpp"
 #include "core/learning/q_learner.hpp"
+#include "tests/core/learning/n_step_agreement.hpp"
 
 namespace swarm::core::learning {
 namespace {
@@ -50,6 +55,62 @@ TEST(QActorTest, LastZeta2IsTheRulesOwnOrComputedOnDemand) {
   dqn.Install(bare);
   dqn.Act(x, rng);
   EXPECT_TRUE(std::isnan(dqn.LastZeta2(0)));
+}
+
+// n = 3, gamma = 0.5 on a hand-worked stream: an episode of four steps ending in a terminal one,
+// then one truncated after two. The actor holds the learner's version 0 (prior posteriors) and
+// absorbs the n-step transitions by rank-one updates; the learner stores the same ones and
+// publishes without training (theta^- = theta, the same network), so its refit must give the
+// actor's posteriors.
+TEST(QActorTest, RankOneUpdatesOnTheNStepTransitionsAreTheLearnersRefit) {
+  constexpr double kGamma = 0.5;
+  const std::vector<Transition> stream = HandWorkedStream();
+  NStepAccumulator n_step(3, kGamma);
+  std::vector<Transition> ready;
+  for (const Transition& t : stream) n_step.Push(t, &ready);
+  n_step.Flush(&ready);  // the truncated end
+
+  // The windows by hand: start state, r_t + gamma r_t+1 + gamma^2 r_t+2, n, terminal, end state.
+  struct Window {
+    int start;
+    double reward;
+    int steps;
+    bool terminal;
+    int end;
+  };
+  const Window expected[] = {{0, 1.0 + 0.5 * 2.0 + 0.25 * 3.0, 3, false, 3},
+                             {1, 2.0 + 0.5 * 3.0 + 0.25 * 4.0, 3, true, 4},
+                             {2, 3.0 + 0.5 * 4.0, 2, true, 4},
+                             {3, 4.0, 1, true, 4},
+                             {5, 5.0 + 0.5 * 6.0, 2, false, 7},
+                             {6, 6.0, 1, false, 7}};
+  ASSERT_EQ(ready.size(), 6u);
+  for (std::size_t i = 0; i < ready.size(); ++i) {
+    const Window& w = expected[i];
+    EXPECT_EQ(ready[i].obs, StreamState(w.start)) << "window " << i;
+    EXPECT_DOUBLE_EQ(ready[i].reward, w.reward) << "window " << i;
+    EXPECT_EQ(ready[i].steps, w.steps) << "window " << i;
+    EXPECT_EQ(ready[i].terminal, w.terminal) << "window " << i;
+    EXPECT_EQ(ready[i].next_obs, StreamState(w.end)) << "window " << i;
+  }
+
+  QLearnerConfig c;
+  c.network.hidden_sizes = {8, 8};
+  c.network.support = {11, -1.0, 1.0};
+  c.discount = kGamma;
+  math::Rng init(4);
+  QLearner learner(2, 2, c, init);
+  QActor actor(MdpGreedy{});
+  actor.Install(learner.Latest());
+  ASSERT_EQ(learner.Latest().version, 0u);
+  for (const Transition& t : ready) {
+    actor.UpdatePosterior(t);
+    learner.Add(t);
+  }
+  EXPECT_EQ(actor.LocalUpdates(), 6);
+  EXPECT_EQ(actor.Posteriors()[0].Count(), 3);
+  EXPECT_EQ(actor.Posteriors()[1].Count(), 3);
+  ExpectRankOneIsTheRefit(actor.Posteriors(), learner.Publish(), 1e-9);
 }
 
 }  // namespace
