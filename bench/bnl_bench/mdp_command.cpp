@@ -22,11 +22,17 @@ namespace {
 namespace fs = std::filesystem;
 namespace learning = core::learning;
 
-// The one hyperparameter set of every method (chosen on tuning seeds 1000-1004 with all three
-// methods; docs/results/mdp.md): n-step returns and a higher starting learning rate were what
-// made DQN, BNL-TS and BNL-IDS alike solve CartPole in 50k steps.
+// The recipe every method shares (chosen before issue 19 on tuning seeds 1000-1004; docs/results/
+// mdp.md, "Before the fix"): n-step returns and a higher starting learning rate were what made
+// DQN, BNL-TS and BNL-IDS alike solve CartPole in 50k steps. The exploration settings of each
+// method are the validation protocol's choice (core/learning/mdp_exploration_defaults.hpp and
+// below).
 constexpr int kDefaultNStep = 3;
 constexpr double kDefaultLr = 2e-3;
+// DQN's epsilon schedule: 1 -> 0.05 over the first 10 % of the run, the validation protocol's
+// choice (docs/results/mdp.md; 0.01 before it).
+constexpr double kDefaultEpsilonFraction = 0.1;
+constexpr double kDefaultEpsilonEnd = 0.05;
 
 // The value range of each task's discounted returns (C51 support), gamma = 0.99.
 core::math::CategoricalSupport SupportFor(const std::string& env) {
@@ -122,9 +128,10 @@ learning::MdpAgentConfig MakeConfig(const MdpOptions& o, learning::MdpAlgorithm 
     base.exploration = ids;
   }
   learning::MdpEpsilonGreedy eps;
-  const double fraction = o.epsilon_anneal_fraction > 0.0 ? o.epsilon_anneal_fraction : 0.1;
+  const double fraction =
+      o.epsilon_anneal_fraction > 0.0 ? o.epsilon_anneal_fraction : kDefaultEpsilonFraction;
   eps.anneal_transitions = std::max<std::int64_t>(1, static_cast<std::int64_t>(fraction * o.steps));
-  if (o.epsilon_end >= 0.0) eps.epsilon_end = o.epsilon_end;
+  eps.epsilon_end = o.epsilon_end >= 0.0 ? o.epsilon_end : kDefaultEpsilonEnd;
   return learning::MakeMdpAgentConfig(algo, base, eps);
 }
 
@@ -313,7 +320,8 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
   cmd->add_option("--prior-lambda", o->prior_lambda, "posterior prior precision (default 1)");
   cmd->add_option("--epsilon-anneal-fraction", o->epsilon_anneal_fraction,
                   "DQN: fraction of the run over which epsilon decays 1 -> epsilon-end (default 0.1)");
-  cmd->add_option("--epsilon-end", o->epsilon_end, "DQN: final epsilon (default 0.01)");
+  cmd->add_option("--epsilon-end", o->epsilon_end,
+                  "DQN: final epsilon (default " + Number(kDefaultEpsilonEnd) + ")");
   cmd->add_option("--heads", o->heads, "boot-dqn, boot-ids: bootstrapped Q-heads K (default 10)");
   cli::Choice(cmd->add_option("--boot-mask", o->boot_mask,
                               "boot-dqn, boot-ids: bootstrap mask, Bernoulli(0.5) or Poisson(1)"),

@@ -103,7 +103,6 @@ learning:
   formation_cost: 0.02
   proximity_cost: 0.05       # shaping: see docs/results/formation.md
   proximity_margin_m: 0.3    # 1.5 safe radii of clearance
-  ids_lambda: 0.1            # Nikolov et al. 2019
   checkpoint_every_episodes: 100
 runtime:
   mode: lockstep

@@ -105,7 +105,6 @@ learning:
   proximity_cost: 0.05       # shaping: see docs/results/formation.md
   proximity_margin_m: 0.3    # 1.5 safe radii of clearance
   threat_gate: {enabled: true, horizon_s: 3.0, margin_m: 0.3}   # stage 3
-  ids_lambda: 0.1            # Nikolov et al. 2019
   checkpoint_every_episodes: 100
 runtime:
   mode: lockstep

@@ -14,7 +14,7 @@ namespace swarm::core::learning {
 inline constexpr double kMdpIdsLambda = 0.1;
 inline constexpr double kMdpIdsRegretExponent = 1.0;
 inline constexpr math::PosteriorScale kMdpIdsScale = math::PosteriorScale::kUnit;
-inline constexpr int kMdpThompsonInterval = 1;
-inline constexpr math::PosteriorScale kMdpThompsonScale = math::PosteriorScale::kUnit;
+inline constexpr int kMdpThompsonInterval = 4;
+inline constexpr math::PosteriorScale kMdpThompsonScale = math::PosteriorScale::kNoiseScaled;
 
 }  // namespace swarm::core::learning

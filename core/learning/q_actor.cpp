@@ -11,14 +11,6 @@
 namespace swarm::core::learning {
 namespace {
 
-int Argmax(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  Eigen::Index best = 0;
-  for (Eigen::Index a = 1; a < v.size(); ++a) {
-    if (v[a] > v[best]) best = a;
-  }
-  return static_cast<int>(best);
-}
-
 const MdpExploration& Validated(const MdpExploration& rule) {
   Validate(rule);
   return rule;
@@ -91,7 +83,7 @@ int QActor::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math::Rng& rng) {
   ++decisions_since_install_;
   // mu_a(x): the C51 means (mdp_exploration.hpp, "Decision").
   last_.value = forward_.means.col(0);
-  last_.greedy = Argmax(last_.value);
+  last_.greedy = GreedyIndex(last_.value);
   last_.ratio = 0.0;
   last_.zeta2.setZero();
   last_.sigma2.setZero();
@@ -125,7 +117,7 @@ int QActor::Choose(const Eigen::VectorXd& phi, math::Rng& rng) {
     }
     ++decisions_since_draw_;
     last_.value += thompson_w_.transpose() * phi;
-    return Argmax(last_.value);
+    return GreedyIndex(last_.value);
   }
   if (const auto* eps = std::get_if<MdpEpsilonGreedy>(&exploration_)) {
     const double epsilon = EpsilonAt(*eps, model_transitions_ + decisions_since_install_);

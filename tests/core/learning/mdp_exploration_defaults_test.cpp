@@ -58,8 +58,8 @@ TEST(MdpExplorationDefaultsTest, IdsEpistemicVarianceIgnoresTheCollapsedNoiseEst
   EXPECT_GT(ids.LastDecision().zeta2[1], 100.0 * ids.LastDecision().zeta2[0]);
 }
 
-// BNL-TS = BDQN with a fresh draw at every decision by default: at one state of an untrained
-// model (prior posteriors), successive decisions within one episode differ.
+// BNL-TS = BDQN with a fresh draw every few decisions by default (T = 4): at one state of an
+// untrained model (prior posteriors), the decisions of one episode differ.
 TEST(MdpExplorationDefaultsTest, ThompsonDecisionsVaryWithinAnEpisode) {
   QLearnerConfig c;
   c.network.hidden_sizes = {8, 8};
