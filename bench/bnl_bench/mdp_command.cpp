@@ -135,17 +135,27 @@ learning::MdpAgentConfig MakeConfig(const MdpOptions& o, learning::MdpAlgorithm 
   return learning::MakeMdpAgentConfig(algo, base, eps);
 }
 
-// The same schedule, network shape, learning rate and IDS parameters for the bootstrapped
-// baselines; K = 10 heads with Bernoulli(0.5) masks (Osband et al. 2016).
-learning::BootstrappedMdpAgentConfig MakeBootstrappedConfig(const MdpOptions& o,
+// The bootstrapped baselines' validation choices (docs/results/mdp.md): BootDQN K = 10 heads,
+// BootIDS K = 5 heads and lambda 0.3 (p = 1 as BNL-IDS); the learning rate 2e-3 for both.
+constexpr int kBootDqnHeads = 10;
+constexpr int kBootIdsHeads = 5;
+constexpr double kBootIdsLambda = 0.3;
+
+// The same schedule, network shape and learning rate as the BNL variants for the bootstrapped
+// baselines, Bernoulli(0.5) masks (Osband et al. 2016), and their own K and IDS lambda.
+learning::BootstrappedMdpAgentConfig MakeBootstrappedConfig(const MdpOptions& options,
                                                             learning::MdpAlgorithm algo) {
+  const bool ids_ensemble = algo == learning::MdpAlgorithm::kBootIds;
+  MdpOptions o = options;
+  if (o.heads <= 0) o.heads = ids_ensemble ? kBootIdsHeads : kBootDqnHeads;
+  if (ids_ensemble && o.ids_lambda < 0.0) o.ids_lambda = kBootIdsLambda;
   const learning::MdpAgentConfig shared = MakeConfig(o, learning::MdpAlgorithm::kBnlIds);
   learning::BootstrappedMdpAgentConfig base;
   learning::BootstrappedQLearnerConfig& l = base.learner;
   l.network.hidden_sizes = shared.learner.network.hidden_sizes;
   l.network.support = shared.learner.network.support;
   l.network.init = shared.learner.network.init;
-  l.bootstrap.num_models = o.heads > 0 ? o.heads : 10;
+  l.bootstrap.num_models = o.heads;
   l.bootstrap.mask = o.boot_mask == "poisson" ? learning::BootstrapMask::kPoisson
                                               : learning::BootstrapMask::kBernoulli;
   l.discount = shared.learner.discount;
@@ -300,7 +310,8 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
                   "hidden layer widths, e.g. 64,64 (default: 64,64, paper §VII-B)")
       ->delimiter(',');
   cmd->add_option("--ids-lambda", o->ids_lambda,
-                  "IDS confidence width, Eq. 10 (default " + Number(learning::kMdpIdsLambda) + ")");
+                  "IDS confidence width, Eq. 10 (default " + Number(learning::kMdpIdsLambda) +
+                      "; boot-ids " + Number(kBootIdsLambda) + ")");
   cmd->add_option("--ids-p", o->ids_p,
                   "IDS regret exponent p of Delta^p / I (default " +
                       Number(learning::kMdpIdsRegretExponent) + ")");
@@ -322,7 +333,10 @@ CLI::App* AddMdpCommand(CLI::App& app, MdpOptions* o) {
                   "DQN: fraction of the run over which epsilon decays 1 -> epsilon-end (default 0.1)");
   cmd->add_option("--epsilon-end", o->epsilon_end,
                   "DQN: final epsilon (default " + Number(kDefaultEpsilonEnd) + ")");
-  cmd->add_option("--heads", o->heads, "boot-dqn, boot-ids: bootstrapped Q-heads K (default 10)");
+  cmd->add_option("--heads", o->heads,
+                  "boot-dqn, boot-ids: bootstrapped Q-heads K (default " +
+                      std::to_string(kBootDqnHeads) + " for boot-dqn, " +
+                      std::to_string(kBootIdsHeads) + " for boot-ids)");
   cli::Choice(cmd->add_option("--boot-mask", o->boot_mask,
                               "boot-dqn, boot-ids: bootstrap mask, Bernoulli(0.5) or Poisson(1)"),
               {"bernoulli", "poisson"}, o->boot_mask);

@@ -73,7 +73,7 @@ struct Command {
   /// Samples the agent refused (malformed, or from a writer not entitled to them) since its
   /// previous command (idl/provenance.hpp); the world sums them into metrics.json.
   std::uint32_t dropped_samples{0};
-  /// Epistemic uncertainty zeta of the chosen action: the square root of its scaled epistemic
+  /// Epistemic uncertainty zeta of the chosen action: the square root of its epistemic
   /// variance (Eq. 7) at this observation, from the model's posterior. NaN when there was no
   /// learned decision (a non-learned policy, no model yet, an arrived robot, or a model without
   /// posteriors such as DQN, or a step the threat gate left to consensus). Recorded in decisions.csv (world_sim/run_recorder.hpp).
