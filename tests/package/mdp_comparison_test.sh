@@ -8,22 +8,7 @@ set -uo pipefail
 script="$1/tools/run_mdp_comparison.sh"
 report="$1/tools/mdp_comparison_report.py"
 export BNL_BUILD_DIR="$2"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-
-# expect STATUS PATTERN ARGS...: the script exits with STATUS and its output matches PATTERN.
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  local got=0
-  bash "$script" "$@" >"$tmp/out" 2>&1 || got=$?
-  if [[ $got -ne $want ]] || ! grep -qE -- "$pattern" "$tmp/out"; then
-    fail "run_mdp_comparison.sh $* -> exit $got (want $want), output:"
-    sed 's/^/  | /' "$tmp/out" >&2
-  fi
-}
+source "$(dirname "$0")/script_checks.sh"
 expect 0 "Usage: tools/run_mdp_comparison.sh --out DIR" --help
 expect 2 "--out is required" --algos bnl-ids
 expect 2 "--seeds needs a positive integer, got '0'" --out "$tmp/x" --seeds 0
@@ -46,5 +31,4 @@ got=0
 /usr/bin/python3 "$report" "$run" --algos bnl-ids,dqn --envs CartPole-v1 >"$tmp/out" 2>&1 || got=$?
 [[ $got -eq 2 ]] && grep -q "is malformed" "$tmp/out" || fail "malformed summary.json -> exit $got"
 
-[[ $failures -eq 0 ]] && echo "mdp_comparison_test: ok"
-exit $((failures > 0))
+finish mdp_comparison_test

@@ -9,21 +9,8 @@ set -uo pipefail
 script="$1/tools/run_mdp_validation.sh"
 report="$1/tools/mdp_validation_report.py"
 export BNL_BUILD_DIR="$2"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
+source "$(dirname "$0")/script_checks.sh"
 
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  local got=0
-  bash "$script" "$@" >"$tmp/out" 2>&1 || got=$?
-  if [[ $got -ne $want ]] || ! grep -qE -- "$pattern" "$tmp/out"; then
-    fail "run_mdp_validation.sh $* -> exit $got (want $want), output:"
-    sed 's/^/  | /' "$tmp/out" >&2
-  fi
-}
 expect 0 "Usage: tools/run_mdp_validation.sh --out DIR" --help
 expect 2 "--out is required" --algos bnl-ids
 expect 2 "unknown algorithm 'nope'" --out "$tmp/x" --algos nope
@@ -63,8 +50,4 @@ got=0
 [[ $got -eq 1 ]] && grep -q "no complete candidate for bnl-ts" "$tmp/out" ||
   fail "a method without candidates: exit $got, $(cat "$tmp/out")"
 
-if [[ $failures -gt 0 ]]; then
-  echo "$failures failed"
-  exit 1
-fi
-echo "mdp_validation_test: all checks passed"
+finish mdp_validation_test

@@ -5,22 +5,7 @@
 # Usage: reproduce_args_test.sh SOURCE_DIR
 set -uo pipefail
 script="$1/tools/reproduce.sh"
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-failures=0
-
-# expect STATUS PATTERN ARGS...: the script exits with STATUS and its output matches PATTERN.
-expect() {
-  local want=$1 pattern=$2
-  shift 2
-  local got=0
-  bash "$script" "$@" >"$tmp/out" 2>&1 || got=$?
-  if [[ $got -ne $want ]] || ! grep -qE -- "$pattern" "$tmp/out"; then
-    echo "FAIL: reproduce.sh $* -> exit $got (want $want), output:" >&2
-    sed 's/^/  | /' "$tmp/out" >&2
-    failures=$((failures + 1))
-  fi
-}
+source "$(dirname "$0")/script_checks.sh"
 
 list="figures: fig2, fig3, fig4, fig5, fig6, fig7"
 expect 0 "Usage: tools/reproduce.sh FIGURE \[--quick\]" --help
@@ -34,7 +19,6 @@ expect 2 "--out needs a folder" fig2 --out
 mkdir -p "$tmp/mine"
 echo keep >"$tmp/mine/notes.txt"
 expect 2 "holds files this script did not write" fig2 --quick --out "$tmp/mine"
-[[ -f "$tmp/mine/notes.txt" ]] || { echo "FAIL: a foreign --out folder was emptied" >&2; failures=$((failures + 1)); }
+[[ -f "$tmp/mine/notes.txt" ]] || fail "a foreign --out folder was emptied"
 
-[[ $failures -eq 0 ]] && echo "reproduce_args_test: ok"
-exit $((failures > 0))
+finish reproduce_args_test

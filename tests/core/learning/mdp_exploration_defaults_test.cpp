@@ -13,6 +13,16 @@
 namespace swarm::core::learning {
 namespace {
 
+// Version 0 of an untrained learner (prior posteriors): 2 inputs, `actions` actions, two hidden
+// layers of 8, 11 atoms on [-1, 1].
+QPolicySnapshot UntrainedModel(int actions, std::uint64_t seed) {
+  QLearnerConfig c;
+  c.network.hidden_sizes = {8, 8};
+  c.network.support = {11, -1.0, 1.0};
+  math::Rng init(seed);
+  return QLearner(2, actions, c, init).Latest();
+}
+
 // A known action, slightly better, against an untried one that is far more uncertain. With the
 // defaults (p = 1, lambda = 0.1) and rho^2 = 0.25 (the Eq. 12 floor):
 //   u = (1.0 + 0.001, 0.9 + 0.1) = (1.001, 1.0), l = (0.999, 0.8)
@@ -33,15 +43,10 @@ TEST(MdpExplorationDefaultsTest, IdsTriesTheUncertainActionOverASlightlyBetterKn
 
 // The epistemic variance of an action whose posterior has seen many zero targets (sparse
 // rewards) must not collapse with the posterior's noise estimate b/(a-1): the default is Eq. 7's
-// phi' Lambda^-1 phi. Action 1 is untried; action 0 has 2000 observations of 0 at this state, and
-// its C51 mean is the higher one. IDS must still try action 1.
+// phi' Lambda^-1 phi. Action 1 is untried; action 0 has 2000 observations of 0 at this state.
+// IDS must try action 1.
 TEST(MdpExplorationDefaultsTest, IdsEpistemicVarianceIgnoresTheCollapsedNoiseEstimate) {
-  QLearnerConfig c;
-  c.network.hidden_sizes = {8, 8};
-  c.network.support = {11, -1.0, 1.0};
-  math::Rng init(7);
-  QLearner learner(2, 2, c, init);
-  QPolicySnapshot model = learner.Latest();
+  QPolicySnapshot model = UntrainedModel(2, 7);
   const Eigen::Vector2f x(0.3f, -0.2f);
   DistributionalQNetwork net(model.network, 2, model.support);
   QForward f;
@@ -53,7 +58,6 @@ TEST(MdpExplorationDefaultsTest, IdsEpistemicVarianceIgnoresTheCollapsedNoiseEst
   QActor ids(MdpInformationDirected{});
   ids.Install(model);
   math::Rng rng(1);
-  // Whichever C51 mean is higher, the untried action is the informative one.
   EXPECT_EQ(ids.Act(x, rng), 1);
   EXPECT_GT(ids.LastDecision().zeta2[1], 100.0 * ids.LastDecision().zeta2[0]);
 }
@@ -61,13 +65,8 @@ TEST(MdpExplorationDefaultsTest, IdsEpistemicVarianceIgnoresTheCollapsedNoiseEst
 // BNL-TS = BDQN with a fresh draw every few decisions by default (T = 4): at one state of an
 // untrained model (prior posteriors), the decisions of one episode differ.
 TEST(MdpExplorationDefaultsTest, ThompsonDecisionsVaryWithinAnEpisode) {
-  QLearnerConfig c;
-  c.network.hidden_sizes = {8, 8};
-  c.network.support = {11, -1.0, 1.0};
-  math::Rng init(3);
-  QLearner learner(2, 4, c, init);
   QActor ts(MdpThompson{});
-  ts.Install(learner.Latest());
+  ts.Install(UntrainedModel(4, 3));
   math::Rng rng(5);
   ts.StartEpisode(rng);
   const Eigen::Vector2f x(0.5f, 0.1f);
