@@ -11,9 +11,10 @@
 #          --quick: 2 seeds x 1000 steps.
 #   fig4   Mushroom: BNL-IDS against the posterior update interval M and the IDS lambda.
 #          Full: 5 seeds x 4000 steps (a few minutes). --quick: 2 seeds x 1000 steps.
-#   fig5   the MDP tasks with reward noise (§VII-B): BNL-IDS, BDQN, BootDQN and BootIDS on
-#          CartPole, Acrobot, MountainCar, LunarLander and DoorKey-5x5 (tools/run_mdp_comparison.sh).
-#          Full: 5 seeds, 50k-100k steps per task (72 min of one core measured).
+#   fig5   the MDP tasks with reward noise (§VII-B): BNL-IDS, BDQN, BootDQN, BootIDS and DQN on
+#          CartPole, Acrobot, MountainCar, LunarLander and DoorKey-5x5 (tools/run_mdp_comparison.sh),
+#          each method with the settings of the validation protocol (tools/run_mdp_validation.sh,
+#          docs/results/mdp.md). Full: 5 seeds, 50k-300k steps per task (about 40 min on 2 cores).
 #          --quick: 2 seeds and a tenth of each budget (a few minutes).
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
 #          steps (HalfCheetah 100000; about 21 min). --quick: 2 seeds x 5000 steps.
@@ -30,7 +31,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 figures="fig2 fig3 fig4 fig5 fig6 fig7"
 
-usage() { sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^set -euo/p' "$0" | grep '^#' | sed 's/^# \{0,1\}//'; }
 bad() {
   echo "reproduce.sh: $1 (figures: ${figures// /, }; see --help)" >&2
   exit 2

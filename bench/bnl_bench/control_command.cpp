@@ -35,6 +35,7 @@ void CheckOptions(const ControlOptions& o) {
   if (o.seed_offset < 0) throw UsageError("--seed-offset must be >= 0");
   if (o.threads <= 0) throw UsageError("--threads must be > 0");
   if (o.eval_interval <= 0) throw UsageError("--eval-interval must be > 0");
+  if (o.draw_interval == 0 || o.draw_interval < -1) throw UsageError("--draw-interval must be >= 1");
   if (o.eval_episodes <= 0) throw UsageError("--eval-episodes must be > 0");
   if (o.out.empty()) throw UsageError("--out DIR is required");
 }
@@ -49,6 +50,8 @@ learning::DdpgConfig MakeConfig(const ControlOptions& o) {
   c.noise_anneal_steps = std::max<std::int64_t>(1, o.steps / 2);
   c.learning_starts = std::min(c.learning_starts, std::max(c.batch_size, o.steps / 10));
   c.bayesian = o.algo == "bddpg";
+  if (o.draw_interval > 0) c.draw_interval = o.draw_interval;
+  if (!o.draw_scale.empty()) c.draw_scale = *core::math::PosteriorScaleFromName(o.draw_scale);
   return c;
 }
 
@@ -73,7 +76,9 @@ nlohmann::json Settings(const ControlOptions& o, const learning::DdpgConfig& c) 
           {"a0", c.prior.a0},
           {"b0", c.prior.b0},
           {"refit_interval", c.refit_interval},
-          {"refit_samples", c.refit_samples}};
+          {"refit_samples", c.refit_samples},
+          {"draw_interval", c.draw_interval},
+          {"draw_scale", core::math::PosteriorScaleName(c.draw_scale)}};
 }
 
 nlohmann::json Summary(const ControlOptions& o, const std::vector<ControlRun>& runs,
@@ -125,6 +130,14 @@ CLI::App* AddControlCommand(CLI::App& app, ControlOptions* o) {
   cli::Choice(cmd->add_option("--progress", o->progress,
                               "progress line on stderr (auto: when it is a terminal)"),
               {"auto", "on", "off"}, o->progress);
+  const learning::DdpgConfig defaults;
+  cmd->add_option("--draw-interval", o->draw_interval,
+                  "bddpg: train steps a critic draw is held, >= 1 (default " +
+                      std::to_string(defaults.draw_interval) + ")");
+  cli::Choice(cmd->add_option("--draw-scale", o->draw_scale,
+                              "bddpg: critic draws N(mu, Sigma) (unit) or with sigma^2 ~ IG(a, b)"),
+              {"unit", "noise-scaled"},
+              std::string(core::math::PosteriorScaleName(defaults.draw_scale)));
   return cmd;
 }
 

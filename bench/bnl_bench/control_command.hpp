@@ -20,6 +20,8 @@ struct ControlOptions {
   int eval_interval{2000};
   int eval_episodes{5};
   std::string progress{"auto"};
+  int draw_interval{-1};   ///< bddpg: train steps a critic draw is held (default: DdpgConfig's)
+  std::string draw_scale;  ///< bddpg: "unit" | "noise-scaled" (empty: DdpgConfig's)
 };
 
 CLI::App* AddControlCommand(CLI::App& app, ControlOptions* options);

@@ -45,6 +45,7 @@ void Validate(const DdpgConfig& c) {
   if (c.noise_anneal_steps < 1) fail("noise_anneal_steps must be >= 1");
   if (c.refit_interval < 1) fail("refit_interval must be >= 1");
   if (c.refit_samples < 1) fail("refit_samples must be >= 1");
+  if (c.draw_interval < 1) fail("draw_interval must be >= 1");
 }
 
 DdpgAgent::DdpgAgent(int obs_dim, int action_dim, double action_low, double action_high,
@@ -205,7 +206,12 @@ void DdpgAgent::TrainStep(math::Rng& rng) {
   const math::Mlp<float>* q = &critic_;
   if (config_.bayesian) {
     sampled_critic_.MutableParams() = critic_.Params();
-    posterior_.SampleWeights(rng, &weight_sample_);
+    if (!draw_valid_ || steps_since_draw_ >= config_.draw_interval) {
+      posterior_.SampleWeights(rng, config_.draw_scale, &weight_sample_);
+      draw_valid_ = true;
+      steps_since_draw_ = 0;
+    }
+    ++steps_since_draw_;
     const int last = sampled_critic_.NumLayers();
     sampled_critic_.MutableWeight(last) = weight_sample_.cast<float>().transpose();
     sampled_critic_.MutableBias(last).setZero();
@@ -244,6 +250,7 @@ void DdpgAgent::RefitPosterior() {
   critic_.Forward(critic_in_, &ws);
   posterior_.Refit(ws.Features().cast<double>(), targets.cast<double>());
   ++refits_;
+  draw_valid_ = false;
 }
 
 }  // namespace swarm::core::learning

@@ -14,9 +14,9 @@
 /// DDPG uses Q_w = Q. BDDPG keeps a Normal-Inverse-Gamma Bayesian linear regression
 /// (core/math/bayes_linreg.hpp) of the Bellman target y on the critic's last hidden features
 /// phi(x, a); the posterior is refit from scratch on the most recent replay transitions every
-/// refit_interval environment steps, and before every actor update a weight vector w is drawn
-/// from it and replaces the critic's output layer (bias 0): Q_w(x, a) = w' phi(x, a), a
-/// Thompson-sampled critic for the policy gradient.
+/// refit_interval environment steps, and a weight vector w drawn from it (every draw_interval
+/// train steps, and after every refit) replaces the critic's output layer (bias 0) in the actor
+/// update: Q_w(x, a) = w' phi(x, a), a Thompson-sampled critic for the policy gradient.
 /// Exploration (both): Gaussian action noise N(0, (sigma(t) h)^2) per action entry, sigma
 /// annealed linearly from noise_start to noise_end over noise_anneal_steps environment steps, then
 /// clipped to the box. Everything random draws from the Rng the caller passes.
@@ -62,6 +62,11 @@ struct DdpgConfig {
   /// transitions each refit uses (>= 1).
   int refit_interval{1000};
   int refit_samples{5000};
+  /// BDDPG: train steps a critic draw is held for (>= 1; 1 = a fresh draw before every actor
+  /// update, the first implementation). A refit always invalidates the draw.
+  int draw_interval{1};
+  /// BDDPG: the covariance of the draw (core/math/bayes_linreg.hpp PosteriorScale).
+  math::PosteriorScale draw_scale{math::PosteriorScale::kNoiseScaled};
 };
 
 /// Throws std::invalid_argument if a field is out of the documented range.
@@ -102,6 +107,8 @@ class DdpgAgent {
   /// Train steps taken and refits done.
   std::int64_t TrainSteps() const { return train_steps_; }
   int Refits() const { return refits_; }
+  /// BDDPG: the critic draw the last actor update used (empty before the first).
+  const Eigen::VectorXd& CriticDraw() const { return weight_sample_; }
   /// Train steps whose gradient was not finite (skipped).
   int NonfiniteSteps() const { return nonfinite_steps_; }
   /// Posterior refit from the most recent refit_samples transitions (what Observe runs every
@@ -134,6 +141,8 @@ class DdpgAgent {
   std::int64_t env_steps_{0};
   std::int64_t train_steps_{0};
   int refits_{0};
+  int steps_since_draw_{0};
+  bool draw_valid_{false};  // weight_sample_ is a draw of the current posterior
   int nonfinite_steps_{0};
   // Reused buffers.
   math::MlpWorkspace<float> actor_ws_, critic_ws_, target_actor_ws_, target_critic_ws_;

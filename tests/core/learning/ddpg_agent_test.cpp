@@ -8,6 +8,7 @@
 #include <Eigen/LU>
 
 #include <cmath>
+#include <vector>
 
 #include "core/math/sampling.hpp"
 
@@ -111,6 +112,35 @@ TEST(DdpgAgent, PosteriorSamplesHaveThePosteriorMeanAndCovariance) {
           << i << "," << j;
     }
   }
+}
+
+// BDDPG holds a critic draw for draw_interval train steps and draws afresh after a refit: with
+// one train step per environment step, draw_interval 8 and a refit whenever the replay size is a
+// multiple of 36, the draw changes every 8 train steps and at each refit.
+TEST(DdpgAgent, BddpgHoldsItsCriticDrawForTheDrawInterval) {
+  DdpgConfig c = SmallConfig(true);
+  c.draw_interval = 8;
+  c.refit_interval = 36;
+  c.draw_scale = math::PosteriorScale::kUnit;
+  math::Rng init(21), env_rng(22), act_rng(23), learn_rng(24);
+  DdpgAgent agent(1, 1, -1.0, 1.0, c, init);
+  Eigen::VectorXf obs(1);
+  Eigen::VectorXd previous;
+  std::vector<int> changes;  // train steps (counted from the first) at which the draw changed
+  int train_step = 0;
+  for (int t = 0; t < 64 + 120; ++t) {
+    obs(0) = static_cast<float>(math::SampleUniform(-1.0, 1.0, env_rng));
+    const Eigen::VectorXd a = agent.Act(obs, act_rng);
+    agent.Observe(obs, a, Reward(obs(0), a(0)), obs, true, learn_rng);
+    if (agent.CriticDraw().size() == 0) continue;  // before learning_starts
+    if (previous.size() > 0 && agent.CriticDraw() != previous) changes.push_back(train_step);
+    previous = agent.CriticDraw();
+    ++train_step;
+  }
+  // Train step k follows the (64 + k)-th transition; refits at replay sizes 64 (the first), 72,
+  // 108, 144 and 180, i.e. train steps 0, 8, 44, 80 and 116.
+  const std::vector<int> expected{8, 16, 24, 32, 40, 44, 52, 60, 68, 76, 80, 88, 96, 104, 112, 116};
+  EXPECT_EQ(changes, expected);
 }
 
 class DdpgBandit : public ::testing::TestWithParam<bool> {};
