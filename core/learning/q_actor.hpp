@@ -33,7 +33,7 @@
 namespace swarm::core::learning {
 
 /// What the last Act() computed, per action (|A| x 1 each) and for the chosen action, for the
-/// exploration diagnostics (bench/bnl_bench/exploration_log.hpp) and the replay views.
+/// exploration diagnostics (exploration_log.hpp) and the replay views.
 struct ActDiagnostics {
   Eigen::VectorXd value;   ///< the values the rule ranked (C51 means, or Thompson draws)
   Eigen::VectorXd zeta2;   ///< epistemic variance (Eq. 7, in the rule's scale); 0 without a rule
