@@ -53,9 +53,16 @@ void WaitForEpisodes(const std::string& out, std::size_t rows, seconds timeout) 
   }
 }
 
+// safe_hold_robots lists the robots still held when the run ends, so the run must outlast the
+// hang's detection, the restart and the new agent's discovery (about 6 s here,
+// docs/benchmarks_faults.md), while the other robots' episodes go on without robot 2. With 40
+// episodes (about 0.4 s of ticks) the run ended first in about 1 of 3 runs on a loaded machine
+// (6.8 s against 7.3-8.9 s when it passed; robot 2 still held, correctly reported). With 400
+// the run lasts 18-24 s beside two CPU hogs, well past the recovery: it passed 3 of 3 there
+// (and 160 episodes 7 of 7, 4 of them beside the hogs).
 TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
   const std::string out = MakeTempDir("hung");
-  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "40"});
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "400"});
   WaitForText(out + "/logs/world.log", "matched and ready", seconds(60));
   const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 2 "});
   ASSERT_EQ(victims.size(), 1u);
@@ -64,7 +71,7 @@ TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
   kill(victims[0], SIGKILL);  // in case the run failed to
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json m = ReadJson(out + "/metrics.json");
-  EXPECT_EQ(m["episodes"], 40);
+  EXPECT_EQ(m["episodes"], 400);
   EXPECT_GE(m["dds"]["unresponsive_events"].get<int>(), 1);  // the world noticed
   // The orchestrator acted; under heavy load the restarted agent can be slow enough to be
   // killed once more before it answers, so more than one kill is allowed.
