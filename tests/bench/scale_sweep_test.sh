@@ -37,8 +37,11 @@ expect 2 "/nonexistent/bin/swarm not found" --build /nonexistent
 
 transports=inproc
 [[ $(id -u) -eq 0 ]] && transports=dds,inproc
+# The 4-robot DDS tick loop lasts about 0.2 s: sampled every 150 ms (the default) it can fall
+# between two samples and show no loopback bytes (2 of 3 runs on 2026-12-24); every 20 ms it
+# spans about 10.
 if ! /usr/bin/python3 "$script" --build "$build" --out "$tmp/run" --quick --robots 4 \
-    --transports "$transports" --ddsperf-seconds 2 >"$tmp/run.log" 2>&1; then
+    --transports "$transports" --ddsperf-seconds 2 --sample-ms 20 >"$tmp/run.log" 2>&1; then
   fail "the --quick run failed:"
   sed 's/^/  | /' "$tmp/run.log" >&2
 else
@@ -58,7 +61,12 @@ for t in transports:
         continue
     check(p["ticks"] == (1200 if t == "dds" else 12000), f"{t}: {p['ticks']} ticks")
     check(p["ticks_per_second"] > 0 and p["cpu_us_per_robot_tick"] > 0, f"{t}: no rate or CPU")
-    check(abs(p["sampled_cpu_s"] - p["cpu_s"]) <= 0.15 * p["cpu_s"] + 0.05,
+    # The /proc samples (bench/swarm/process_probe.py) miss what each process spends after the
+    # last one before it exits: at most a sampling period on every core. With the default
+    # 150 ms, 0.54 s by rusage against 0.38 s sampled was seen on a loaded machine; the bound
+    # keeps that margin at 20 ms. Samples can never exceed rusage by more than rounding.
+    missable = 0.15 * (os.cpu_count() or 1) + 0.05
+    check(p["cpu_s"] - missable <= p["sampled_cpu_s"] <= 1.05 * p["cpu_s"] + 0.05,
           f"{t}: rusage {p['cpu_s']} s vs sampled {p['sampled_cpu_s']} s")
     check(0 < p["loop_cpu_us_per_robot_tick"] < p["cpu_us_per_robot_tick"], f"{t}: loop CPU")
     check(p["peak_rss_mib"] > 1, f"{t}: RSS {p['peak_rss_mib']}")
