@@ -79,12 +79,14 @@ Eigen::VectorXd StateVector(const DiscreteEnv& env) {
 std::optional<std::uint64_t> DiscreteStateKey(const DiscreteEnv& env) {
   const auto* door_key = std::get_if<DoorKey>(&env);
   if (door_key == nullptr) return std::nullopt;
-  // Every field but the last (step_count) is a small non-negative integer or -1 (the key's cell
-  // while carried): 5 bits each (grids up to 16 x 16 + 1) pack 9 fields into 45 bits.
-  const Eigen::VectorXd v = door_key->StateVector();
+  // Every field but step_count is a small non-negative integer or -1 (the key's cell while
+  // carried): 5 bits each (grids up to 16 x 16, plus 1) pack the 9 fields into 45 bits. Read from
+  // the struct, not StateVector(): this runs at every training step and allocates nothing.
+  const DoorKeyState s = door_key->State();
   std::uint64_t key = 0;
-  for (Eigen::Index i = 0; i + 1 < v.size(); ++i) {
-    key = (key << 5) | static_cast<std::uint64_t>(static_cast<int>(v[i]) + 1);
+  for (int field : {s.wall_x, s.door_y, static_cast<int>(s.door), s.carrying ? 1 : 0, s.key_x,
+                    s.key_y, s.agent_x, s.agent_y, s.agent_dir}) {
+    key = (key << 5) | static_cast<std::uint64_t>(field + 1);
   }
   return key;
 }

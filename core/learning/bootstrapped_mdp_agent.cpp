@@ -121,9 +121,9 @@ int BootstrappedMdpAgent::Act(const Eigen::Ref<const Eigen::VectorXf>& obs, math
     last_greedy_ = GreedyIndex(ws_.mean);  // the ensemble mean
     return chosen;
   }
-  ws_.mean.setZero(network.NumActions());
-  for (int k = 0; k < network.NumHeads(); ++k) ws_.mean += forward_.HeadValues(k, 0).cast<double>();
-  last_greedy_ = GreedyIndex(ws_.mean);  // ties and scale as EnsembleGreedyAction's
+  GatherHeadValues(forward_, 0, &head_values_);
+  EnsembleStatistics(head_values_, &ws_.mean, &ws_.zeta2);
+  last_greedy_ = GreedyIndex(ws_.mean);  // the ensemble mean
   ws_.value = forward_.HeadValues(acting_head_, 0).cast<double>();
   return GreedyIndex(ws_.value);
 }

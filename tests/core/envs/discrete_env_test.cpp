@@ -82,5 +82,27 @@ TEST(DiscreteEnvTest, SetStateVectorRestartsTheTimeLimit) {
   EXPECT_FALSE(Step(env, 1).truncated);
 }
 
+// DiscreteStateKey: DoorKey states differ in key exactly when they differ in anything but
+// step_count; the continuous-state envs have none.
+TEST(DiscreteEnvTest, DiscreteStateKeyIdentifiesDoorKeyStatesButNotTheirTime) {
+  DiscreteEnv env = *MakeDiscreteEnv("DoorKey-5x5");
+  math::Rng rng(3);
+  Reset(env, rng);
+  const std::optional<std::uint64_t> start = DiscreteStateKey(env);
+  ASSERT_TRUE(start.has_value());
+  Eigen::VectorXd v = StateVector(env);
+  v[v.size() - 1] += 7;  // step_count only
+  SetStateVector(env, v);
+  EXPECT_EQ(DiscreteStateKey(env), start);
+  Step(env, kTurnLeft);  // the agent's direction changes
+  const std::optional<std::uint64_t> turned = DiscreteStateKey(env);
+  EXPECT_NE(turned, start);
+  for (int i = 0; i < 3; ++i) Step(env, kTurnLeft);  // a full turn: the start pose again
+  EXPECT_EQ(DiscreteStateKey(env), start);
+  DiscreteEnv cartpole = *MakeDiscreteEnv("CartPole-v1");
+  Reset(cartpole, rng);
+  EXPECT_FALSE(DiscreteStateKey(cartpole).has_value());
+}
+
 }  // namespace
 }  // namespace swarm::core::envs
