@@ -22,7 +22,7 @@ PolicyCheckpoint AverageCheckpoints(const core::config::RunConfig& config,
   if (parts.size() != part_files.size()) {
     throw std::invalid_argument("AverageCheckpoints: one file name per part");
   }
-  CheckCompatible(run.header, config, "the run's training checkpoint");
+  CheckResumable(run.header, config, "the run's training checkpoint");
   const std::size_t models = run.models.size();
   for (std::size_t k = 0; k < parts.size(); ++k) {
     CheckpointHeader h = parts[k].header;
@@ -30,7 +30,8 @@ PolicyCheckpoint AverageCheckpoints(const core::config::RunConfig& config,
     if (!(h == run.header) || parts[k].models.size() != models) {
       throw CheckpointError(part_files[k].string() +
                             ": not a checkpoint of this run (its policy, observation, action "
-                            "set, models, seed, scenario, gate or shield differ from the run's)");
+                            "set, models, seed, scenario, gate, shield or training settings "
+                            "differ from the run's)");
     }
   }
   PolicyCheckpoint out;

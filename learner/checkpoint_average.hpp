@@ -10,7 +10,8 @@
 ///
 /// Averaging is only meaningful along one run at a low learning rate, where the networks stay in
 /// one basin: every part must have the training checkpoint's header except the episode count
-/// (same policy, observation, action set, model count, seed, scenario, gate and shield).
+/// (same policy, observation, action set, model count, seed, scenario, gate, shield and training
+/// settings).
 
 #include <filesystem>
 #include <vector>

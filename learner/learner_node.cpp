@@ -101,7 +101,7 @@ class TrainingLoop {
     if (!options_.resume || !fs::exists(path)) return true;
     try {
       const TrainingCheckpoint c = ReadTrainingCheckpoint(path);
-      CheckCompatible(c.header, config_, path);
+      CheckResumable(c.header, config_, path);
       learner_.Restore(c.models, c.progress);
     } catch (const CheckpointError& e) {
       spdlog::error("learner: {}", e.what());

@@ -88,7 +88,7 @@ RunJob PrepareResume(const RunOptions& o) {
   }
   const fs::path ckpt = learner::TrainingCheckpointPath(dir);
   job.resume_checkpoint = learner::ReadTrainingCheckpoint(ckpt);
-  learner::CheckCompatible(job.resume_checkpoint->header, job.config, ckpt);
+  learner::CheckResumable(job.resume_checkpoint->header, job.config, ckpt);
   job.first_episode = job.resume_checkpoint->progress.next_episode;
   if (job.first_episode >= job.config.run.episodes) {
     throw runfiles::ConfigError(ckpt.string(), "--episodes",

@@ -175,7 +175,7 @@ TEST(LearnerTest, CheckpointRoundTripContinuesIdentically) {
   fs::remove_all(dir);
   WriteRunCheckpoints(dir, c, original);
   const TrainingCheckpoint t = ReadTrainingCheckpoint(TrainingCheckpointPath(dir));
-  CheckCompatible(t.header, c, TrainingCheckpointPath(dir));
+  CheckResumable(t.header, c, TrainingCheckpointPath(dir));
   Learner restored(c);
   restored.Restore(t.models, t.progress);
   for (Learner* l : {&original, &restored}) {
@@ -249,14 +249,14 @@ TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
   gated.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_gate_test";
   fs::remove_all(dir);
-  // Without the gate: format 1, as before the gate existed, read back as no gate.
+  // Without the gate: read back as no gate (every checkpoint is written in format 4).
   WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
-  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "plain")), 1);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "plain")), 4);
   const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
   EXPECT_FALSE(p.header.threat_gate.enabled);
-  // With it: format 2, both checkpoints carry the gate.
+  // With it: both checkpoints carry the gate.
   WriteRunCheckpoints(dir / "gated", gated, Learner(gated));
-  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "gated")), 2);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "gated")), 4);
   const PolicyCheckpoint g = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "gated"));
   EXPECT_TRUE(g.header.threat_gate == gated.learning.threat_gate);
   EXPECT_TRUE(ReadTrainingCheckpoint(TrainingCheckpointPath(dir / "gated")).header.threat_gate ==
@@ -285,18 +285,18 @@ TEST(CheckpointTest, RecordsTheSafetyShieldAndEvaluationAdoptsIt) {
   both.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_shield_test";
   fs::remove_all(dir);
-  // The shield alone, and with the gate: format 3, both kinds read back with what was written.
+  // The shield alone, and with the gate: both kinds read back with what was written.
   for (const core::config::RunConfig* c : {&shielded, &both}) {
     const fs::path run = dir / (c == &both ? "both" : "shielded");
     WriteRunCheckpoints(run, *c, Learner(*c));
-    EXPECT_EQ(FileFormat(PolicyCheckpointPath(run)), 3);
+    EXPECT_EQ(FileFormat(PolicyCheckpointPath(run)), 4);
     for (const CheckpointHeader& h : {ReadPolicyCheckpoint(PolicyCheckpointPath(run)).header,
                                       ReadTrainingCheckpoint(TrainingCheckpointPath(run)).header}) {
       EXPECT_TRUE(h.safety_shield == c->learning.safety_shield);
       EXPECT_TRUE(h.threat_gate == c->learning.threat_gate);
     }
   }
-  // Without it (format 1) the header reads as no shield.
+  // Without it the header reads as no shield.
   WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
   const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
   EXPECT_FALSE(p.header.safety_shield.enabled);
