@@ -100,12 +100,15 @@ class FingerprintBuilder {
 
 // Throws naming the first field in which `trained` and `run` differ (both of one declaration).
 void ThrowOnDifference(const std::vector<FingerprintField>& trained,
-                       const std::vector<FingerprintField>& run, const fs::path& file) {
+                       const std::vector<FingerprintField>& run, CheckpointUse use,
+                       const fs::path& file) {
   for (std::size_t i = 0; i < trained.size() && i < run.size(); ++i) {
     if (trained[i] == run[i]) continue;
     throw CheckpointError(file.string() + ": was trained with " + trained[i].key + " = " +
                           trained[i].value + "; the run's config gives " + run[i].value +
-                          " (the checkpoint's models only fit runs with the same value)");
+                          (use == CheckpointUse::kResume
+                               ? " (a resume must keep what the models were trained with)"
+                               : " (the models only fit runs with the same value)"));
   }
 }
 
@@ -122,7 +125,7 @@ void CheckCompatible(const CheckpointHeader& header, const core::config::RunConf
                      const fs::path& file) {
   ThrowOnDifference(CompatibilityFingerprint(header, CheckpointUse::kEvaluate),
                     CompatibilityFingerprint(MakeHeader(config, 0), CheckpointUse::kEvaluate),
-                    file);
+                    CheckpointUse::kEvaluate, file);
 }
 
 void CheckResumable(const CheckpointHeader& header, const core::config::RunConfig& config,
@@ -137,7 +140,7 @@ void CheckResumable(const CheckpointHeader& header, const core::config::RunConfi
   }
   ThrowOnDifference(CompatibilityFingerprint(header, CheckpointUse::kResume),
                     CompatibilityFingerprint(MakeHeader(config, 0), CheckpointUse::kResume),
-                    file);
+                    CheckpointUse::kResume, file);
 }
 
 }  // namespace swarm::learner

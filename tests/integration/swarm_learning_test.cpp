@@ -186,6 +186,21 @@ TEST(SwarmLearning, ResumeContinuesARunAndEvalRunsTheFrozenPolicy) {
   const ProcessResult done = Swarm({"run", "--resume", out, "--transport", "inproc"});
   EXPECT_EQ(done.exit_code, 2) << done.output;
   EXPECT_NE(done.output.find("--episodes"), std::string::npos) << done.output;
+  // Editing a training setting in the run's config.yaml before a resume is refused, naming the
+  // setting with the checkpoint's value and the config's (the C51 support would change).
+  const std::string resolved = ReadFile(out + "/config.yaml");
+  const std::string atoms = "\n  atoms: 51\n";
+  std::string edited = resolved;
+  ASSERT_NE(edited.find(atoms), std::string::npos) << resolved;
+  edited.replace(edited.find(atoms), atoms.size(), "\n  atoms: 21\n");
+  std::ofstream(out + "/config.yaml") << edited;
+  const ProcessResult refused =
+      Swarm({"run", "--resume", out, "--episodes", "8", "--transport", "inproc"});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("learning.atoms = 51; the run's config gives 21"),
+            std::string::npos)
+      << refused.output;
+  std::ofstream(out + "/config.yaml") << resolved;
 
   // Evaluate the trained policy over DDS and in process: frozen, greedy, the same episodes.
   const std::string ckpt = out + "/checkpoints/policy.ckpt";
