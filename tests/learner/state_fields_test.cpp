@@ -11,6 +11,7 @@
 
 #include "core/learning/q_learner_state_fields.hpp"
 #include "core/learning/q_policy_snapshot_fields.hpp"
+#include "learner/checkpoint.hpp"
 #include "learner/checkpoint_codec.hpp"
 #include "learner/checkpoint_fingerprint.hpp"
 #include "learner/checkpoint_header.hpp"
@@ -231,6 +232,29 @@ TEST(StateFields, AReaderNamesTheFieldWhereTheBytesEnd) {
   } catch (const CheckpointError& e) {
     EXPECT_EQ(std::string(e.what()), "model.bin: posteriors[1].count: ends early");
   }
+}
+
+// The stored layout of format 4, pinned: the size and CRC-32 of each declared struct's encoding
+// (filled as above). A change to a declaration or to the encoding changes them; then bump
+// kCheckpointFormat (learner/checkpoint.hpp), keep a reader for the old layout
+// (checkpoint_legacy.hpp) and update these figures, so that no file changes without a new format.
+TEST(StateFields, TheFormat4LayoutIsPinned) {
+  auto crc = [](const std::string& bytes) {
+    return Crc32(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
+  };
+  EXPECT_EQ(kCheckpointFormat, 4u);
+  const std::string header = EncodeFields(Filled<CheckpointHeader>());
+  const std::string snapshot = EncodeFields(Filled<learning::QPolicySnapshot>());
+  const std::string state = EncodeFields(Filled<learning::QLearnerState>());
+  const std::string progress = EncodeFields(Filled<LearnerProgress>());
+  EXPECT_EQ(header.size(), 255u);
+  EXPECT_EQ(crc(header), 1728230332u);
+  EXPECT_EQ(snapshot.size(), 304u);
+  EXPECT_EQ(crc(snapshot), 3824239380u);
+  EXPECT_EQ(state.size(), 580u);
+  EXPECT_EQ(crc(state), 3215098639u);
+  EXPECT_EQ(progress.size(), 120u);
+  EXPECT_EQ(crc(progress), 507148066u);
 }
 
 // Changes the `target`-th leaf of a header (in declaration order) and records its Match.
