@@ -24,9 +24,16 @@ CheckpointHeader MakeHeader(const core::config::RunConfig& c, std::int64_t episo
   // checkpoints of one run differ.
   if (l.threat_gate.enabled) h.threat_gate = l.threat_gate;
   if (l.safety_shield.enabled) h.safety_shield = l.safety_shield;
-  h.training = TrainingSettings{l.hidden_sizes, l.atoms,        l.v_min,    l.v_max,
-                                l.discount,     l.n_step,       l.prior_lambda, l.prior_a0,
-                                l.prior_b0,     l.replay_capacity};
+  h.training = TrainingSettings{.hidden_sizes = l.hidden_sizes,
+                                .atoms = l.atoms,
+                                .v_min = l.v_min,
+                                .v_max = l.v_max,
+                                .discount = l.discount,
+                                .n_step = l.n_step,
+                                .prior_lambda = l.prior_lambda,
+                                .prior_a0 = l.prior_a0,
+                                .prior_b0 = l.prior_b0,
+                                .replay_capacity = l.replay_capacity};
   return h;
 }
 

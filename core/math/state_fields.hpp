@@ -2,14 +2,16 @@
 /// The vocabulary of the persistent-state declarations: what is declared once for every field of a
 /// state struct that is saved or sent (a model snapshot, a learner's state, its progress). The
 /// declarations themselves are one `VisitFields(Struct&, Visitor&)` per struct, next to the struct
-/// (core/math/math_state_fields.hpp, core/learning/*_fields.hpp, learner/*_fields.hpp), written
-/// like the config schema's (core/config/field_info.hpp): the checkpoint writer and reader
-/// (learner/checkpoint_codec.hpp) and the resume fingerprint (learner/checkpoint_fingerprint.hpp)
-/// are visitors over them, so a field exists in every format once it is declared.
+/// (core/math/math_state_fields.hpp, core/learning/*_fields.hpp, learner/*_fields.hpp, and the
+/// checkpoint header's in learner/checkpoint_header.hpp), written like the config schema's
+/// (core/config/field_info.hpp): the checkpoint writer and reader (learner/checkpoint_codec.hpp)
+/// and the resume fingerprint (learner/checkpoint_fingerprint.hpp) are visitors over them, so a
+/// field exists in every format once it is declared.
 ///
 /// A declaration lists every member, in the order the binary formats store them. A visitor V
-/// provides, for a member `x` (const or not) and its StateField `f` (or a config FieldInfo when a
-/// config struct is visited through its schema; both have `key`):
+/// provides, for a member `x` (const or not) and its descriptor `f` (a StateField; a HeaderField
+/// in the checkpoint header; a config FieldInfo when a config struct is visited through its
+/// schema; each has `key`):
 ///   v.Field(x, f)       numbers (bool, std::uint8_t, int, std::uint32_t, std::int64_t,
 ///                       std::uint64_t, float, double), std::string, std::vector of numbers or
 ///                       strings, dense Eigen matrices and vectors
