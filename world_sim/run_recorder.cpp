@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/formation/layout.hpp"
+#include "idl/files/file_write.hpp"
 #include "world_sim/csv_rows.hpp"
 
 namespace swarm::world_sim {
@@ -220,16 +221,28 @@ void RunRecorder::EndEpisode() {
 }
 
 // Trajectory and decision rows first, then the episode row: the episode row commits the episode
-// (result_files.hpp).
+// (result_files.hpp). A write that fails undoes the episode's rows in every file, so no file
+// holds rows of an episode that episodes.csv lacks, and the episode is not counted.
 void RunRecorder::Close() {
-  last_ = accumulator_.Result();
-  metrics_.Add(last_);
   episode_open_ = false;
-  if (trajectories_) trajectories_->Append(trajectory_rows_);
+  const cf::EpisodeResult result = accumulator_.Result();
+  const std::uint64_t trajectories_mark = trajectories_ ? trajectories_->Size() : 0;
+  const std::uint64_t decisions_mark = decisions_ ? decisions_->Size() : 0;
+  try {
+    if (trajectories_) trajectories_->Append(trajectory_rows_);
+    if (decisions_) decisions_->Append(decision_rows_);
+    if (episodes_) episodes_->Append(EpisodeRow(result) + '\n');
+  } catch (const runfiles::WriteError&) {
+    trajectory_rows_.clear();
+    decision_rows_.clear();
+    if (trajectories_) trajectories_->CutTo(trajectories_mark);
+    if (decisions_) decisions_->CutTo(decisions_mark);
+    throw;
+  }
   trajectory_rows_.clear();
-  if (decisions_) decisions_->Append(decision_rows_);
   decision_rows_.clear();
-  if (episodes_) episodes_->Append(EpisodeRow(last_) + '\n');
+  last_ = result;
+  metrics_.Add(last_);
 }
 
 }  // namespace swarm::world_sim

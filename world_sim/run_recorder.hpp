@@ -75,14 +75,15 @@ struct RecorderFiles {
 
 class RunRecorder {
  public:
-  /// Opens the files (throws std::runtime_error if one cannot be opened). Without files it keeps
-  /// only the aggregate (tests, benchmarks).
+  /// Opens the files (throws runfiles::WriteError if one cannot be opened). Without files it
+  /// keeps only the aggregate (tests, benchmarks).
   explicit RunRecorder(const core::config::ScenarioConfig& scenario, const RecorderFiles& files = {});
 
   /// Adds snapshot k of the current episode. A snapshot with tick 0 starts a new episode (an
   /// unfinished previous one is closed as it stands); a snapshot with end != kNone closes it,
   /// and a closed episode's rows go to the files at once (flushed). Throws std::invalid_argument
-  /// if ticks of one episode are not consecutive, std::runtime_error if a file write fails.
+  /// if ticks of one episode are not consecutive, runfiles::WriteError if a file write fails
+  /// (then none of the episode's rows stays in any file, and it is not counted as closed).
   void Record(const core::formation::WorldSnapshot& snapshot);
 
   /// The commands applied at the tick of the last recorded snapshot (call before that step's
@@ -92,6 +93,7 @@ class RunRecorder {
   void RecordCommands(std::span<const core::formation::Command> commands);
 
   /// Closes the current episode if it has not ended (e.g. a run stopped early); no-op otherwise.
+  /// Throws runfiles::WriteError as Record does.
   void EndEpisode();
 
   /// Episodes closed so far, and the last one (valid once EpisodesClosed() > 0).

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "idl/files/file_write.hpp"
+
 namespace swarm::runfiles {
 
 namespace {
@@ -74,16 +76,9 @@ void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& pat
       {"world_state_resends", s.world_state_resends},
       {"unresponsive_at_end", s.unresponsive_at_end},
   };
-  // Written after every episode: a temporary file renamed over the old one, so a reader (or a
-  // restarted world) never sees half a file.
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  std::filesystem::rename(tmp, path);
+  // Written after every episode, atomically: a reader (or a restarted world) never sees half a
+  // file, and a failed write names the file and the reason (file_write.hpp).
+  WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
 WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {

@@ -56,7 +56,8 @@ nlohmann::json RunMetricsToJson(const core::formation::RunMetrics& metrics);
 /// Inverse of RunMetricsToJson. Throws nlohmann::json::exception on a missing or mistyped field.
 core::formation::RunMetrics RunMetricsFromJson(const nlohmann::json& j);
 
-/// Writes / reads the JSON file. Throws std::runtime_error on I/O or parse failure.
+/// Writes / reads the JSON file. Write: atomically, WriteError (file_write.hpp) on failure. Read:
+/// std::runtime_error on I/O or parse failure.
 void WriteWorldRunStats(const WorldRunStats& stats, const std::filesystem::path& path);
 WorldRunStats ReadWorldRunStats(const std::filesystem::path& path);
 

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "idl/files/file_write.hpp"
+#include "tests/file_size_limit.hpp"
 #include "world_sim/result_files.hpp"
 #include "world_sim/world.hpp"
 
@@ -131,6 +133,29 @@ TEST(ResultFilesTest, AppenderStartsNewFilesWithTheHeaderAndExtendsOldOnes) {
   { CsvAppender a(dir / "t.csv", "h", false); a.Append("3\n"); }
   EXPECT_EQ(Slurp(dir / "t.csv"), "h\n3\n");
   EXPECT_THROW(CsvAppender(dir / "missing" / "t.csv", "h", false), std::runtime_error);
+}
+
+// The episode row commits an episode (result_files.hpp): when it cannot be written, the rows
+// already written for that episode are cut out of trajectories.csv again, and the episode does
+// not count. episodes.csv is made the larger file (earlier rows of a resumed run) so that a file
+// size limit between the two lets the trajectory rows through and stops the episode row.
+TEST(RunRecorderTest, AnEpisodeWhoseRowCannotBeWrittenLeavesNoRowsAnywhere) {
+  const core::config::ScenarioConfig sc = Scenario();
+  World w(sc, 1);
+  const std::filesystem::path dir = FreshDir("test_recorder_commit_fails");
+  std::ofstream(dir / "episodes.csv") << kEpisodesHeader << "\n"
+                                      << std::string(64 * 1024, '#') << "\n";
+  const std::string episodes_before = Slurp(dir / "episodes.csv");
+  RunRecorder rec(sc, {dir / "trajectories.csv", dir / "episodes.csv", true});
+  const std::string trajectories_before = Slurp(dir / "trajectories.csv");
+  {
+    // A 5-tick episode of 3 bodies is ~1.5 KB of trajectory rows: well under the limit.
+    const test_support::FileSizeLimit limit(episodes_before.size() + 8);
+    EXPECT_THROW(PlayEpisode(w, rec, 0), runfiles::WriteError);
+  }
+  EXPECT_EQ(Slurp(dir / "trajectories.csv"), trajectories_before);
+  EXPECT_EQ(Slurp(dir / "episodes.csv"), episodes_before);
+  EXPECT_EQ(rec.EpisodesClosed(), 0);
 }
 
 TEST(RunRecorderTest, RejectsGapsInTicks) {
