@@ -15,6 +15,13 @@ namespace swarm::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitRunFailure = 1;
 inline constexpr int kExitBadInput = 2;
+/// A run's process (swarm-world, swarm-learner, swarm-agent) could not write its results (disk
+/// full, quota, read-only, I/O error: idl/files/file_write.hpp). `swarm run` restarts such a
+/// process at most once and then ends the run with kExitRunFailure, naming the file and reason.
+inline constexpr int kExitCannotWrite = 5;
+/// kExitCannotWrite's line for ExitStatusFooter of those processes.
+inline constexpr const char* kExitCannotWriteHelp =
+    "5    cannot write its results (disk full, quota, read-only, I/O error)";
 inline constexpr int kExitInterrupted = 130;
 
 /// "0.1.0 (git v0.1-3-gabc1234)", or "0.1.0" when no git describe was captured.

@@ -14,6 +14,7 @@
 #include "learner/checkpoint.hpp"
 #include "learner/learner.hpp"
 #include "learner/learner_report.hpp"
+#include "learner/save_checkpoints.hpp"
 
 namespace swarm::learner {
 
@@ -92,6 +93,7 @@ class TrainingLoop {
         ep_(options.domain_id),
         control_(ep_.run_control, options.run_id, options.identities) {
     report_.models = learner_.NumModels();
+    report_.run_id = options.run_id;
   }
 
   // Restores from the run's training checkpoint if asked and one exists. Returns false (and
@@ -134,8 +136,7 @@ class TrainingLoop {
       ep_.waitset.Wait(std::chrono::milliseconds(50));
       Pass();
     }
-    WriteRunCheckpoints(options_.out_dir, config_, learner_);
-    ++report_.checkpoints;
+    SaveCheckpoints();
     report_.stats = learner_.Stats();
     report_.final_version = learner_.Model(0).version;
     WriteLearnerReport(report_, options_.out_dir / "logs" / "learner_stats.json");
@@ -182,14 +183,21 @@ class TrainingLoop {
     if (published) Publish(ep_, Models(learner_), options_.run_id);
     const std::int64_t episodes = learner_.Stats().episodes_processed;
     if (episodes - last_checkpoint_episodes_ >= config_.learning.checkpoint_every_episodes) {
-      WriteRunCheckpoints(options_.out_dir, config_, learner_);
-      ++report_.checkpoints;
+      SaveCheckpoints();
       last_checkpoint_episodes_ = episodes;
       const LearnerStats& s = learner_.Stats();
       spdlog::info("learner: checkpoint after {} episodes: {} transitions, {} train steps, "
                    "version {}",
                    episodes, s.transitions, s.train_steps, learner_.Model(0).version);
     }
+  }
+
+  // Both checkpoints of the run. One that cannot be written ends the process as one that cannot
+  // write its results (save_checkpoints.hpp): training on without checkpoints would lose what it
+  // learns, and a run must not end well without them.
+  void SaveCheckpoints() {
+    SaveRunCheckpoints(options_.out_dir, config_, learner_);
+    ++report_.checkpoints;
   }
 
   // Sync: an episode that stays incomplete while later ones arrive has lost a robot.

@@ -17,7 +17,10 @@
 /// for STOP; nothing is learned.
 ///
 /// It ends on STOP (after a short drain of the last experience), writing the final checkpoints
-/// and logs/learner_stats.json.
+/// and then logs/learner_stats.json (stamped with the run id: learner_report.hpp). A checkpoint or
+/// the stats file that cannot be written ends it with runfiles::WriteError (main: exit
+/// cli::kExitCannotWrite, the file and the reason in its failure note), so `swarm run` never
+/// ends well without the final checkpoints.
 
 #include <cstdint>
 #include <filesystem>
@@ -36,8 +39,9 @@ struct LearnerNodeOptions {
   std::filesystem::path serve;  ///< non-empty: serve this policy checkpoint
 };
 
-/// Runs until STOP. Returns 0, or 2 for a checkpoint that does not fit the run. Throws on DDS or
-/// I/O errors.
+/// Runs until STOP. Returns 0, or 2 for a checkpoint that does not fit the run. Throws
+/// runfiles::WriteError when it cannot write a checkpoint or its report, std::runtime_error on DDS
+/// errors.
 int RunLearnerNode(const core::config::RunConfig& config, const LearnerNodeOptions& options);
 
 }  // namespace swarm::learner

@@ -11,6 +11,7 @@
 
 #include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
+#include "idl/files/process_failure.hpp"
 #include "learner/learner_node.hpp"
 
 int main(int argc, char** argv) {
@@ -30,7 +31,8 @@ int main(int argc, char** argv) {
                "continue from <out>/checkpoints/learner.ckpt when it exists");
   app.add_option("--serve", options.serve,
                  "publish the models of this policy checkpoint and learn nothing (swarm eval)");
-  swarm::cli::Decorate(&app, "swarm-learner", swarm::cli::ExitStatusFooter());
+  swarm::cli::Decorate(&app, "swarm-learner",
+                       swarm::cli::ExitStatusFooter({swarm::cli::kExitCannotWriteHelp}));
   if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-learner", argc, argv)) {
     return *code;
   }
@@ -42,6 +44,6 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("swarm-learner: {}", e.what());
-    return 1;
+    return swarm::runfiles::FailureExitStatus("swarm-learner", e);
   }
 }

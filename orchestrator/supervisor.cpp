@@ -12,6 +12,9 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cli/command_line.hpp"
+#include "cli/failure_note.hpp"
+
 extern char** environ;
 
 namespace swarm::orchestrator {
@@ -25,6 +28,7 @@ struct ExecImage {
   std::vector<char*> argv;
   std::vector<char*> envp;
   std::string log_path;
+  int note_fd{-1};  ///< write end of the failure-note pipe, or -1 for none
 };
 
 ExecImage BuildImage(const std::vector<std::string>& args, const std::vector<std::string>& env,
@@ -58,6 +62,11 @@ ExecImage BuildImage(const std::vector<std::string>& args, const std::vector<std
   // run in order (STOP, grace, SIGTERM, SIGKILL) instead of every process dying at once.
   setpgid(0, 0);
   if (getppid() != parent) _exit(126);
+  if (image.note_fd == cli::kFailureNoteFd) {
+    fcntl(image.note_fd, F_SETFD, 0);  // keep it across exec
+  } else if (image.note_fd >= 0) {
+    dup2(image.note_fd, cli::kFailureNoteFd);  // the copy is not close-on-exec
+  }
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
@@ -113,21 +122,50 @@ Supervisor::~Supervisor() {
       kill(c.pid, SIGKILL);
       waitpid(c.pid, nullptr, 0);
     }
+    if (c.note_fd >= 0) close(c.note_fd);
   }
 }
 
-pid_t Supervisor::Launch(const ProcessSpec& spec, bool is_restart) {
-  std::vector<std::string> args = spec.argv;
-  if (is_restart) args.insert(args.end(), spec.restart_args.begin(), spec.restart_args.end());
-  return ForkExec(BuildImage(args, spec.extra_env, spec.log_file));
+void Supervisor::Launch(Child* c, bool is_restart) {
+  std::vector<std::string> args = c->spec.argv;
+  if (is_restart) args.insert(args.end(), c->spec.restart_args.begin(), c->spec.restart_args.end());
+  std::vector<std::string> env = c->spec.extra_env;
+  env.push_back(std::string(cli::kFailureNoteEnv) + "=" + std::to_string(cli::kFailureNoteFd));
+  // Both ends close-on-exec: no other child inherits them; ExecChild keeps the write end.
+  int note[2] = {-1, -1};
+  if (pipe2(note, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("pipe2 failed");
+  ExecImage image = BuildImage(args, env, c->spec.log_file);
+  image.note_fd = note[1];
+  try {
+    c->pid = ForkExec(image);
+  } catch (...) {
+    close(note[0]);
+    close(note[1]);
+    throw;
+  }
+  close(note[1]);
+  c->note_fd = note[0];
+  c->launched = Clock::now();
+  c->last_words.clear();
+}
+
+void Supervisor::TakeLastWords(Child* c) {
+  if (c->note_fd < 0) return;
+  char buf[cli::kMaxFailureNoteBytes];
+  const ssize_t n = read(c->note_fd, buf, sizeof buf);
+  close(c->note_fd);
+  c->note_fd = -1;
+  if (n <= 0) return;
+  std::string words(buf, static_cast<std::size_t>(n));
+  while (!words.empty() && words.back() == '\n') words.pop_back();
+  c->last_words = words.substr(words.rfind('\n') + 1);  // the last line (npos + 1 = 0)
 }
 
 int Supervisor::Spawn(ProcessSpec spec) {
   if (spec.argv.empty()) throw std::invalid_argument("Supervisor::Spawn: empty argv");
   Child child;
-  child.pid = Launch(spec, false);
-  child.launched = Clock::now();
   child.spec = std::move(spec);
+  Launch(&child, false);
   children_.push_back(std::move(child));
   return static_cast<int>(children_.size()) - 1;
 }
@@ -139,6 +177,7 @@ std::chrono::milliseconds Supervisor::Backoff(int restarts_done) const {
 }
 
 void Supervisor::Ended(Child* c, int status, Clock::time_point now) {
+  TakeLastWords(c);
   c->status = status;
   if (status == 0) {
     c->state = ChildState::kExited;
@@ -148,6 +187,11 @@ void Supervisor::Ended(Child* c, int status, Clock::time_point now) {
   if (!c->spec.restart_on_crash) return;
   if (IsFinalStatus(status)) {
     c->give_up = GiveUp::kFinalStatus;
+    return;
+  }
+  if (status == cli::kExitCannotWrite &&
+      ++c->write_failures > config_.max_restarts_after_write_failure) {
+    c->give_up = GiveUp::kCannotWrite;
     return;
   }
   c->early_crashes = now - c->launched <= config_.crash_loop_window ? c->early_crashes + 1 : 0;
@@ -175,14 +219,21 @@ void Supervisor::Poll(bool allow_restart) {
     }
     const Clock::time_point now = Clock::now();
     if (now < c.restart_due) continue;
-    c.pid = Launch(c.spec, true);
-    c.launched = now;
+    Launch(&c, true);
     c.state = ChildState::kRunning;
     c.status = 0;
     ++c.restarts;
     ++restarts_;
   }
 }
+
+namespace {
+
+std::string Words(const std::string& last_words) {
+  return last_words.empty() ? "" : ": " + last_words;
+}
+
+}  // namespace
 
 std::string Supervisor::GiveUpReason(int index) const {
   const Child& c = children_.at(index);
@@ -191,18 +242,22 @@ std::string Supervisor::GiveUpReason(int index) const {
                                           : "exit status " + std::to_string(c.status);
   switch (c.give_up) {
     case GiveUp::kFinalStatus:
-      return "ended with " + status + " (final: not restarted)";
+      return "ended with " + status + " (final: not restarted)" + Words(c.last_words);
     case GiveUp::kRestartsUsedUp:
       return "crashed again (" + status + ") after " + std::to_string(c.restarts) +
-             " restarts, the most allowed";
+             " restarts, the most allowed" + Words(c.last_words);
     case GiveUp::kCrashLoop:
       return "crashed " + std::to_string(c.early_crashes) + " times in a row within " +
              std::to_string(config_.crash_loop_window.count()) + " ms of its start (last: " +
-             status + ")";
+             status + ")" + Words(c.last_words);
+    case GiveUp::kCannotWrite:
+      return "could not write its results (" + status + ", after " +
+             std::to_string(c.restarts) + (c.restarts == 1 ? " restart" : " restarts") +
+             "; a full disk does not heal by restarting)" + Words(c.last_words);
     case GiveUp::kNone:
       break;
   }
-  return "ended with " + status;
+  return "ended with " + status + Words(c.last_words);
 }
 
 std::optional<int> Supervisor::Unrecoverable() const {
@@ -219,6 +274,14 @@ bool Supervisor::AllEnded() const {
     if (c.state == ChildState::kRunning || c.state == ChildState::kRestartPending) return false;
   }
   return true;
+}
+
+std::vector<int> Supervisor::Running() const {
+  std::vector<int> running;
+  for (int i = 0; i < NumChildren(); ++i) {
+    if (children_[static_cast<std::size_t>(i)].state == ChildState::kRunning) running.push_back(i);
+  }
+  return running;
 }
 
 bool Supervisor::WaitAll(std::chrono::milliseconds timeout) {

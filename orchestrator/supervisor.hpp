@@ -6,6 +6,9 @@
 ///   - It is restarted when it dies by a signal or exits non-zero, except exit 2 (bad config or
 ///     checkpoint) and exit 3 (discovery timeout): those are final answers, not crashes, and a
 ///     new attempt would give the same one.
+///   - Exit 5 (cli::kExitCannotWrite: it could not write its results) is restarted at most
+///     max_restarts_after_write_failure times (a passing I/O error may clear; a full disk does
+///     not heal by restarting), then it stays down.
 ///   - The k-th restart waits first_backoff * 2^(k-1) (capped at max_backoff) after the crash was
 ///     seen. The wait never blocks: the child sits in kRestartPending and a later Poll() launches
 ///     it once it is due.
@@ -18,6 +21,10 @@
 /// instance, is not required: after isolated crashes have used up its restarts the run goes on
 /// without it (the world holds its robot), but an agent that crashes at every start is a crash
 /// loop.
+///
+/// Last words: every child gets a pipe on fd cli::kFailureNoteFd (cli/failure_note.hpp), and the
+/// line it leaves there before it exits (why it fails) is kept as LastWords(): the reason reaches
+/// `swarm run`'s output even when the child's log file is on a full disk.
 ///
 /// Orphans: every child sets prctl(PR_SET_PDEATHSIG, SIGKILL) right after fork and then checks
 /// that its parent is still the supervisor (the parent may have died between fork and prctl), so
@@ -56,6 +63,7 @@ struct SupervisorConfig {
   std::chrono::milliseconds max_backoff{2000};   ///< longest wait before a restart
   int crash_loop_crashes{3};                     ///< early crashes in a row that make a loop
   std::chrono::milliseconds crash_loop_window{2000};  ///< a crash this soon after launch is early
+  int max_restarts_after_write_failure{1};  ///< restarts of a child that exited kExitCannotWrite
 };
 
 /// What happened to a child, as seen by Poll(). kCrashed: it died by a signal or exited non-zero
@@ -68,12 +76,13 @@ enum class GiveUp {
   kFinalStatus,     ///< it exited 2 or 3
   kRestartsUsedUp,  ///< max_restarts_per_process restarts were not enough
   kCrashLoop,       ///< crash_loop_crashes early crashes in a row
+  kCannotWrite,     ///< it exited kExitCannotWrite once more than it may be restarted for
 };
 
 class Supervisor {
  public:
   explicit Supervisor(SupervisorConfig config = {});
-  /// Kills (SIGKILL) and reaps every child still running.
+  /// Kills (SIGKILL) and reaps every child still running; closes their failure-note pipes.
   ~Supervisor();
   Supervisor(const Supervisor&) = delete;
   Supervisor& operator=(const Supervisor&) = delete;
@@ -102,14 +111,20 @@ class Supervisor {
   int Restarts() const { return restarts_; }
   int RestartsOf(int index) const { return children_.at(index).restarts; }
   GiveUp GaveUp(int index) const { return children_.at(index).give_up; }
+  /// The failure note the child left at its last end (cli/failure_note.hpp), e.g. "cannot write
+  /// RUN/episodes.csv: No space left on device"; empty if none, or while it runs.
+  const std::string& LastWords(int index) const { return children_.at(index).last_words; }
   /// Why a child stays down, in words for a message (e.g. "crashed 3 times in a row within
-  /// 2000 ms of its start"); empty while it runs or may still be restarted.
+  /// 2000 ms of its start"), followed by ": " and its LastWords() when it left some; empty
+  /// while it runs or may still be restarted.
   std::string GiveUpReason(int index) const;
   /// The first child the run cannot go on without: one in a crash loop, or a `required` one
   /// that is kCrashed. nullopt when there is none.
   std::optional<int> Unrecoverable() const;
   /// True when no child is running or waiting for a restart.
   bool AllEnded() const;
+  /// The indices of the children running now.
+  std::vector<int> Running() const;
 
   /// Waits up to `timeout` for every child to end by itself (polling, no restarts).
   bool WaitAll(std::chrono::milliseconds timeout);
@@ -127,9 +142,15 @@ class Supervisor {
     Clock::time_point launched;
     Clock::time_point restart_due;  ///< when kRestartPending
     int early_crashes{0};           ///< crashes in a row within crash_loop_window of launch
+    int write_failures{0};          ///< ends with kExitCannotWrite
     GiveUp give_up{GiveUp::kNone};
+    int note_fd{-1};                ///< read end of the failure-note pipe while it runs
+    std::string last_words;
   };
-  pid_t Launch(const ProcessSpec& spec, bool is_restart);
+  /// Reads and closes the failure-note pipe of a child that ended.
+  static void TakeLastWords(Child* c);
+  /// Forks and execs the child; sets c->pid, c->launched and c->note_fd.
+  void Launch(Child* c, bool is_restart);
   /// A child seen ended with `status`: decides between restart pending and staying down.
   void Ended(Child* c, int status, Clock::time_point now);
   std::chrono::milliseconds Backoff(int restarts_done) const;

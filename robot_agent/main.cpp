@@ -12,6 +12,7 @@
 
 #include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
+#include "idl/files/process_failure.hpp"
 #include "robot_agent/agent_host_node.hpp"
 
 int main(int argc, char** argv) {
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
   app.add_flag("--rejoin", options.rejoin, "join a run that is already ticking (after a restart)");
   app.add_flag("--frozen", options.frozen,
                "evaluate a frozen learned policy: greedy, no experience (swarm eval)");
-  swarm::cli::Decorate(&app, "swarm-agent", swarm::cli::ExitStatusFooter());
+  swarm::cli::Decorate(&app, "swarm-agent",
+                       swarm::cli::ExitStatusFooter({swarm::cli::kExitCannotWriteHelp}));
   if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-agent", argc, argv)) {
     return *code;
   }
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("swarm-agent {}: {}", options.first_robot, e.what());
-    return 1;
+    return swarm::runfiles::FailureExitStatus(
+        "swarm-agent " + std::to_string(options.first_robot), e);
   }
 }

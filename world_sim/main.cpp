@@ -10,6 +10,7 @@
 
 #include "cli/command_line.hpp"
 #include "idl/files/config_loader.hpp"
+#include "idl/files/process_failure.hpp"
 #include "world_sim/world_node.hpp"
 
 int main(int argc, char** argv) {
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
   app.add_flag("--append", options.append, "append to trajectories.csv and episodes.csv (resume)");
   app.add_flag("--recover", options.recover,
                "restarted after a crash: continue at the first episode missing on disk");
-  swarm::cli::Decorate(&app, "swarm-world", swarm::cli::ExitStatusFooter());
+  swarm::cli::Decorate(&app, "swarm-world",
+                       swarm::cli::ExitStatusFooter({swarm::cli::kExitCannotWriteHelp}));
   if (const std::optional<int> code = swarm::cli::Parse(&app, "swarm-world", argc, argv)) {
     return *code;
   }
@@ -44,6 +46,6 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const std::exception& e) {
     spdlog::error("swarm-world: {}", e.what());
-    return 1;
+    return swarm::runfiles::FailureExitStatus("swarm-world", e);
   }
 }

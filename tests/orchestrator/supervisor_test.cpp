@@ -1,6 +1,7 @@
 // The Supervisor's restart policy with tiny shell children: exit 2 and 3 are final, a crash is
 // restarted after its backoff (measured), restarts stop at the maximum, a crash loop is reported,
-// and a required process that stays down is reported.
+// and a required process that stays down is reported; a process that cannot write is restarted
+// once, and the line it leaves on its failure-note pipe is kept.
 #include "orchestrator/supervisor.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,9 @@
 #include <sstream>
 #include <string>
 #include <thread>
+
+#include "cli/command_line.hpp"
+#include "cli/failure_note.hpp"
 
 namespace swarm::orchestrator {
 namespace {
@@ -190,6 +194,51 @@ TEST_F(SupervisorTest, CrashesRightAfterEachStartAreACrashLoopLateOnesAreNot) {
   EXPECT_EQ(late.GaveUp(runs_a_while), GiveUp::kRestartsUsedUp);
   EXPECT_EQ(late.RestartsOf(runs_a_while), config.max_restarts_per_process);
   EXPECT_FALSE(late.Unrecoverable().has_value());
+}
+
+// A process that cannot write its results (exit 5) is restarted once, not three times: a full
+// disk does not heal by restarting. Its failure note (fd 3, cli/failure_note.hpp) is kept and
+// named in the reason, although its log file would be on the full disk.
+TEST_F(SupervisorTest, ACannotWriteExitIsRestartedOnceAndItsLastWordsAreKept) {
+  SupervisorConfig config;
+  config.first_backoff = milliseconds(1);
+  config.crash_loop_crashes = 100;  // not under test here
+  Supervisor s(config);
+  ProcessSpec world = Shell("world", "echo \"run $*\"; "
+                                     "echo \"swarm-world: cannot write x.csv: run $* \" >&3; "
+                                     "exit " + std::to_string(cli::kExitCannotWrite));
+  world.required = true;
+  const int i = s.Spawn(world);
+  ASSERT_TRUE(PollUntil(s, [&] { return s.AllEnded(); }));
+  PollFor(s, milliseconds(50));  // 50 backoffs long
+  EXPECT_EQ(s.State(i), ChildState::kCrashed);
+  EXPECT_EQ(s.RestartsOf(i), 1);
+  EXPECT_EQ(s.GaveUp(i), GiveUp::kCannotWrite);
+  EXPECT_EQ(Log("world"), "run \nrun again\n");
+  EXPECT_EQ(s.LastWords(i), "swarm-world: cannot write x.csv: run again ");  // the last end's
+  const std::string reason = s.GiveUpReason(i);
+  EXPECT_NE(reason.find("could not write its results (exit status 5, after 1 restart"),
+            std::string::npos)
+      << reason;
+  EXPECT_NE(reason.find(s.LastWords(i)), std::string::npos) << reason;
+  ASSERT_TRUE(s.Unrecoverable().has_value());
+}
+
+// The note pipe is the child's own: a child that writes nothing leaves no words, and the
+// environment names the descriptor.
+TEST_F(SupervisorTest, EveryChildGetsItsOwnFailureNotePipe) {
+  Supervisor s;
+  ProcessSpec quiet_spec = Shell("quiet", "echo \"$SWARM_FAILURE_NOTE_FD\"; exit 1");
+  ProcessSpec talks_spec = Shell("talks", "echo 'why' >&3; exit 1");
+  quiet_spec.restart_on_crash = talks_spec.restart_on_crash = false;
+  const int quiet = s.Spawn(quiet_spec);
+  const int talks = s.Spawn(talks_spec);
+  ASSERT_TRUE(PollUntil(s, [&] { return s.AllEnded(); }));
+  EXPECT_EQ(s.LastWords(quiet), "");
+  EXPECT_EQ(s.LastWords(talks), "why");
+  EXPECT_EQ(Log("quiet"), std::to_string(cli::kFailureNoteFd) + "\n");
+  EXPECT_NE(s.GiveUpReason(talks).find("exit status 1: why"), std::string::npos)
+      << s.GiveUpReason(talks);
 }
 
 TEST_F(SupervisorTest, ShutdownCancelsAPendingRestart) {
