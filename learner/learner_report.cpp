@@ -3,6 +3,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
+
+#include "idl/files/file_write.hpp"
 
 namespace swarm::learner {
 
@@ -18,13 +21,12 @@ void WriteLearnerReport(const LearnerReport& r, const std::filesystem::path& pat
                             {"dropped_samples", r.dropped_samples},
                             {"checkpoints", r.checkpoints},
                             {"resumed", r.resumed},
-                            {"resumed_at_episode", r.resumed_at_episode}};
-  std::ofstream out(path);
-  out << j.dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+                            {"resumed_at_episode", r.resumed_at_episode},
+                            {"run_id", r.run_id}};
+  runfiles::WriteFileAtomically(path, j.dump(2) + "\n");
 }
 
-LearnerReport ReadLearnerReport(const std::filesystem::path& path) {
+LearnerReport ReadLearnerReport(const std::filesystem::path& path, std::uint64_t run_id) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read " + path.string());
   try {
@@ -42,6 +44,12 @@ LearnerReport ReadLearnerReport(const std::filesystem::path& path) {
     r.checkpoints = j.at("checkpoints").get<std::uint64_t>();
     r.resumed = j.at("resumed").get<bool>();
     r.resumed_at_episode = j.at("resumed_at_episode").get<std::int64_t>();
+    r.run_id = j.value("run_id", std::uint64_t{0});
+    if (r.run_id != run_id) {
+      throw std::runtime_error(path.string() + " is stale: written by run " +
+                               std::to_string(r.run_id) + ", not by this run (" +
+                               std::to_string(run_id) + ")");
+    }
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path.string() + ": " + e.what());

@@ -26,8 +26,10 @@
 #include "core/config/config_reference.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "idl/files/config_loader.hpp"
+#include "idl/files/file_write.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/checkpoint_average.hpp"
+#include "learner/save_checkpoints.hpp"
 #include "orchestrator/cli.hpp"
 #include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
@@ -65,7 +67,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
       const std::int64_t done = learner.Stats().episodes_processed;
       if (done - last_checkpoint >= job.config.learning.checkpoint_every_episodes ||
           learner.NextEpisode() == job.config.run.episodes) {
-        swarm::learner::WriteRunCheckpoints(job.out_dir, job.config, learner);
+        swarm::learner::SaveRunCheckpoints(job.out_dir, job.config, learner);
         last_checkpoint = done;
         ++checkpoints;
       }
@@ -132,6 +134,49 @@ void WriteExploration(const fs::path& run_dir, int interval_episodes) {
   }
 }
 
+// The report step of every run, finished, interrupted or failed: metrics.json and the summary
+// over the episodes on disk; the plots and replay.html unless the run failed (a failure is a
+// disk that may be full: the small metrics.json goes first). Returns the exit status.
+int FinishRun(const orch::RunJob& job, const std::string& config_yaml, orch::RunReport report,
+              int exit_code) {
+  // The metrics cover every episode on disk (a resumed run's earlier ones too).
+  // (None when a signal came before the first episode started.)
+  const fs::path episodes = job.out_dir / "episodes.csv";
+  report.metrics = swarm::core::formation::Aggregate(
+      fs::exists(episodes) ? swarm::world_sim::ReadEpisodesCsv(episodes)
+                           : std::vector<swarm::core::formation::EpisodeResult>{});
+  report.policy = swarm::core::config::PolicyKindName(job.config.run.policy);
+  report.provenance = orch::MakeProvenance(job.config, report.transport, config_yaml);
+  bool metrics_written = true;
+  try {
+    orch::WriteMetricsJson(report, job.out_dir / "metrics.json");
+  } catch (const rf::WriteError& e) {
+    std::cerr << "swarm: metrics.json not written: " << e.what() << "\n";
+    metrics_written = false;
+    if (exit_code == 0) exit_code = 1;
+  }
+  std::cout << orch::FormatRunSummary(orch::MetricsJson(report));
+  if (exit_code != 0) {
+    std::cout << "swarm: the run failed"
+              << (metrics_written ? "; metrics.json covers the finished episodes" : "")
+              << " -> " << job.out_dir.string() << "\n";
+    return exit_code;
+  }
+  orch::PlotTrajectories(ExeDir(), job.out_dir);
+  WriteReplay(job.out_dir, orch::kDefaultReplayEpisodes);
+  WriteExploration(job.out_dir, job.config.learning.checkpoint_every_episodes);
+  if (report.interrupted) {
+    std::cout << "swarm: interrupted; metrics.json, replay.html and the plots cover the finished "
+                 "episodes -> "
+              << job.out_dir.string() << "\n";
+    return 130;
+  }
+  std::cout << "swarm: " << report.metrics.ticks << " ticks in " << report.processes
+            << (report.processes == 1 ? " process" : " processes") << " -> "
+            << job.out_dir.string() << "\n";
+  return 0;
+}
+
 int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
   // Nothing has started yet; from here on the run folder exists, and the lock comes before
   // anything else is written into it.
@@ -141,40 +186,33 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   fs::create_directories(job.out_dir / "logs");
   fs::create_directories(job.out_dir / "plots");
   const std::string config_yaml = rf::DumpRunConfig(job.config);
-  std::ofstream(job.out_dir / "config.yaml") << config_yaml;
+  rf::WriteFileAtomically(job.out_dir / "config.yaml", config_yaml);
   // A resumed run drops the rows of episodes played after its checkpoint: they are played again.
   if (job.resume) swarm::world_sim::TruncateResults(job.out_dir, job.first_episode);
 
+  // A run that fails (a process that cannot write its results, one down for good) still gets
+  // the report of its finished episodes, marked with the failure, and its exit status.
   orch::RunReport report;
+  int exit_code = 0;
   if (job.transport == orch::Transport::kInproc) {
-    report = RunInprocess(job, signals);
+    try {
+      report = RunInprocess(job, signals);
+    } catch (const rf::WriteError& e) {
+      std::cerr << "swarm: " << e.what() << "\n";
+      report.transport = "inproc";
+      report.failure = e.what();
+      exit_code = 1;
+    }
   } else {
     const orch::DdsRunOutcome outcome = orch::RunOverDds(job, ExeDir(), signals);
-    if (outcome.exit_code != 0 && !outcome.report.interrupted) return outcome.exit_code;
     report = outcome.report;
+    if (outcome.exit_code != 0 && !outcome.report.interrupted) {
+      report.transport = "dds";
+      report.failure = outcome.failure;
+      exit_code = outcome.exit_code;
+    }
   }
-  // The metrics cover every episode on disk (a resumed run's earlier ones too).
-  // (None when a signal came before the first episode started.)
-  const fs::path episodes = job.out_dir / "episodes.csv";
-  report.metrics = swarm::core::formation::Aggregate(
-      fs::exists(episodes) ? swarm::world_sim::ReadEpisodesCsv(episodes)
-                           : std::vector<swarm::core::formation::EpisodeResult>{});
-  report.policy = swarm::core::config::PolicyKindName(job.config.run.policy);
-  report.provenance = orch::MakeProvenance(job.config, report.transport, config_yaml);
-  orch::WriteMetricsJson(report, job.out_dir / "metrics.json");
-  std::cout << orch::FormatRunSummary(orch::MetricsJson(report));
-  if (report.interrupted) {
-    std::cout << "swarm: interrupted; metrics.json covers the finished episodes -> "
-              << job.out_dir.string() << "\n";
-    return 130;
-  }
-  orch::PlotTrajectories(ExeDir(), job.out_dir);
-  WriteReplay(job.out_dir, orch::kDefaultReplayEpisodes);
-  WriteExploration(job.out_dir, job.config.learning.checkpoint_every_episodes);
-  std::cout << "swarm: " << report.metrics.ticks << " ticks in " << report.processes
-            << (report.processes == 1 ? " process" : " processes") << " -> "
-            << job.out_dir.string() << "\n";
-  return 0;
+  return FinishRun(job, config_yaml, report, exit_code);
 }
 
 // swarm average (learner/checkpoint_average.hpp). The run folder is read under its lock, so not

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "idl/files/file_write.hpp"
 #include "idl/files/run_stats.hpp"
 #include "orchestrator/supervisor.hpp"
 
@@ -23,6 +24,7 @@ nlohmann::json MetricsJson(const RunReport& r) {
   j["world_restarts"] = r.world_restarts;
   j["agent_restarts"] = r.restarts - r.learner_restarts - r.world_restarts;
   j["interrupted"] = r.interrupted;
+  j["failure"] = r.failure.empty() ? nlohmann::json() : nlohmann::json(r.failure);
   const Provenance& p = r.provenance;
   j["provenance"] = {{"scenario", p.scenario},
                      {"policy", p.policy},
@@ -73,9 +75,7 @@ nlohmann::json MetricsJson(const RunReport& r) {
 }
 
 void WriteMetricsJson(const RunReport& r, const std::filesystem::path& path) {
-  std::ofstream out(path);
-  out << MetricsJson(r).dump(2) << "\n";
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  runfiles::WriteFileAtomically(path, MetricsJson(r).dump(2) + "\n");
 }
 
 bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir,

@@ -50,6 +50,10 @@ struct RunReport {
   int world_restarts{0};         ///< of which the world (it continues at the next episode)
   /// SIGINT/SIGTERM ended the run early; the metrics cover the finished episodes.
   bool interrupted{false};
+  /// Why the run failed (its exit status is then 1 or 3), in words, e.g. "world could not write
+  /// its results (...): swarm-world: cannot write RUN/trajectories.csv: No space left on
+  /// device"; empty when it did not. The metrics cover the finished episodes.
+  std::string failure;
   std::string policy;            ///< the policy the robots ran
   /// Learning runs: the learner's counters (DDS: from logs/learner_stats.json) and how often
   /// the learner process was restarted.
@@ -62,7 +66,8 @@ struct RunReport {
 /// The metrics.json object (every key: docs/run_folder.md).
 nlohmann::json MetricsJson(const RunReport& report);
 
-/// Writes MetricsJson(report). Throws std::runtime_error if the file cannot be written.
+/// Writes MetricsJson(report) atomically (a failed write leaves no partial file). Throws
+/// runfiles::WriteError naming the file and the reason (idl/files/file_write.hpp).
 void WriteMetricsJson(const RunReport& report, const std::filesystem::path& path);
 
 /// Runs /usr/bin/python3 tools/SCRIPT ARGS... (the script looked up next to the build tree of

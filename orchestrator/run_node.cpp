@@ -21,6 +21,7 @@
 #include "orchestrator/launch_plan.hpp"
 #include "orchestrator/network_isolation.hpp"
 #include "orchestrator/progress.hpp"
+#include "orchestrator/run_end_check.hpp"
 #include "orchestrator/run_security.hpp"
 #include "idl/files/run_stats.hpp"
 #include "idl/files/security_documents.hpp"
@@ -255,8 +256,9 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
     if (world == ChildState::kExited || world == ChildState::kCrashed) break;
     if (const std::optional<int> lost = supervisor.Unrecoverable()) {
       progress.Finish();
-      std::cerr << "swarm: " << supervisor.Name(*lost) << " " << supervisor.GiveUpReason(*lost)
-                << ", ending the run; see " << supervisor.LogFile(*lost).string() << "\n";
+      outcome.failure = supervisor.Name(*lost) + " " + supervisor.GiveUpReason(*lost);
+      std::cerr << "swarm: " << outcome.failure << ", ending the run; see "
+                << supervisor.LogFile(*lost).string() << "\n";
       SendControl(ep, run_id, swarm_wire_kControlStop, config);
       supervisor.TerminateAll(std::chrono::milliseconds(2000));
       outcome.exit_code = 1;
@@ -271,17 +273,29 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
 
   // Agents leave on the world's run-end sample; STOP catches any that missed it, and tells the
   // learner to write its last checkpoint. The learner may still be training on the last episode.
+  // An interrupted learning run waits for the final checkpoint as long as a finished one.
   SendControl(ep, run_id, swarm_wire_kControlStop, config);
-  const auto grace = std::chrono::milliseconds(interrupted ? 5000 : learner >= 0 ? 60000 : 5000);
-  if (!supervisor.WaitAll(grace)) supervisor.TerminateAll(std::chrono::milliseconds(2000));
-  const int world_status = supervisor.ExitStatus(kWorldIndex);
-  if (interrupted) outcome.exit_code = 130;
-  if (!interrupted && world_status != 0) {
-    std::cerr << "swarm: the world process failed (status " << world_status << "); see "
-              << (job.out_dir / "logs" / "world.log").string() << "\n";
-    outcome.exit_code = world_status == 3 ? 3 : 1;
+  RunEndContext end{.world_index = kWorldIndex,
+                    .learner_index = learner,
+                    .learner_trains = learner >= 0 && !job.eval,
+                    .interrupted = interrupted,
+                    .outlived_grace = {},
+                    .grace = std::chrono::milliseconds(learner >= 0 ? 60000 : 5000),
+                    .out_dir = job.out_dir,
+                    .run_id = run_id};
+  if (!supervisor.WaitAll(end.grace)) {
+    end.outlived_grace = supervisor.Running();
+    supervisor.TerminateAll(std::chrono::milliseconds(2000));
+  }
+  const RunEndCheck check = CheckRunEnd(supervisor, end);
+  for (const std::string& note : check.notes) std::cerr << "swarm: note: " << note << "\n";
+  for (const std::string& failure : check.failures) std::cerr << "swarm: " << failure << "\n";
+  if (check.exit_code != 0) {
+    outcome.exit_code = check.exit_code;
+    outcome.failure = check.failures.front();
     return outcome;
   }
+  if (interrupted) outcome.exit_code = 130;
 
   const std::filesystem::path stats_path = job.out_dir / "logs" / "world_stats.json";
   RunReport& r = outcome.report;
@@ -299,8 +313,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   r.restarts = supervisor.Restarts();
   if (learner >= 0) {
     r.learner_restarts = supervisor.RestartsOf(learner);
-    const std::filesystem::path stats = job.out_dir / "logs" / "learner_stats.json";
-    if (std::filesystem::exists(stats)) r.learner = learner::ReadLearnerReport(stats);
+    r.learner = check.learner;
   }
   DdsFigures dds;
   dds.network_isolation = isolation.detail;

@@ -9,6 +9,7 @@
 /// for the progress line (it never slows the world down).
 
 #include <filesystem>
+#include <string>
 
 #include "core/config/run_config.hpp"
 #include "orchestrator/cli.hpp"
@@ -19,10 +20,11 @@
 namespace swarm::orchestrator {
 
 struct DdsRunOutcome {
-  /// 0 ok; 1 the world failed, or a process is down for good (Supervisor::Unrecoverable());
-  /// 3 discovery timeout; 130 interrupted
+  /// 0 ok; 1 a process failed (run_end_check.hpp), or is down for good during the run
+  /// (Supervisor::Unrecoverable()); 3 discovery timeout; 130 interrupted
   int exit_code{0};
   RunReport report;  ///< valid when exit_code is 0 or 130 (then marked interrupted)
+  std::string failure;  ///< exit codes 1 and 3: the first failure, in words (printed already)
 };
 
 /// Runs the job (its config already written to out_dir/config.yaml) over DDS.

@@ -88,6 +88,9 @@ std::string FormatRunSummary(const nlohmann::json& j) {
   if (j.value("interrupted", false)) {
     out << "interrupted: the figures cover the " << m.episodes << " finished episodes\n";
   }
+  if (j.contains("failure") && j["failure"].is_string()) {
+    out << "failed: the figures cover the " << m.episodes << " finished episodes\n";
+  }
   const nlohmann::json p = j.contains("provenance") ? j["provenance"] : nlohmann::json::object();
   const std::string policy = StringOr(p, "policy", StringOr(j, "policy", ""));
   if (policy == "consensus" && m.episodes > 0 &&

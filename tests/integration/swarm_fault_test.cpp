@@ -1,8 +1,9 @@
 // Faults a real swarm meets, over loopback DDS (issue 8): a hung agent is detected, killed and
 // restarted while its robot is held safely; a killed world is restarted and the run still holds
 // every episode exactly once, byte for byte the undisturbed run; SIGINT leaves metrics.json of
-// the finished episodes, marked interrupted, over DDS and in process; under 1 % packet loss a
-// run is its in-process twin, and at 5 % any divergence from it is counted.
+// the finished episodes, marked interrupted, and their replay.html and plot, over DDS and in
+// process; under 1 % packet loss a run is its in-process twin, and at 5 % any divergence from it
+// is counted.
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -127,6 +128,12 @@ void ExpectInterruptedRunKeepsItsEpisodes(const std::string& transport) {
   EXPECT_EQ(m["episodes"].get<std::size_t>(), on_disk.size());
   EXPECT_EQ(on_disk, Range(static_cast<int>(on_disk.size())));
   EXPECT_TRUE(ChildPids(swarm.pid(), {"swarm-"}).empty());
+  // The report step runs for an interrupted run too: the replay page and the plot (or the plot
+  // log's reason for skipping it, on a machine without matplotlib).
+  EXPECT_TRUE(fs::exists(out + "/replay.html")) << r.output;
+  EXPECT_TRUE(fs::exists(out + "/plots/trajectories.png") ||
+              ReadFile(out + "/logs/plot.log").find("plot skipped") != std::string::npos)
+      << ReadFile(out + "/logs/plot.log");
   fs::remove_all(out);
 }
 
