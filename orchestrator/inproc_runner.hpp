@@ -58,7 +58,8 @@ struct InprocResult {
 /// given it must exist (or be creatable) and receives trajectories.csv, episodes.csv,
 /// decisions.csv (learned policies) and logs/episode_times.csv, streamed episode by episode (world_sim/result_files.hpp).
 /// Throws std::invalid_argument for an invalid config or frozen models that do not fit,
-/// std::runtime_error for I/O failures.
+/// runfiles::WriteError when a result file or (through after_episode) a checkpoint cannot be
+/// written: the files then hold the finished episodes in whole rows (world_sim/result_files.hpp).
 InprocResult RunInproc(const core::config::RunConfig& config,
                        const std::optional<std::filesystem::path>& out_dir,
                        const InprocOptions& options = {});

@@ -14,6 +14,7 @@
 #include "core/formation/action_set.hpp"
 #include "core/formation/layout.hpp"
 #include "idl/files/config_loader.hpp"
+#include "idl/files/file_write.hpp"
 #include "orchestrator/replay_page_template.hpp"
 #include "world_sim/csv_rows.hpp"
 #include "world_sim/run_recorder.hpp"
@@ -316,17 +317,7 @@ ReplayPageSummary WriteReplayPage(const fs::path& run_dir, int max_episodes) {
   page.replace(at, kDataPlaceholder.size(), data);
 
   const fs::path path = run_dir / "replay.html";
-  const fs::path partial = run_dir / "replay.html.partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << page;
-    out.close();
-    if (!out) {
-      fs::remove(partial);
-      throw std::runtime_error("cannot write " + partial.string());
-    }
-  }
-  fs::rename(partial, path);
+  runfiles::WriteFileAtomically(path, page);
   return {count, total, path};
 }
 

@@ -43,9 +43,9 @@ struct ReplayPageSummary {
 };
 
 /// Writes run_dir/replay.html with the first `max_episodes` (>= 1) finished episodes. The page
-/// is written to a temporary file first and renamed, so a failure leaves no half-written page.
+/// is written atomically (idl/files/file_write.hpp), so a failure leaves no half-written page.
 /// Throws ReplayInputError for a missing or malformed input (or max_episodes < 1),
-/// std::runtime_error if the page cannot be written.
+/// runfiles::WriteError naming the file and the reason if the page cannot be written.
 ReplayPageSummary WriteReplayPage(const std::filesystem::path& run_dir, int max_episodes);
 
 }  // namespace swarm::orchestrator

@@ -61,7 +61,7 @@ TEST(ReplayPageTest, EmbedsTheRunsFilesExactlyAndSaysWhatItShows) {
   EXPECT_EQ(summary.path, dir / "replay.html");
   const std::string page = Slurp(dir / "replay.html");
   EXPECT_EQ(page.find("__REPLAY_DATA__"), std::string::npos);
-  EXPECT_FALSE(fs::exists(dir / "replay.html.partial"));
+  EXPECT_FALSE(fs::exists(dir / "replay.html.tmp"));
   // Self-contained: nothing is fetched from anywhere.
   for (const char* remote : {"http://", "https://", "src=", "@import"}) {
     EXPECT_EQ(page.find(remote), std::string::npos) << remote;
