@@ -2,8 +2,9 @@
 // tmpfs of its own on a fresh folder (the tests run as root; a machine that refuses the mount
 // fails the test, it does not pass it) and runs `swarm run` into it until the disk is full. The
 // run must end non-zero with the system's words ("No space left on device") in its own output,
-// not only in a log on that disk, and leave no partial row in any CSV file; a learning run must
-// never end well without its checkpoints.
+// not only in a log on that disk, leave no partial row in any CSV file, and leave metrics.json of
+// the finished episodes when it fits (else say why not); a learning run must never end well
+// without its checkpoints.
 #include <gtest/gtest.h>
 #include <stdlib.h>
 #include <sys/mount.h>
@@ -14,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <string>
@@ -121,6 +123,21 @@ void ExpectLoudFailure(const ProcessResult& r, const std::string& run) {
   EXPECT_NE(r.output.find(kNoSpace), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("cannot write " + run), std::string::npos) << r.output;
   ExpectNoPartialRows(run);
+  // metrics.json of the finished episodes when its small write fitted, else the reason why not.
+  if (fs::exists(run + "/metrics.json")) {
+    const nlohmann::json m = ReadJson(run + "/metrics.json");
+    EXPECT_TRUE(m["failure"].is_string()) << m.dump();
+    std::istringstream rows(ReadFile(run + "/episodes.csv"));
+    std::string line;
+    int episodes = -1;  // the header
+    while (std::getline(rows, line)) ++episodes;
+    EXPECT_EQ(m["episodes"].get<int>(), std::max(episodes, 0)) << m.dump();
+  } else {
+    EXPECT_NE(r.output.find("metrics.json not written: cannot write " + run +
+                            "/metrics.json: " + kNoSpace),
+              std::string::npos)
+        << r.output;
+  }
 }
 
 // 192 KiB hold the config, the logs and about two episodes of trajectories (4 robots, ~150

@@ -74,6 +74,17 @@ TEST(RunSummary, NonZeroCountersAreShown) {
   EXPECT_TRUE(Has(s, "dropped samples  3")) << s;
 }
 
+// A failed run's table says that it covers the finished episodes only; metrics.json has the
+// reason (`failure`, null when the run did not fail).
+TEST(RunSummary, AFailedRunSaysItsFiguresCoverTheFinishedEpisodes) {
+  nlohmann::json m = Metrics(20, 9, 10, "orca");
+  m["failure"] = nullptr;
+  EXPECT_FALSE(Has(FormatRunSummary(m), "failed")) << FormatRunSummary(m);
+  m["failure"] = "world could not write its results";
+  const std::string s = FormatRunSummary(m);
+  EXPECT_TRUE(Has(s, "failed: the figures cover the 20 finished episodes")) << s;
+}
+
 TEST(RunSummary, EveryConsensusEpisodeCollidingNamesThePoliciesThatAvoid) {
   const std::string s = FormatRunSummary(Metrics(3, 0, 3, "consensus"));
   EXPECT_TRUE(Has(s, "time to goal     -")) << s;
