@@ -51,7 +51,7 @@ void WriteCheckpoint(const fs::path& path, CheckpointKind kind, const Checkpoint
   preamble.Put(static_cast<std::uint32_t>(kind));
   preamble.Put(std::uint64_t{body.size()});
   preamble.Put(Crc32(reinterpret_cast<const unsigned char*>(body.data()), body.size()));
-  WriteFileAtomically(path, {preamble.Bytes(), body});
+  runfiles::WriteFileAtomically(path, {preamble.Bytes(), body});
 }
 
 struct Container {

@@ -16,7 +16,7 @@
 /// (VisitBody in checkpoint.cpp): the models, and for a training checkpoint the progress. Both are
 /// encoded by their field declarations (core/math/state_fields.hpp; checkpoint_codec.hpp gives
 /// the encoding), so the writer, the reader and the compatibility fingerprint share one list of
-/// fields. Writing is atomic (atomic_file.hpp): a crash or a failed write leaves the old
+/// fields. Writing is atomic (idl/files/file_write.hpp): a crash or a failed write leaves the old
 /// checkpoint, never half of one.
 
 #include <cstdint>
@@ -26,7 +26,7 @@
 #include "core/config/run_config.hpp"
 #include "core/learning/q_learner.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
-#include "learner/atomic_file.hpp"
+#include "idl/files/file_write.hpp"
 #include "learner/checkpoint_error.hpp"
 #include "learner/checkpoint_fingerprint.hpp"
 #include "learner/checkpoint_header.hpp"
@@ -63,7 +63,7 @@ struct TrainingCheckpoint {
   LearnerProgress progress;
 };
 
-/// Atomic writes in format kCheckpointFormat. Throw FileWriteError naming the file and the reason
+/// Atomic writes in format kCheckpointFormat. Throw runfiles::WriteError naming the file and the reason
 /// (strerror); the checkpoint that was at `path` is then left as it was.
 void WritePolicyCheckpoint(const std::filesystem::path& path, const PolicyCheckpoint& checkpoint);
 void WriteTrainingCheckpoint(const std::filesystem::path& path,
@@ -81,7 +81,7 @@ TrainingCheckpoint ReadTrainingCheckpoint(const std::filesystem::path& path);
 std::filesystem::path TrainingCheckpointPath(const std::filesystem::path& run_dir);
 std::filesystem::path PolicyCheckpointPath(const std::filesystem::path& run_dir);
 
-/// Both checkpoints of a learner after `episodes` episodes of a run of `config` (FileWriteError
+/// Both checkpoints of a learner after `episodes` episodes of a run of `config` (runfiles::WriteError
 /// as above; the training checkpoint is written first).
 void WriteRunCheckpoints(const std::filesystem::path& run_dir,
                          const core::config::RunConfig& config, const Learner& learner);

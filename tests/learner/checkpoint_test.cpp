@@ -289,7 +289,7 @@ TEST(CheckpointWrites, AFailedWriteLeavesTheOldCheckpointIntact) {
   std::string message;
   try {
     WriteTrainingCheckpoint(file, {MakeHeader(c, 7), learner.ModelStates(), learner.Progress()});
-  } catch (const FileWriteError& e) {
+  } catch (const runfiles::WriteError& e) {
     message = e.what();
   }
   setrlimit(RLIMIT_FSIZE, &saved);
@@ -307,7 +307,7 @@ TEST(CheckpointWrites, AFailedWriteLeavesTheOldCheckpointIntact) {
   try {
     WritePolicyCheckpoint(dir / "blocker" / "policy.ckpt", ReadPolicyCheckpoint(file));
     ADD_FAILURE() << "wrote below a file";
-  } catch (const FileWriteError& e) {
+  } catch (const runfiles::WriteError& e) {
     EXPECT_NE(std::string(e.what()).find((dir / "blocker" / "policy.ckpt").string()),
               std::string::npos)
         << e.what();
