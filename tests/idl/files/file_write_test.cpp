@@ -48,8 +48,10 @@ TEST(WriteFileAtomicallyTest, AFailedWriteLeavesTheOldFileAndNoTemporary) {
       WriteFileAtomically(dir / "m.json", "new and longer\n");
       FAIL() << "the write past the limit succeeded";
     } catch (const WriteError& e) {
-      EXPECT_EQ(std::string(e.what()),
-                "cannot write " + (dir / "m.json").string() + ": " + std::strerror(EFBIG));
+      // The file, the system's reason and the step that failed.
+      EXPECT_EQ(std::string(e.what()), "cannot write " + (dir / "m.json").string() + ": " +
+                                           std::strerror(EFBIG) + " (writing " +
+                                           (dir / "m.json.tmp").string() + ")");
     }
   }
   EXPECT_EQ(Slurp(dir / "m.json"), "old\n");
