@@ -17,7 +17,8 @@
 #include "idl/entities.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
-#include "idl/resend_clock.hpp"
+#include "idl/readiness.hpp"
+#include "idl/tick_barrier.hpp"
 #include "idl/world_state_filter.hpp"
 #include "robot_agent/learning_link_node.hpp"
 #include "robot_agent/robot_link_node.hpp"
@@ -81,7 +82,8 @@ class AgentHost {
         learned_(core::config::IsLearned(config.run.policy)),
         ep_(participant, learned_),
         control_(ep_.run_control, options.run_id, options.identities),
-        world_filter_(layout_, options.run_id, options.identities) {
+        world_filter_(layout_, options.run_id, options.identities),
+        async_(config.learning.mode == core::config::LearningMode::kAsync) {
     std::set<std::uint32_t> models;
     for (int i = 0; i < options.robot_count; ++i) {
       const int id = options.first_robot + i;
@@ -104,65 +106,33 @@ class AgentHost {
                                           : Clock::duration(neighbour_timeout_);
   }
 
+  // The loop of agent_host_node.hpp, in phases: readiness; then per world_state: close the
+  // episodes it ends, take the models, and answer a new tick; at the end drain and report.
   int Run() {
-    bool stop = false;
-    if (!AwaitReadiness(&stop)) return stop ? 0 : 3;
-    const bool async = config_.learning.mode == core::config::LearningMode::kAsync;
-    int last_episode = -1;
-    int last_tick = -1;
-    Clock::time_point last_tick_at;
-    std::vector<cf::WorldSnapshot> snapshots;
+    const wire::Readiness ready = AwaitReadiness();
+    if (ready != wire::Readiness::kReady) return ready == wire::Readiness::kStopped ? 0 : 3;
     for (;;) {
-      const bool woke = ep_.control_waitset.Wait(resend_clock_.Interval());
-      if (control_.StopReceived()) break;
-      if (!woke) ResendCommanded();
-      snapshots.clear();
-      bool run_end = false;
-      ep_.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
-                                          const dds_sample_info_t& info) {
-        std::optional<cf::WorldSnapshot> s = world_filter_.Accept(ep_.world_state.get(), m, info);
-        if (!s) return;
-        // A restarted world (another writer) replays its first episode from tick 0: answer it
-        // even if these robots answered that very tick to the world that died.
-        if (world_filter_.TakeWorldChanged()) {
-          spdlog::warn("agents {}: a new world writer took over (world restarted)", Name());
-          last_episode = -1;
-          last_tick = -1;
-        }
-        if (m.phase == swarm_wire_kPhaseRunEnd) run_end = true;
-        snapshots.push_back(std::move(*s));
-      });
+      Arrivals in = AwaitWorldState();
+      if (in.stop) break;
       // An episode's final snapshot closes its last transition, even when the next episode's
       // first snapshot arrived with it.
-      for (const cf::WorldSnapshot& s : snapshots) {
+      for (const cf::WorldSnapshot& s : in.snapshots) {
         if (s.end == cf::EpisodeEnd::kNone) continue;
         for (const auto& robot : robots_) robot->EndEpisode(s);
       }
-      if (run_end) break;
-      // Models are taken as they come (unread, they would keep the waitset awake); sync mode
-      // installs them only at an episode's first tick.
-      if (models_) {
-        models_->Take();
-        if (async) InstallModels();
-      }
+      if (in.run_end) break;
+      // Sync mode installs models only at an episode's first tick.
+      if (models_ && async_) InstallModels();
       // Only the newest world_state needs a command; older ones (after a stall) are skipped.
-      if (snapshots.empty() || snapshots.back().end != cf::EpisodeEnd::kNone) continue;
-      const cf::WorldSnapshot& snapshot = snapshots.back();
-      if (snapshot.episode == last_episode && snapshot.tick == last_tick) {
+      if (in.snapshots.empty() || in.snapshots.back().end != cf::EpisodeEnd::kNone) continue;
+      const cf::WorldSnapshot& snapshot = in.snapshots.back();
+      if (snapshot.episode == last_episode_ && snapshot.tick == last_tick_) {
         // The world wrote this tick again: some answer of it did not arrive.
         for (const auto& robot : robots_) robot->Resend();
         continue;
       }
-      if (models_ && snapshot.episode != last_episode) AwaitModels(snapshot.episode);
-      // Within an episode, a tick is one world_state to the next (an episode's first may wait
-      // for a model or for the learner).
-      const auto now = Clock::now();
-      if (snapshot.episode == last_episode && snapshot.tick == last_tick + 1) {
-        resend_clock_.Observe(now - last_tick_at);
-      }
-      last_tick_at = now;
-      last_episode = snapshot.episode;
-      last_tick = snapshot.tick;
+      if (models_ && snapshot.episode != last_episode_) AwaitModels(snapshot.episode);
+      NoteTick(snapshot);
       AnswerTick(snapshot);
     }
     Drain();
@@ -184,38 +154,109 @@ class AgentHost {
   }
 
   // Every robot announces itself once its own endpoints and the process's world_state reader
-  // are matched (AgentHostOptions::rejoin: the world's endpoints only).
-  bool AwaitReadiness(bool* stop) {
-    const auto deadline = Clock::now() + Seconds(config_.runtime.discovery_timeout_s);
-    std::vector<bool> announced(robots_.size(), false);
-    std::size_t ready = 0;
-    for (;;) {
-      if (ep_.world_state.Matched() >= 1) {
-        for (std::size_t i = 0; i < robots_.size(); ++i) {
-          if (announced[i] || !robots_[i]->EndpointsMatched(options_.rejoin, false)) continue;
-          robots_[i]->Announce();
+  // are matched (AgentHostOptions::rejoin: the world's endpoints only), through the readiness
+  // wait of idl/readiness.hpp.
+  struct ReadinessCheck {
+    AgentHost& host;
+    std::vector<bool> announced;
+    std::size_t ready{0};
+
+    wire::Readiness Check() {
+      if (host.ep_.world_state.Matched() >= 1) {
+        for (std::size_t i = 0; i < host.robots_.size(); ++i) {
+          if (announced[i] || !host.robots_[i]->EndpointsMatched(host.options_.rejoin, false)) {
+            continue;
+          }
+          host.robots_[i]->Announce();
           announced[i] = true;
           ++ready;
         }
       }
-      if (ready == robots_.size()) return true;
-      if (control_.StopReceived()) {
-        *stop = true;
-        return false;
-      }
+      if (ready == host.robots_.size()) return wire::Readiness::kReady;
+      if (host.control_.StopReceived()) return wire::Readiness::kStopped;
       // Keep the (transient-local) models moving out of the reader: they would wake the
       // waitset at once, all through discovery.
-      if (models_) models_->Take();
-      if (Clock::now() >= deadline) {
-        spdlog::error("agents {}: discovery timeout after {} s: world_state writers {}", Name(),
-                      config_.runtime.discovery_timeout_s, ep_.world_state.Matched());
-        for (std::size_t i = 0; i < robots_.size(); ++i) {
-          if (!announced[i]) robots_[i]->EndpointsMatched(options_.rejoin, true);
-        }
-        return false;
-      }
-      ep_.control_waitset.Wait(std::chrono::milliseconds(10));
+      if (host.models_) host.models_->Take();
+      return wire::Readiness::kWaiting;
     }
+    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    Clock::time_point Now() const { return Clock::now(); }
+  };
+
+  wire::Readiness AwaitReadiness() {
+    ReadinessCheck check{*this, std::vector<bool>(robots_.size(), false)};
+    const wire::Readiness r = wire::AwaitReadiness(
+        check, Clock::now() + Seconds(config_.runtime.discovery_timeout_s));
+    if (r == wire::Readiness::kTimedOut) {
+      spdlog::error("agents {}: discovery timeout after {} s: world_state writers {}", Name(),
+                    config_.runtime.discovery_timeout_s, ep_.world_state.Matched());
+      for (std::size_t i = 0; i < robots_.size(); ++i) {
+        if (!check.announced[i]) robots_[i]->EndpointsMatched(options_.rejoin, true);
+      }
+    }
+    return r;
+  }
+
+  // What one wake between ticks brought: the accepted world_state snapshots in arrival order,
+  // whether the run ended, whether STOP came.
+  struct Arrivals {
+    std::vector<cf::WorldSnapshot> snapshots;
+    bool run_end{false};
+    bool stop{false};
+  };
+
+  // Between ticks (idl/tick_barrier.hpp without a deadline): waits for the next world_state;
+  // while none comes, the answers to the newest tick go out again every resend interval.
+  struct NextWorldState {
+    AgentHost& host;
+    Arrivals& in;
+
+    bool Collect() {
+      if (host.control_.StopReceived()) in.stop = true;
+      host.TakeWorldStates(&in);
+      // Models are taken as they come (unread, they would keep the waitset awake).
+      if (host.models_) host.models_->Take();
+      return in.stop || in.run_end || !in.snapshots.empty();
+    }
+    void Resend() { host.ResendCommanded(); }
+    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    Clock::time_point Now() const { return Clock::now(); }
+  };
+
+  Arrivals AwaitWorldState() {
+    Arrivals in;
+    NextWorldState wait{*this, in};
+    barrier_.Await(wait, wire::TickBarrier::kNoDeadline);
+    return in;
+  }
+
+  void TakeWorldStates(Arrivals* in) {
+    ep_.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
+                                        const dds_sample_info_t& info) {
+      std::optional<cf::WorldSnapshot> s = world_filter_.Accept(ep_.world_state.get(), m, info);
+      if (!s) return;
+      // A restarted world (another writer) replays its first episode from tick 0: answer it
+      // even if these robots answered that very tick to the world that died.
+      if (world_filter_.TakeWorldChanged()) {
+        spdlog::warn("agents {}: a new world writer took over (world restarted)", Name());
+        last_episode_ = -1;
+        last_tick_ = -1;
+      }
+      if (m.phase == swarm_wire_kPhaseRunEnd) in->run_end = true;
+      in->snapshots.push_back(std::move(*s));
+    });
+  }
+
+  // Within an episode, a tick is one world_state to the next (an episode's first may wait for a
+  // model or for the learner): the typical tick of the resend clock.
+  void NoteTick(const cf::WorldSnapshot& snapshot) {
+    const auto now = Clock::now();
+    if (snapshot.episode == last_episode_ && snapshot.tick == last_tick_ + 1) {
+      barrier_.Observe(now - last_tick_at_);
+    }
+    last_tick_at_ = now;
+    last_episode_ = snapshot.episode;
+    last_tick_ = snapshot.tick;
   }
 
   void InstallModels() {
@@ -231,16 +272,27 @@ class AgentHost {
     });
   }
 
-  // Sync mode / first model: holds the tick until every robot holds the model for `episode`.
-  void AwaitModels(int episode) {
-    InstallModels();
-    const auto deadline = Clock::now() + Seconds(config_.learning.sync_timeout_s);
-    while (!AllHoldModelsFor(episode) && Clock::now() < deadline) {
-      FlushExperience();
-      ep_.control_waitset.Wait(std::chrono::milliseconds(5));
-      models_->Take();
-      InstallModels();
+  // Sync mode / first model: holds the tick until every robot holds the model for `episode`
+  // (at most learning.sync_timeout_s; the readiness wait of idl/readiness.hpp, the experience
+  // outboxes flushed at every check).
+  struct ModelCheck {
+    AgentHost& host;
+    int episode;
+
+    wire::Readiness Check() {
+      host.models_->Take();
+      host.InstallModels();
+      if (host.AllHoldModelsFor(episode)) return wire::Readiness::kReady;
+      host.FlushExperience();
+      return wire::Readiness::kWaiting;
     }
+    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    Clock::time_point Now() const { return Clock::now(); }
+  };
+
+  void AwaitModels(int episode) {
+    ModelCheck check{*this, episode};
+    wire::AwaitReadiness(check, Clock::now() + Seconds(config_.learning.sync_timeout_s));
     for (const auto& robot : robots_) {
       LearningLink* link = robot->Learning();
       if (link != nullptr && !link->Holds(link->RequiredFor(episode))) {
@@ -259,16 +311,15 @@ class AgentHost {
   }
 
   // Tick k: every robot's agent_state(k) first, then each robot's command(k) as soon as its
-  // in-neighbours' states are in, or when the tick's wait is over.
-  void AnswerTick(const cf::WorldSnapshot& snapshot) {
-    for (const auto& robot : robots_) robot->Answer(snapshot);
-    const auto deadline =
-        Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
-    auto resend_at = Clock::now() + resend_clock_.Interval();
-    std::uint32_t dropped = TakeDropped();
-    std::size_t waiting = robots_.size();
-    for (;;) {
-      for (const auto& robot : robots_) {
+  // in-neighbours' states are in (idl/tick_barrier.hpp), or when the tick's wait is over.
+  struct NeighbourWait {
+    AgentHost& host;
+    const cf::WorldSnapshot& snapshot;
+    std::uint32_t dropped;
+    std::size_t waiting;
+
+    bool Collect() {
+      for (const auto& robot : host.robots_) {
         // Every reader is taken (done robots' too, so late duplicates do not keep the waitset
         // awake); a robot commands once.
         if (robot->Gather() && !robot->Commanded()) {
@@ -277,22 +328,27 @@ class AgentHost {
           --waiting;
         }
       }
-      if (waiting == 0) return;
-      const auto now = Clock::now();
-      if (now >= deadline) {
-        for (const auto& robot : robots_) {
-          if (robot->Commanded()) continue;
-          robot->Command(snapshot, dropped);
-          dropped = 0;
-        }
-        return;
-      }
-      if (now >= resend_at) {
-        // A neighbour may be waiting for these states just as long.
-        for (const auto& robot : robots_) robot->Resend();
-        resend_at = now + resend_clock_.Interval();
-      }
-      ep_.neighbour_waitset.Wait(std::min(deadline, resend_at) - now);
+      return waiting == 0;
+    }
+    // A neighbour may be waiting for these states just as long.
+    void Resend() {
+      for (const auto& robot : host.robots_) robot->Resend();
+    }
+    void Block(Clock::duration d) { host.ep_.neighbour_waitset.Wait(d); }
+    Clock::time_point Now() const { return Clock::now(); }
+  };
+
+  void AnswerTick(const cf::WorldSnapshot& snapshot) {
+    for (const auto& robot : robots_) robot->Answer(snapshot);
+    const auto deadline =
+        Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
+    NeighbourWait wait{*this, snapshot, TakeDropped(), robots_.size()};
+    if (barrier_.Await(wait, deadline) == wire::TickEnd::kComplete) return;
+    // What did not come is left out of Eq. 13 (the command counts it).
+    for (const auto& robot : robots_) {
+      if (robot->Commanded()) continue;
+      robot->Command(snapshot, wait.dropped);
+      wait.dropped = 0;
     }
   }
 
@@ -342,7 +398,12 @@ class AgentHost {
   std::chrono::milliseconds neighbour_timeout_{0};
   Clock::duration first_tick_timeout_{0};
   std::uint64_t dropped_reported_{0};
-  wire::ResendClock resend_clock_;
+  const bool async_;
+  wire::TickBarrier barrier_;
+  // The newest tick answered (episode, tick) and when its world_state came.
+  int last_episode_{-1};
+  int last_tick_{-1};
+  Clock::time_point last_tick_at_;
 };
 
 }  // namespace

@@ -10,12 +10,18 @@
 /// and checked once per process, not once per robot), one swarm/run_control reader and, for a
 /// learned policy, one swarm/policy reader.
 ///
+/// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: each robot announces itself
+/// once its endpoints are matched), then per world_state: close the episodes it ends, take the
+/// models, and answer a new tick; at the end drain the experience and report.
+///
 /// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), writes
 /// every robot's agent_state(k), then gathers each robot's in-neighbour states and writes its
 /// command(k) as soon as its states are in (at most runtime.neighbour_timeout_ms, or in sync
 /// learning the model timeout at tick 0). Writing all states before waiting for any keeps the
-/// exchange free of waits in a cycle. While its answer to the newest tick is unacknowledged by a
-/// newer tick, every wire::kResendAfter of silence writes it again (world_node.hpp, "Resend").
+/// exchange free of waits in a cycle. Both waits, for the neighbour states and for the next
+/// world_state, are the tick barrier of idl/tick_barrier.hpp: while the answer to the newest
+/// tick is unacknowledged by a newer tick, every resend interval of silence writes it again
+/// (world_node.hpp, "Resend").
 ///
 /// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
 /// episode e until every robot holds version RequiredVersion(e) (at most

@@ -14,9 +14,12 @@
 #include "idl/formation_convert.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
-#include "idl/resend_clock.hpp"
+#include "idl/readiness.hpp"
+#include "idl/realtime_clock.hpp"
+#include "idl/tick_barrier.hpp"
 #include "idl/files/run_stats.hpp"
 #include "core/math/log_histogram.hpp"
+#include "world_sim/command_deadline.hpp"
 #include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 #include "world_sim/world.hpp"
@@ -156,6 +159,16 @@ double SecondsSinceLaunch(std::int64_t launch_unix_ns) {
   return static_cast<double>(now_ns - launch_unix_ns) * 1e-9;
 }
 
+std::int64_t UnixNowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+Clock::duration Seconds(double s) {
+  return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+}
+
 std::string JoinIds(const std::vector<int>& ids) {
   std::string s;
   for (int id : ids) {
@@ -165,232 +178,318 @@ std::string JoinIds(const std::vector<int>& ids) {
   return s;
 }
 
-// Readiness barrier (world_node.hpp). Returns false on timeout or stop.
-bool AwaitReadiness(WorldEndpoints& ep, Inbox& inbox, wire::RunControlWatch& control, int robots,
-                    const core::config::RunConfig& config, bool need_announcements) {
-  const core::config::RuntimeConfig& runtime = config.runtime;
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(runtime.discovery_timeout_s));
-  const auto n = static_cast<std::uint32_t>(robots);
-  // One world_state reader per agent process (robot_agent/agent_host_node.hpp) and the
-  // orchestrator's monitor.
-  const auto readers =
-      static_cast<std::uint32_t>(core::config::AgentProcessCount(robots, config.deployment)) + 1;
-  for (;;) {
-    inbox.Drain(ep);
-    if (control.StopReceived()) return false;
-    // Matched counts are polled: status changes do not wake a read-condition waitset.
-    if (control.Started() && (inbox.AllReady() || !need_announcements) &&
-        ep.world_state.Matched() >= readers &&
-        ep.commands.Matched() >= n) {
-      return true;
-    }
-    if (Clock::now() >= deadline) {
-      spdlog::error(
-          "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
-          "matched {}/{}, robots not ready: [{}], run_control START {}",
-          runtime.discovery_timeout_s, ep.world_state.Matched(), readers, ep.commands.Matched(), n,
-          JoinIds(inbox.NotReady()), control.Started() ? "received" : "missing");
-      return false;
-    }
-    ep.waitset.Wait(std::chrono::milliseconds(20));
-  }
-}
-
-}  // namespace
-
 // The liveness rule of world_node.hpp: misses in a row before the barrier stops waiting.
 constexpr int kMissesBeforeUnresponsive = 2;
 
+// The readiness barrier of world_node.hpp, as idl/readiness.hpp checks it.
+struct ReadinessCheck {
+  WorldEndpoints& ep;
+  Inbox& inbox;
+  wire::RunControlWatch& control;
+  std::uint32_t readers;  // one world_state reader per agent process, and the monitor's
+  std::uint32_t writers;  // one command writer per robot
+  bool need_announcements;
+
+  wire::Readiness Check() {
+    inbox.Drain(ep);
+    if (control.StopReceived()) return wire::Readiness::kStopped;
+    const bool ready = control.Started() && (inbox.AllReady() || !need_announcements) &&
+                       ep.world_state.Matched() >= readers && ep.commands.Matched() >= writers;
+    return ready ? wire::Readiness::kReady : wire::Readiness::kWaiting;
+  }
+  void Block(Clock::duration d) { ep.waitset.Wait(d); }
+  Clock::time_point Now() const { return Clock::now(); }
+};
+
+// The world's side of the tick barrier (idl/tick_barrier.hpp): command(k) of every live robot,
+// world_state(k) written again while one is missing; STOP ends the wait too.
+struct CommandWait {
+  WorldEndpoints& ep;
+  Inbox& inbox;
+  wire::RunControlWatch& control;
+  const std::vector<bool>& live;
+  const wire::WorldStateMessage& msg;
+
+  bool Collect() {
+    inbox.Drain(ep);
+    return inbox.AllReceived(live) || control.StopReceived();
+  }
+  void Resend() { ep.world_state.Write(msg.msg()); }
+  void Block(Clock::duration d) { ep.waitset.Wait(d); }
+  Clock::time_point Now() const { return Clock::now(); }
+};
+
+// One world process's run, in the phases RunWorldNode calls in order: Recover (in the
+// constructor), AwaitReadiness, OpenResults, then per episode PlayEpisode (per tick:
+// PublishTick, AwaitCommands, StepTick, PaceRealtime) and CommitEpisode, and Finish.
+class WorldRun {
+ public:
+  WorldRun(const core::config::RunConfig& config, const WorldNodeOptions& options)
+      : config_(config),
+        options_(options),
+        launch_ns_(options.launch_unix_ns != 0 ? options.launch_unix_ns : UnixNowNs()),
+        stats_path_(options.out_dir / "logs" / "world_stats.json"),
+        first_episode_(Recover()),
+        world_(config.scenario, config.run.seed, options.run_id),
+        robots_(world_.Layout().robot_count),
+        ep_(options.domain_id, robots_),
+        inbox_(robots_, options.run_id, options.identities),
+        control_(ep_.run_control, options.run_id, options.identities),
+        latency_us_(1.0, 1e9, 50),
+        misses_(static_cast<std::size_t>(robots_), 0),
+        live_(static_cast<std::size_t>(robots_), true),
+        waits_{std::chrono::milliseconds(config.runtime.command_timeout_ms),
+               Seconds(config.learning.sync_timeout_s),
+               Seconds(config.runtime.discovery_timeout_s),
+               config.runtime.mode == core::config::RuntimeMode::kRealtime,
+               core::config::IsLearned(config.run.policy) &&
+                   config.learning.mode == core::config::LearningMode::kSync} {
+    wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
+                          ep_.world_state.get());
+    if (!stats_.latency_histogram_us.empty()) latency_us_.Restore(stats_.latency_histogram_us);
+    if (waits_.realtime) realtime_.emplace(Seconds(1.0 / config.runtime.tick_hz));
+    stats_.mode = realtime_ ? "realtime" : "lockstep";
+  }
+
+  int FirstEpisode() const { return first_episode_; }
+
+  // Phase: the readiness barrier of world_node.hpp. Returns the exit code when it fails.
+  std::optional<int> AwaitReadiness() {
+    spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options_.domain_id,
+                 options_.run_id, robots_);
+    const auto readers = static_cast<std::uint32_t>(
+        core::config::AgentProcessCount(robots_, config_.deployment) + 1);
+    // The agents announced themselves to the world that died; a restarted one needs the matches.
+    ReadinessCheck check{ep_,     inbox_, control_, readers, static_cast<std::uint32_t>(robots_),
+                         /*need_announcements=*/!options_.recover};
+    const wire::Readiness r =
+        wire::AwaitReadiness(check, Clock::now() + Seconds(config_.runtime.discovery_timeout_s));
+    if (r == wire::Readiness::kStopped) return 4;
+    if (r == wire::Readiness::kTimedOut) {
+      spdlog::error(
+          "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
+          "matched {}/{}, robots not ready: [{}], run_control START {}",
+          config_.runtime.discovery_timeout_s, ep_.world_state.Matched(), readers,
+          ep_.commands.Matched(), robots_, JoinIds(inbox_.NotReady()),
+          control_.Started() ? "received" : "missing");
+      return 3;
+    }
+    if (!options_.recover) stats_.discovery_seconds = SecondsSinceLaunch(launch_ns_);
+    spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots_,
+                 SecondsSinceLaunch(launch_ns_));
+    NoteMatches();
+    return std::nullopt;
+  }
+
+  // Phase: the result files are opened (anew, or appended to by a resumed or recovered run)
+  // once the run really starts, and the loop's clock starts.
+  void OpenResults() {
+    RecorderFiles files{options_.out_dir / "trajectories.csv", options_.out_dir / "episodes.csv",
+                        append_};
+    if (core::config::IsLearned(config_.run.policy)) {
+      files.decisions = options_.out_dir / "decisions.csv";
+    }
+    recorder_.emplace(config_.scenario, files);
+    episode_times_.emplace(options_.out_dir / "logs" / "episode_times.csv", kEpisodeTimesHeader,
+                           append_);
+    loop_start_ = Clock::now();
+  }
+
+  // Phase: one episode, tick by tick. Returns false when STOP cut it short.
+  bool PlayEpisode(int episode) {
+    world_.ResetEpisode(episode);
+    recorder_->Record(world_.Snapshot());
+    while (!world_.EpisodeDone()) {
+      const Clock::time_point published = PublishTick();
+      AwaitCommands(published);
+      if (control_.StopReceived()) return false;
+      StepTick();
+      PaceRealtime();
+      recorder_->Record(world_.Snapshot());
+    }
+    return true;
+  }
+
+  // Phase: an episode is over. Its final snapshot goes out for the monitors (it needs no
+  // commands); its rows, its time and the counters are streamed and flushed.
+  void CommitEpisode(int episode) {
+    NoteMatches();
+    msg_.Fill(world_.Snapshot(), swarm_wire_kPhaseTick);
+    ep_.world_state.Write(msg_.msg());
+    UpdateCounters();
+    episode_times_->Append(EpisodeTimeRow(episode, stats_.loop_seconds) + '\n');
+    runfiles::WriteWorldRunStats(stats_, stats_path_);
+  }
+
+  // Phase: the run is over (done, or stopped: an episode cut short is dropped, the files hold
+  // finished episodes only). Tells the agents, writes the whole-run figures, returns the code.
+  int Finish(bool stopped) {
+    UpdateCounters();
+    msg_.Fill(world_.Snapshot(), swarm_wire_kPhaseRunEnd);
+    ep_.world_state.Write(msg_.msg());
+    ep_.world_state.WaitForAcks(std::chrono::seconds(2));
+    stats_.metrics = cf::Aggregate(ReadEpisodesCsv(options_.out_dir / "episodes.csv"));
+    stats_.ticks_per_second =
+        stats_.loop_seconds > 0.0 ? static_cast<double>(stats_.metrics.ticks) / stats_.loop_seconds
+                                  : 0.0;
+    stats_.tick_latency_p50_us = latency_us_.Quantile(0.5);
+    stats_.tick_latency_p99_us = latency_us_.Quantile(0.99);
+    stats_.unresponsive_at_end.clear();
+    for (int i = 0; i < robots_; ++i) {
+      if (!live_[static_cast<std::size_t>(i)]) stats_.unresponsive_at_end.push_back(i);
+    }
+    runfiles::WriteWorldRunStats(stats_, stats_path_);
+    if (realtime_) {
+      spdlog::info("world: realtime: {} overruns (ticks that started half a period late or "
+                   "more; the schedule restarted at each)",
+                   realtime_->Overruns());
+    }
+    spdlog::info(
+        "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
+        "p99 {:.0f} us, {} held commands, {} missed neighbour states, {} ticks this start",
+        stats_.metrics.episodes, stats_.metrics.ticks, stats_.loop_seconds,
+        stats_.ticks_per_second, stats_.tick_latency_p50_us, stats_.tick_latency_p99_us,
+        stats_.held_commands, stats_.missed_neighbour_states, ticks_);
+    return stopped ? 4 : 0;
+  }
+
+ private:
+  // Phase (constructor): a restarted world continues at the first episode that is not in
+  // episodes.csv, with the counters of the world that died (result_files.hpp). Returns the
+  // first episode to play.
+  int Recover() {
+    std::filesystem::create_directories(options_.out_dir / "logs");
+    append_ = options_.append;
+    if (!options_.recover) return options_.first_episode;
+    const int first = NextEpisodeOnDisk(options_.out_dir, options_.first_episode);
+    TruncateResults(options_.out_dir, first);
+    if (std::filesystem::exists(stats_path_)) {
+      stats_ = runfiles::ReadWorldRunStats(stats_path_);
+      ++stats_.world_starts;
+    }
+    append_ = true;
+    spdlog::warn("world: recovering: continuing at episode {} (world start {})", first,
+                 stats_.world_starts);
+    counters_before_ = stats_;
+    return first;
+  }
+
+  // Tick phase: world_state(k) goes out, with the robots that are not answering flagged held.
+  Clock::time_point PublishTick() {
+    const cf::WorldSnapshot& snapshot = world_.Snapshot();
+    inbox_.Expect(snapshot.episode, snapshot.tick);
+    msg_.Fill(snapshot, swarm_wire_kPhaseTick);
+    for (int i = 0; i < robots_; ++i) {
+      if (!live_[static_cast<std::size_t>(i)]) msg_.MarkHeld(i);
+    }
+    const Clock::time_point published = Clock::now();
+    ep_.world_state.Write(msg_.msg());
+    return published;
+  }
+
+  // Tick phase: the barrier, until the deadline of world_sim/command_deadline.hpp or until
+  // every live robot's command is in.
+  void AwaitCommands(Clock::time_point published) {
+    const int tick = world_.Snapshot().tick;
+    const Clock::time_point slot = realtime_ ? realtime_->StartTick(published) : published;
+    const bool first_after_recovery = options_.recover && ticks_ == 0;
+    const Clock::time_point deadline =
+        CommandDeadline(waits_, published, slot, tick, first_after_recovery);
+    CommandWait wait{ep_, inbox_, control_, live_, msg_};
+    barrier_.Await(wait, deadline);
+    const Clock::duration took = Clock::now() - published;
+    // Tick 0 may wait for a model, a recovered world's first tick for discovery: not typical
+    // ticks (they would stretch the resend interval).
+    if (tick > 0 && !first_after_recovery) barrier_.Observe(took);
+    const double latency = std::chrono::duration<double, std::micro>(took).count();
+    latency_us_.Add(latency);
+    stats_.tick_latency_max_us = std::max(stats_.tick_latency_max_us, latency);
+  }
+
+  // Tick phase: the step with the commands that came (in robot id order, as in process); a
+  // missing one is held. Then the liveness rule of world_node.hpp.
+  void StepTick() {
+    const std::vector<cf::Command> commands = inbox_.Commands();
+    for (const cf::Command& c : commands) stats_.missed_neighbour_states += c.missing_neighbours;
+    recorder_->RecordCommands(commands);
+    const StepReport report = world_.Step(commands);
+    stats_.held_commands += static_cast<std::uint64_t>(report.held_commands);
+    ++ticks_;
+    for (int i = 0; i < robots_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      misses_[u] = inbox_.Received(i) || inbox_.Heard(i) ? 0 : misses_[u] + 1;
+      const bool now_live = misses_[u] < kMissesBeforeUnresponsive;
+      if (live_[u] && !now_live) {
+        ++stats_.unresponsive_events;
+        spdlog::warn("world: robot {} is not answering ({} ticks); safe hold, not waited for", i,
+                     misses_[u]);
+      } else if (!live_[u] && now_live) {
+        spdlog::info("world: robot {} answers again", i);
+      }
+      live_[u] = now_live;
+    }
+  }
+
+  // Tick phase: realtime mode sends the next tick at its slot, not before.
+  void PaceRealtime() const {
+    if (realtime_) std::this_thread::sleep_until(realtime_->Deadline());
+  }
+
+  void NoteMatches() {
+    stats_.peak_world_state_readers =
+        std::max(stats_.peak_world_state_readers, ep_.world_state.Matched());
+    stats_.peak_command_writers = std::max(stats_.peak_command_writers, ep_.commands.Matched());
+  }
+
+  // The whole-run counters as of now: this world start's added to what earlier ones left.
+  void UpdateCounters() {
+    stats_.loop_seconds = counters_before_.loop_seconds +
+                          std::chrono::duration<double>(Clock::now() - loop_start_).count();
+    stats_.latency_histogram_us = latency_us_.Counts();
+    stats_.dropped_samples =
+        counters_before_.dropped_samples + inbox_.Dropped() + control_.Refused();
+    stats_.world_state_resends = counters_before_.world_state_resends + barrier_.Resends();
+  }
+
+  const core::config::RunConfig& config_;
+  const WorldNodeOptions& options_;
+  const std::int64_t launch_ns_;
+  const std::filesystem::path stats_path_;
+  runfiles::WorldRunStats stats_;            // whole run, kept across world starts
+  runfiles::WorldRunStats counters_before_;  // what the worlds before this start counted
+  bool append_{false};
+  const int first_episode_;
+  World world_;
+  const int robots_;
+  WorldEndpoints ep_;
+  Inbox inbox_;
+  wire::RunControlWatch control_;
+  std::optional<RunRecorder> recorder_;    // from OpenResults()
+  std::optional<CsvAppender> episode_times_;
+  core::math::LogHistogram latency_us_;
+  // Liveness: misses_[i] ticks in a row without robot i's command; live robots are waited for.
+  std::vector<int> misses_;
+  std::vector<bool> live_;
+  wire::WorldStateMessage msg_;
+  wire::TickBarrier barrier_;
+  std::optional<wire::RealtimeClock> realtime_;
+  const CommandWaits waits_;
+  Clock::time_point loop_start_;
+  std::int64_t ticks_{0};  // ticks stepped by this world start
+};
+
+}  // namespace
+
 int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& options) {
-  const std::int64_t launch_ns = options.launch_unix_ns != 0
-                                     ? options.launch_unix_ns
-                                     : std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                           std::chrono::system_clock::now().time_since_epoch())
-                                           .count();
-  const std::filesystem::path stats_path = options.out_dir / "logs" / "world_stats.json";
-  std::filesystem::create_directories(options.out_dir / "logs");
-  // A restarted world continues at the first episode that is not in episodes.csv, with the
-  // counters of the world that died (result_files.hpp).
-  runfiles::WorldRunStats stats;
-  int first_episode = options.first_episode;
-  bool append = options.append;
-  if (options.recover) {
-    first_episode = NextEpisodeOnDisk(options.out_dir, options.first_episode);
-    TruncateResults(options.out_dir, first_episode);
-    if (std::filesystem::exists(stats_path)) {
-      stats = runfiles::ReadWorldRunStats(stats_path);
-      ++stats.world_starts;
-    }
-    append = true;
-    spdlog::warn("world: recovering: continuing at episode {} (world start {})", first_episode,
-                 stats.world_starts);
-  }
-  World world(config.scenario, config.run.seed, options.run_id);
-  const int robots = world.Layout().robot_count;
-  WorldEndpoints ep(options.domain_id, robots);
-  wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
-                        ep.world_state.get());
-  Inbox inbox(robots, options.run_id, options.identities);
-  wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
-  spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
-               options.run_id, robots);
-  // The agents announced themselves to the world that died; a restarted one needs the matches.
-  if (!AwaitReadiness(ep, inbox, control, robots, config,
-                      /*need_announcements=*/!options.recover)) {
-    return control.StopReceived() ? 4 : 3;
-  }
-  if (!options.recover) stats.discovery_seconds = SecondsSinceLaunch(launch_ns);
-  spdlog::info("world: all {} agents matched and ready after {:.3f} s", robots,
-               SecondsSinceLaunch(launch_ns));
-
-  const bool realtime = config.runtime.mode == core::config::RuntimeMode::kRealtime;
-  stats.mode = realtime ? "realtime" : "lockstep";
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / config.runtime.tick_hz));
-  const auto command_timeout = std::chrono::milliseconds(config.runtime.command_timeout_ms);
-  const bool sync_learning = core::config::IsLearned(config.run.policy) &&
-                             config.learning.mode == core::config::LearningMode::kSync;
-  const auto model_timeout = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(config.learning.sync_timeout_s));
-  const auto discovery_timeout = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(config.runtime.discovery_timeout_s));
-
-  const auto note_matches = [&ep, &stats] {
-    stats.peak_world_state_readers =
-        std::max(stats.peak_world_state_readers, ep.world_state.Matched());
-    stats.peak_command_writers = std::max(stats.peak_command_writers, ep.commands.Matched());
-  };
-  note_matches();
-  RecorderFiles files{options.out_dir / "trajectories.csv", options.out_dir / "episodes.csv",
-                      append};
-  if (core::config::IsLearned(config.run.policy)) {
-    files.decisions = options.out_dir / "decisions.csv";
-  }
-  RunRecorder recorder(config.scenario, files);
-  CsvAppender episode_times(options.out_dir / "logs" / "episode_times.csv", kEpisodeTimesHeader,
-                            append);
-  core::math::LogHistogram latency_us(1.0, 1e9, 50);
-  if (!stats.latency_histogram_us.empty()) latency_us.Restore(stats.latency_histogram_us);
-  // Liveness: misses[i] ticks in a row without robot i's command; live robots are waited for.
-  std::vector<int> misses(static_cast<std::size_t>(robots), 0);
-  std::vector<bool> live(static_cast<std::size_t>(robots), true);
-  wire::WorldStateMessage msg;
-  const double loop_seconds_before = stats.loop_seconds;
-  const std::uint64_t dropped_before = stats.dropped_samples;
-  std::int64_t ticks = 0;
-  const auto loop_start = Clock::now();
-  // The whole-run counters as of now (this world start added to what earlier ones left).
-  const auto update_counters = [&] {
-    stats.loop_seconds =
-        loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
-    stats.latency_histogram_us = latency_us.Counts();
-    stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
-  };
-  auto next_tick = loop_start;
-  wire::ResendClock resend_clock;
+  WorldRun run(config, options);
+  if (const std::optional<int> failed = run.AwaitReadiness()) return *failed;
+  run.OpenResults();
   bool stopped = false;
-  for (int episode = first_episode; episode < config.run.episodes && !stopped; ++episode) {
-    world.ResetEpisode(episode);
-    recorder.Record(world.Snapshot());
-    while (!world.EpisodeDone()) {
-      const cf::WorldSnapshot& snapshot = world.Snapshot();
-      inbox.Expect(snapshot.episode, snapshot.tick);
-      msg.Fill(snapshot, swarm_wire_kPhaseTick);
-      for (int i = 0; i < robots; ++i) {
-        if (!live[static_cast<std::size_t>(i)]) msg.MarkHeld(i);
-      }
-      const auto published = Clock::now();
-      ep.world_state.Write(msg.msg());
-      next_tick = realtime ? next_tick + period : published;
-      // A recovered world's first tick waits for every agent as long as discovery may take (they
-      // match the new world first; idl/provenance.hpp names it to them).
-      const bool first_after_recovery = options.recover && ticks == 0;
-      const auto wait = first_after_recovery ? discovery_timeout
-                        : sync_learning && snapshot.tick == 0 ? model_timeout
-                                                              : command_timeout;
-      const auto deadline = realtime && !first_after_recovery ? next_tick : published + wait;
-      auto resend_at = published + resend_clock.Interval();
-      for (;;) {
-        inbox.Drain(ep);
-        if (inbox.AllReceived(live) || control.StopReceived()) break;
-        const auto now = Clock::now();
-        if (now >= deadline) break;
-        if (now >= resend_at) {
-          ep.world_state.Write(msg.msg());
-          ++stats.world_state_resends;
-          resend_at = now + resend_clock.Interval();
-        }
-        ep.waitset.Wait(std::min(deadline, resend_at) - now);
-      }
-      // Tick 0 may wait for a model, a recovered world's first tick for discovery.
-      if (snapshot.tick > 0 && !first_after_recovery) resend_clock.Observe(Clock::now() - published);
-      const double latency =
-          std::chrono::duration<double, std::micro>(Clock::now() - published).count();
-      latency_us.Add(latency);
-      stats.tick_latency_max_us = std::max(stats.tick_latency_max_us, latency);
-      if (control.StopReceived()) {
-        stopped = true;
-        break;
-      }
-      const std::vector<cf::Command> commands = inbox.Commands();
-      for (const cf::Command& c : commands) stats.missed_neighbour_states += c.missing_neighbours;
-      recorder.RecordCommands(commands);
-      const StepReport report = world.Step(commands);
-      stats.held_commands += static_cast<std::uint64_t>(report.held_commands);
-      ++ticks;
-      for (int i = 0; i < robots; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        misses[u] = inbox.Received(i) || inbox.Heard(i) ? 0 : misses[u] + 1;
-        const bool now_live = misses[u] < kMissesBeforeUnresponsive;
-        if (live[u] && !now_live) {
-          ++stats.unresponsive_events;
-          spdlog::warn("world: robot {} is not answering ({} ticks); safe hold, not waited for",
-                       i, misses[u]);
-        } else if (!live[u] && now_live) {
-          spdlog::info("world: robot {} answers again", i);
-        }
-        live[u] = now_live;
-      }
-      if (realtime) std::this_thread::sleep_until(next_tick);
-      recorder.Record(world.Snapshot());
-    }
-    if (stopped) break;
-    note_matches();
-    // The final snapshot of an episode needs no commands; it goes out for the monitors.
-    msg.Fill(world.Snapshot(), swarm_wire_kPhaseTick);
-    ep.world_state.Write(msg.msg());
-    // Streamed and flushed episode by episode: the episode's rows, its time, then the counters.
-    update_counters();
-    episode_times.Append(EpisodeTimeRow(episode, stats.loop_seconds) + '\n');
-    runfiles::WriteWorldRunStats(stats, stats_path);
+  for (int episode = run.FirstEpisode(); episode < config.run.episodes && !stopped; ++episode) {
+    stopped = !run.PlayEpisode(episode);
+    if (!stopped) run.CommitEpisode(episode);
   }
-  // An episode cut short by STOP is dropped: the files hold finished episodes only.
-  update_counters();
-
-  msg.Fill(world.Snapshot(), swarm_wire_kPhaseRunEnd);
-  ep.world_state.Write(msg.msg());
-  ep.world_state.WaitForAcks(std::chrono::seconds(2));
-
-  stats.metrics = core::formation::Aggregate(ReadEpisodesCsv(options.out_dir / "episodes.csv"));
-  stats.ticks_per_second = stats.loop_seconds > 0.0
-                               ? static_cast<double>(stats.metrics.ticks) / stats.loop_seconds
-                               : 0.0;
-  stats.tick_latency_p50_us = latency_us.Quantile(0.5);
-  stats.tick_latency_p99_us = latency_us.Quantile(0.99);
-  stats.unresponsive_at_end.clear();
-  for (int i = 0; i < robots; ++i) {
-    if (!live[static_cast<std::size_t>(i)]) stats.unresponsive_at_end.push_back(i);
-  }
-  runfiles::WriteWorldRunStats(stats, stats_path);
-  spdlog::info(
-      "world: {} episodes, {} ticks in {:.3f} s ({:.0f} ticks/s), latency p50 {:.0f} us "
-      "p99 {:.0f} us, {} held commands, {} missed neighbour states, {} ticks this start",
-      stats.metrics.episodes, stats.metrics.ticks, stats.loop_seconds, stats.ticks_per_second,
-      stats.tick_latency_p50_us, stats.tick_latency_p99_us, stats.held_commands,
-      stats.missed_neighbour_states, ticks);
-  return stopped ? 4 : 0;
+  return run.Finish(stopped);
 }
 
 }  // namespace swarm::world_sim

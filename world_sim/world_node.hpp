@@ -6,19 +6,27 @@
 /// (swarm/world_state) and two readers (swarm/command in every robot's partition,
 /// swarm/run_control in the default partition).
 ///
-/// Readiness barrier: ticking starts only when the world_state writer has matched every agent
-/// process's reader (one per process, robot_agent/agent_host_node.hpp) and the orchestrator's
-/// monitor, the command reader has matched every agent's writer,
-/// every agent has announced itself with a tick = -1 command (sent once its own endpoints are
-/// matched) and the orchestrator's START has arrived. If that does not happen within
+/// Phases (RunWorldNode reads top to bottom, world_node.cpp): recover (a restarted world's
+/// episode and counters), await readiness, open the result files, then per episode: reset, and
+/// per tick publish world_state(k), await the commands (the tick barrier), step and check
+/// liveness, pace (realtime only), record; commit the episode (its files and counters); finish
+/// (the run-end sample and the whole-run figures).
+///
+/// Readiness barrier (idl/readiness.hpp): ticking starts only when the world_state writer has
+/// matched every agent process's reader (one per process, robot_agent/agent_host_node.hpp) and
+/// the orchestrator's monitor, the command reader has matched every agent's writer, every agent
+/// has announced itself with a tick = -1 command (sent once its own endpoints are matched) and
+/// the orchestrator's START has arrived. If that does not happen within
 /// runtime.discovery_timeout_s the node fails with a message naming the missing robots.
 ///
-/// Lockstep: after writing world_state(k) the world waits up to runtime.command_timeout_ms for
-/// command(k) of every live robot; a missing one is held (World::Step: safe hold) and counted,
-/// never waited on forever.
+/// Lockstep (the tick barrier, idl/tick_barrier.hpp): after writing world_state(k) the world
+/// waits up to runtime.command_timeout_ms for command(k) of every live robot; a missing one is
+/// held (World::Step: safe hold) and counted, never waited on forever. The deadline of each kind
+/// of tick is world_sim/command_deadline.hpp.
 ///
 /// Resend: while a live robot's command(k) is missing, world_state(k) is written again every
-/// 50 ms. Under packet loss Cyclone 0.10 sometimes left a lost sample unrepaired until the writer
+/// resend interval (50 ms, longer for slow ticks: idl/resend_clock.hpp). Under packet loss
+/// Cyclone 0.10 sometimes left a lost sample unrepaired until the writer
 /// wrote again (seen at 1 % loss: an agent got world_state(k) and (k+1) together, 1 s late, so
 /// tick k was held); a fresh write repairs it. Agents answer a (episode, tick) once, so a resend
 /// changes no result (robot_agent/agent_host_node.hpp resends its own samples the same way).
@@ -36,10 +44,13 @@
 /// readiness announcements (the agents made them to the world that died); an episode cut short by
 /// a crash or STOP is played again (episodes are seeded) or not at all.
 ///
-/// Real-time: world_state(k) goes out every 1 / tick_hz seconds and whatever commands
-/// arrived by the next tick time are used. With a learned policy in sync mode the tick-0 commands
-/// of an episode may wait up to learning.sync_timeout_s: the agents first wait for the model
-/// version of the episode (learner/learner.hpp).
+/// Real-time: world_state(k) goes out every 1 / tick_hz seconds (idl/realtime_clock.hpp) and
+/// whatever commands arrived by the next tick time are used. A tick that starts half a period
+/// late or more (an overrun: a stall, a long wait) restarts the schedule, so the ticks after it
+/// still wait a period for their commands; the overruns are logged at the end. With a learned
+/// policy in sync mode the tick-0 commands of an episode may wait up to learning.sync_timeout_s,
+/// as in lockstep: the agents first wait for the model version of the episode
+/// (learner/learner.hpp); the tick after that wait is an overrun.
 
 #include <cstdint>
 #include <filesystem>
