@@ -107,28 +107,78 @@ void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, Progr
   });
 }
 
-// An agent process that runs but has not answered for this long is hung (SIGSTOP, a deadlock):
-// it is killed so that the supervisor restarts it. Long enough for a restart's discovery.
+// The hung-agent watch (docs/architecture.md §6, "Faults"). An agent process is hung, and is
+// killed so that the supervisor restarts it, when
+//  - the kernel holds it stopped (SIGSTOP: state T in /proc/<pid>/stat) for kStoppedAgentAfter.
+//    A stopped process cannot answer whatever the load, so this needs no margin for a slow
+//    machine; the replacement usually answers within the world's command wait of the tick the
+//    stop stalled (docs/benchmarks_faults.md). A debugger's trace stop (state t) is left alone;
+//  - or it runs but the world has flagged one of its robots held for kHungAgentAfter (a
+//    deadlock, a loop that never answers): long enough for a restart's discovery, as the world
+//    flags a replaced agent's robots until it has rejoined.
+constexpr auto kStoppedAgentAfter = std::chrono::milliseconds(100);
 constexpr auto kHungAgentAfter = std::chrono::milliseconds(1500);
 
-// Kills the agent processes with a robot the world flags held for longer than kHungAgentAfter
-// while the process runs (a dead one is the supervisor's business); the process goes with all
-// its robots, as they come back together. Returns how many it killed.
+// How often the orchestrator polls its children, the monitor view and the signals.
+constexpr auto kWatchPeriod = std::chrono::milliseconds(20);
+
+// Whether the kernel holds `pid` stopped by a signal (state T; not t, a debugger's stop).
+bool IsStopped(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat;
+  std::getline(in, stat);
+  // "pid (comm) state ...": comm may hold spaces and parentheses; the state follows the last ')'.
+  const std::size_t paren = stat.rfind(')');
+  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'T';
+}
+
+// Since when each agent process (by supervisor index) has been seen stopped.
+struct StopWatch {
+  std::vector<std::optional<Clock::time_point>> stopped_since;
+};
+
+void KillAgent(Supervisor& supervisor, int index, const std::string& why) {
+  std::cerr << "swarm: " << supervisor.Name(index) << " (pid " << supervisor.Pid(index) << ") "
+            << why << "; killing it so that it is restarted\n";
+  kill(supervisor.Pid(index), SIGKILL);
+}
+
+// Kills the hung agent processes (see above) while they run (a dead one is the supervisor's
+// business); a process goes with all its robots, as they come back together. Returns how many
+// it killed.
 int KillHungAgents(const core::config::RunConfig& config, Supervisor& supervisor,
-                   ProgressState* s) {
+                   ProgressState* s, StopWatch* stops) {
   int killed = 0;
+  const auto forget_held = [&](int index) {
+    for (std::size_t other = 0; other < s->held_since.size(); ++other) {
+      if (AgentIndex(config, static_cast<int>(other)) == index) s->held_since[other].reset();
+    }
+  };
+  stops->stopped_since.resize(static_cast<std::size_t>(supervisor.NumChildren()));
+  const int robots = core::config::RobotCount(config.scenario);
+  for (int index = AgentIndex(config, 0); index <= AgentIndex(config, robots - 1); ++index) {
+    std::optional<Clock::time_point>& since = stops->stopped_since[static_cast<std::size_t>(index)];
+    if (supervisor.State(index) != ChildState::kRunning || !IsStopped(supervisor.Pid(index))) {
+      since.reset();
+      continue;
+    }
+    if (!since) since = Clock::now();
+    if (Clock::now() - *since < kStoppedAgentAfter) continue;
+    KillAgent(supervisor, index,
+              "has been stopped (SIGSTOP) for " + std::to_string(kStoppedAgentAfter.count()) +
+                  " ms");
+    since.reset();
+    forget_held(index);
+    ++killed;
+  }
   for (std::size_t robot = 0; robot < s->held_since.size(); ++robot) {
     const int index = AgentIndex(config, static_cast<int>(robot));
     if (!s->held_since[robot] || index >= supervisor.NumChildren()) continue;
     if (Clock::now() - *s->held_since[robot] < kHungAgentAfter) continue;
     if (supervisor.State(index) != ChildState::kRunning) continue;
-    std::cerr << "swarm: " << supervisor.Name(index) << " (pid " << supervisor.Pid(index)
-              << ") has not answered for " << kHungAgentAfter.count()
-              << " ms; killing it so that it is restarted\n";
-    kill(supervisor.Pid(index), SIGKILL);
-    for (std::size_t other = 0; other < s->held_since.size(); ++other) {
-      if (AgentIndex(config, static_cast<int>(other)) == index) s->held_since[other].reset();
-    }
+    KillAgent(supervisor, index,
+              "has not answered for " + std::to_string(kHungAgentAfter.count()) + " ms");
+    forget_held(index);
     ++killed;
   }
   return killed;
@@ -152,93 +202,114 @@ std::uint64_t CountHandshakeFailures(const std::filesystem::path& logs) {
   return failures;
 }
 
-}  // namespace
-
-DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
-                         const SignalWatch& signals) {
-  const core::config::RunConfig& config = job.config;
-  const auto started = Clock::now();
-  const std::int64_t launch_ns = UnixNowNs();
-  const std::uint64_t run_id = MakeRunId(launch_ns);
-  // Before any DDS entity, thread or child exists (network_isolation.hpp). A run on several
-  // hosts must reach them: a private namespace of this machine cannot hold it (Validate refuses
-  // `required` with hosts; `auto` skips it).
-  const bool multi_host = core::config::IsMultiHost(config.hosts);
-  const IsolationOutcome isolation =
-      multi_host ? IsolationOutcome{false, "skipped: the run spans several hosts (hosts:)"}
-                 : IsolateNetwork(config.runtime.network_isolation);
-  if (multi_host && config.runtime.network_isolation == core::config::NetworkIsolation::kAuto) {
-    std::cerr << "swarm: note: runtime.network_isolation auto does not apply to a run on "
-                 "several hosts; DDS uses the hosts' addresses\n";
-  } else if (!isolation.isolated &&
-             config.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
-    std::cerr << "swarm: warning: the run is not isolated from the network: " << isolation.detail
-              << "\n";
-  }
-  wire::DomainClaim claim(config.runtime.domain_id.value_or(-1));
-  wire::CycloneConfigParams cyclone;
-  cyclone.participants = LaunchedParticipants(config);
-  cyclone.loss_per_mille = config.runtime.test_loss_per_mille;
-  const int learner = LearnerIndex(config);
-  // The run's processes by role (= process name), and what each may do under DDS Security.
-  const std::vector<wire::ProcessGrant> grants = RunProcessGrants(config);
-  // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
-  std::optional<RunCredentials> credentials;
-  double security_setup_s = 0.0;
-  if (config.security.enabled) {
-    const auto security_started = Clock::now();
-    // A resumed run gets new identities: the old ones belong to the run id that ended.
-    std::filesystem::remove_all(job.out_dir / "security");
-    std::filesystem::create_directories(job.out_dir / "logs");
-    credentials.emplace(job.out_dir / "security", claim.DomainId(), grants,
-                        job.out_dir / "logs" / "openssl.log");
-    security_setup_s = std::chrono::duration<double>(Clock::now() - security_started).count();
-  }
-  // A run on several hosts: each process binds its host's address and every host is a peer.
-  if (multi_host) {
-    cyclone.peers.clear();
-    for (const core::config::HostConfig& h : config.hosts.machines) {
-      cyclone.peers.push_back(h.address);
+// The run's network: isolation, the claimed domain, each process's Cyclone XML and, with
+// --secure, the credentials. Built before any DDS entity, thread or child exists
+// (network_isolation.hpp); the domain stays claimed while it lives.
+class RunNetwork {
+ public:
+  explicit RunNetwork(const RunJob& job)
+      : config_(job.config),
+        multi_host_(core::config::IsMultiHost(config_.hosts)),
+        // A run on several hosts must reach them: a private namespace of this machine cannot
+        // hold it (Validate refuses `required` with hosts; `auto` skips it).
+        isolation_(multi_host_
+                       ? IsolationOutcome{false, "skipped: the run spans several hosts (hosts:)"}
+                       : IsolateNetwork(config_.runtime.network_isolation)),
+        claim_(config_.runtime.domain_id.value_or(-1)),
+        grants_(RunProcessGrants(config_)) {
+    if (multi_host_ && config_.runtime.network_isolation == core::config::NetworkIsolation::kAuto) {
+      std::cerr << "swarm: note: runtime.network_isolation auto does not apply to a run on "
+                   "several hosts; DDS uses the hosts' addresses\n";
+    } else if (!isolation_.isolated &&
+               config_.runtime.network_isolation != core::config::NetworkIsolation::kOff) {
+      std::cerr << "swarm: warning: the run is not isolated from the network: "
+                << isolation_.detail << "\n";
+    }
+    cyclone_.participants = LaunchedParticipants(config_);
+    cyclone_.loss_per_mille = config_.runtime.test_loss_per_mille;
+    // DDS Security: one identity per process, made before any of them exists (run_security.hpp).
+    if (config_.security.enabled) {
+      const auto security_started = Clock::now();
+      // A resumed run gets new identities: the old ones belong to the run id that ended.
+      std::filesystem::remove_all(job.out_dir / "security");
+      std::filesystem::create_directories(job.out_dir / "logs");
+      credentials_.emplace(job.out_dir / "security", claim_.DomainId(), grants_,
+                           job.out_dir / "logs" / "openssl.log");
+      security_setup_s_ = std::chrono::duration<double>(Clock::now() - security_started).count();
+    }
+    // A run on several hosts: each process binds its host's address and every host is a peer.
+    if (multi_host_) {
+      cyclone_.peers.clear();
+      for (const core::config::HostConfig& h : config_.hosts.machines) {
+        cyclone_.peers.push_back(h.address);
+      }
     }
   }
-  const auto xml_for = [&](const std::string& role) {
-    wire::CycloneConfigParams p = cyclone;
-    if (multi_host) {
+
+  int DomainId() const { return claim_.DomainId(); }
+  /// The run's processes by role (= process name), and what each may do under DDS Security.
+  const std::vector<wire::ProcessGrant>& Grants() const { return grants_; }
+  const IsolationOutcome& Isolation() const { return isolation_; }
+  const std::optional<RunCredentials>& Credentials() const { return credentials_; }
+  double SecuritySetupSeconds() const { return security_setup_s_; }
+
+  /// The Cyclone XML of the process of `role`.
+  std::string XmlFor(const std::string& role) const {
+    wire::CycloneConfigParams p = cyclone_;
+    if (multi_host_) {
       p.interface_address =
-          config.hosts.machines.at(static_cast<std::size_t>(ProcessHost(config, role))).address;
+          config_.hosts.machines.at(static_cast<std::size_t>(ProcessHost(config_, role))).address;
     }
-    if (credentials) p.security = credentials->For(role);
+    if (credentials_) p.security = credentials_->For(role);
     return wire::MakeCycloneConfig(p);
-  };
+  }
 
-  OrchestratorEndpoints ep(claim.DomainId(), xml_for("orchestrator"));
-  // Before any child exists: the run's processes obey this writer only (idl/provenance.hpp).
-  wire::DeclareIdentity(wire::IdentityFile(job.out_dir / "logs" / "identities", "run_control"),
-                        ep.run_control.get());
-  // START is transient-local: processes that match later still receive it.
-  SendControl(ep, run_id, swarm_wire_kControlStart, config);
+ private:
+  const core::config::RunConfig& config_;
+  const bool multi_host_;
+  const IsolationOutcome isolation_;
+  wire::DomainClaim claim_;
+  const std::vector<wire::ProcessGrant> grants_;
+  wire::CycloneConfigParams cyclone_;
+  std::optional<RunCredentials> credentials_;
+  double security_setup_s_{0.0};
+};
 
+// Phase: the world, agent and learner processes of the launch plan, under the supervisor.
+void LaunchProcesses(const RunJob& job, const std::filesystem::path& bin_dir,
+                     const RunNetwork& network, std::uint64_t run_id, std::int64_t launch_ns,
+                     Supervisor* supervisor) {
   LaunchParams params;
   params.bin_dir = bin_dir;
   params.out_dir = job.out_dir;
   params.config_yaml = job.out_dir / "config.yaml";
-  params.domain_id = claim.DomainId();
+  params.domain_id = network.DomainId();
   params.run_id = run_id;
   params.launch_unix_ns = launch_ns;
-  for (const wire::ProcessGrant& g : grants) {
-    if (g.role != "orchestrator") params.cyclone_xml[g.role] = xml_for(g.role);
+  for (const wire::ProcessGrant& g : network.Grants()) {
+    if (g.role != "orchestrator") params.cyclone_xml[g.role] = network.XmlFor(g.role);
   }
   params.first_episode = job.first_episode;
   params.resume = job.resume;
   if (job.eval) params.serve_checkpoint = job.checkpoint_file;
-  Supervisor supervisor;
-  for (ProcessSpec& spec : MakeLaunchPlan(config, params)) supervisor.Spawn(std::move(spec));
+  for (ProcessSpec& spec : MakeLaunchPlan(job.config, params)) supervisor->Spawn(std::move(spec));
+}
 
-  DdsRunOutcome outcome;
-  ProgressLine progress(job.progress, config.run.episodes);
+// How the watch over a running run ended.
+struct WatchOutcome {
+  bool interrupted{false};  ///< SIGINT or SIGTERM: STOP was sent
+  bool lost{false};         ///< a process the run cannot go on without is down for good
+  int hung_killed{0};
+};
+
+// Phase: until the world is down for good (a pending restart is not an end), a signal, or a
+// process the run cannot lose: restarts, the progress line and the hung-agent watch.
+WatchOutcome WatchRun(const core::config::RunConfig& config, const OrchestratorEndpoints& ep,
+                      std::uint64_t run_id, const SignalWatch& signals, Supervisor& supervisor,
+                      ProgressLine& progress) {
+  WatchOutcome outcome;
   ProgressState state;
-  int hung_killed = 0;
-  bool interrupted = false;
+  StopWatch stops;
   for (;;) {
     if (const int sig = signals.Pending(); sig != 0) {
       // STOP first: the world ends the episode loop, writes its files and exits; only then, or
@@ -246,46 +317,56 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
       progress.Finish();
       std::cerr << "swarm: signal " << sig << ", stopping the run\n";
       SendControl(ep, run_id, swarm_wire_kControlStop, config);
-      interrupted = true;
-      break;
+      outcome.interrupted = true;
+      return outcome;
     }
     supervisor.Poll(/*allow_restart=*/true);
-    // The run is over once the world is down for good (a pending restart is not an end).
     const ChildState world = supervisor.State(kWorldIndex);
-    if (world == ChildState::kExited || world == ChildState::kCrashed) break;
+    if (world == ChildState::kExited || world == ChildState::kCrashed) return outcome;
     if (const std::optional<int> lost = supervisor.Unrecoverable()) {
       progress.Finish();
       std::cerr << "swarm: " << supervisor.Name(*lost) << " " << supervisor.GiveUpReason(*lost)
                 << ", ending the run; see " << supervisor.LogFile(*lost).string() << "\n";
       SendControl(ep, run_id, swarm_wire_kControlStop, config);
       supervisor.TerminateAll(std::chrono::milliseconds(2000));
-      outcome.exit_code = 1;
+      outcome.lost = true;
       return outcome;
     }
     UpdateProgress(ep, run_id, &state);
-    hung_killed += KillHungAgents(config, supervisor, &state);
+    outcome.hung_killed += KillHungAgents(config, supervisor, &state, &stops);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    std::this_thread::sleep_for(kWatchPeriod);
   }
-  progress.Finish();
+}
 
+// Phase: STOP for every process, a grace period to end, and the exit checks. Returns false when
+// the run failed (outcome->exit_code says how); the report is collected otherwise.
+bool StopAndCheckExits(const RunJob& job, const OrchestratorEndpoints& ep, std::uint64_t run_id,
+                       bool interrupted, Supervisor& supervisor, DdsRunOutcome* outcome) {
+  const int learner = LearnerIndex(job.config);
   // Agents leave on the world's run-end sample; STOP catches any that missed it, and tells the
   // learner to write its last checkpoint. The learner may still be training on the last episode.
-  SendControl(ep, run_id, swarm_wire_kControlStop, config);
+  SendControl(ep, run_id, swarm_wire_kControlStop, job.config);
   const auto grace = std::chrono::milliseconds(interrupted ? 5000 : learner >= 0 ? 60000 : 5000);
   if (!supervisor.WaitAll(grace)) supervisor.TerminateAll(std::chrono::milliseconds(2000));
   const int world_status = supervisor.ExitStatus(kWorldIndex);
-  if (interrupted) outcome.exit_code = 130;
+  if (interrupted) outcome->exit_code = 130;
   if (!interrupted && world_status != 0) {
     std::cerr << "swarm: the world process failed (status " << world_status << "); see "
               << (job.out_dir / "logs" / "world.log").string() << "\n";
-    outcome.exit_code = world_status == 3 ? 3 : 1;
-    return outcome;
+    outcome->exit_code = world_status == 3 ? 3 : 1;
+    return false;
   }
+  return true;
+}
 
+// Phase: the world's and the learner's figures, the supervisor's counts and the DDS figures.
+RunReport CollectReport(const RunJob& job, const RunNetwork& network,
+                        const Supervisor& supervisor, const WatchOutcome& watch,
+                        Clock::time_point started) {
   const std::filesystem::path stats_path = job.out_dir / "logs" / "world_stats.json";
-  RunReport& r = outcome.report;
-  r.interrupted = interrupted;
+  RunReport r;
+  r.interrupted = watch.interrupted;
   r.world_restarts = supervisor.RestartsOf(kWorldIndex);
   // An interrupt before the first episode ended leaves no stats: the report is the empty run.
   const runfiles::WorldRunStats stats = std::filesystem::exists(stats_path)
@@ -297,20 +378,22 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   r.transport = "dds";
   r.processes = supervisor.NumChildren();
   r.restarts = supervisor.Restarts();
-  if (learner >= 0) {
+  if (const int learner = LearnerIndex(job.config); learner >= 0) {
     r.learner_restarts = supervisor.RestartsOf(learner);
-    const std::filesystem::path stats = job.out_dir / "logs" / "learner_stats.json";
-    if (std::filesystem::exists(stats)) r.learner = learner::ReadLearnerReport(stats);
+    const std::filesystem::path learner_stats = job.out_dir / "logs" / "learner_stats.json";
+    if (std::filesystem::exists(learner_stats)) {
+      r.learner = learner::ReadLearnerReport(learner_stats);
+    }
   }
   DdsFigures dds;
-  dds.network_isolation = isolation.detail;
-  if (credentials) {
+  dds.network_isolation = network.Isolation().detail;
+  if (network.Credentials()) {
     dds.security = "on: per-run CA, one identity per process, signed permissions; "
                    "discovery, liveliness, submessages and payloads encrypted (AES-GCM)";
-    dds.security_setup_seconds = security_setup_s;
+    dds.security_setup_seconds = network.SecuritySetupSeconds();
     dds.security_handshake_failures = CountHandshakeFailures(job.out_dir / "logs");
   }
-  dds.domain_id = claim.DomainId();
+  dds.domain_id = network.DomainId();
   dds.discovery_seconds = stats.discovery_seconds;
   dds.tick_latency_p50_us = stats.tick_latency_p50_us;
   dds.tick_latency_p99_us = stats.tick_latency_p99_us;
@@ -321,11 +404,43 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.dropped_samples = stats.dropped_samples;
   dds.world_state_resends = stats.world_state_resends;
   dds.safe_hold_robots = stats.unresponsive_at_end;
-  dds.hung_agents_killed = hung_killed;
+  dds.hung_agents_killed = watch.hung_killed;
   dds.mode = stats.mode;
   dds.peak_world_state_readers = stats.peak_world_state_readers;
   dds.peak_command_writers = stats.peak_command_writers;
   r.dds = dds;
+  return r;
+}
+
+}  // namespace
+
+DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
+                         const SignalWatch& signals) {
+  const auto started = Clock::now();
+  const std::int64_t launch_ns = UnixNowNs();
+  const std::uint64_t run_id = MakeRunId(launch_ns);
+  const RunNetwork network(job);
+  OrchestratorEndpoints ep(network.DomainId(), network.XmlFor("orchestrator"));
+  // Before any child exists: the run's processes obey this writer only (idl/provenance.hpp).
+  wire::DeclareIdentity(wire::IdentityFile(job.out_dir / "logs" / "identities", "run_control"),
+                        ep.run_control.get());
+  // START is transient-local: processes that match later still receive it.
+  SendControl(ep, run_id, swarm_wire_kControlStart, job.config);
+  Supervisor supervisor;
+  LaunchProcesses(job, bin_dir, network, run_id, launch_ns, &supervisor);
+
+  DdsRunOutcome outcome;
+  ProgressLine progress(job.progress, job.config.run.episodes);
+  const WatchOutcome watch = WatchRun(job.config, ep, run_id, signals, supervisor, progress);
+  if (watch.lost) {
+    outcome.exit_code = 1;
+    return outcome;
+  }
+  progress.Finish();
+  if (!StopAndCheckExits(job, ep, run_id, watch.interrupted, supervisor, &outcome)) {
+    return outcome;
+  }
+  outcome.report = CollectReport(job, network, supervisor, watch, started);
   return outcome;
 }
 

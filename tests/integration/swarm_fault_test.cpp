@@ -53,35 +53,68 @@ void WaitForEpisodes(const std::string& out, std::size_t rows, seconds timeout) 
   }
 }
 
-// safe_hold_robots lists the robots still held when the run ends, so the run must outlast the
-// hang's detection, the restart and the new agent's discovery (about 6 s here,
-// docs/benchmarks_faults.md), while the other robots' episodes go on without robot 2. With 40
-// episodes (about 0.4 s of ticks) the run ended first in about 1 of 3 runs on a loaded machine
-// (6.8 s against 7.3-8.9 s when it passed; robot 2 still held, correctly reported). With 400
-// the run lasts 18-24 s beside two CPU hogs, well past the recovery: it passed 3 of 3 there
-// (and 160 episodes 7 of 7, 4 of them beside the hogs).
+// The n-th line of `path` that contains `text` has appeared (n from 1).
+bool HasNthLine(const std::string& path, const std::string& text, int n) {
+  std::istringstream in(ReadFile(path));
+  int seen = 0;
+  for (std::string line; std::getline(in, line);) seen += line.find(text) != std::string::npos;
+  return seen >= n;
+}
+
+// A hung agent (SIGSTOP, never continued) is killed once it has been stopped for 100 ms
+// (orchestrator/run_node.cpp) and restarted; the replacement rejoins and answers, often within
+// the world's command wait of the very tick the stop stalled (then nothing is held at all),
+// else the world holds its robot until then. safe_hold_robots lists the robots still held when
+// the run ends, so the run must outlast the replacement: 200 episodes last 4-20 s here, the
+// replacement takes 0.25-0.3 s (docs/benchmarks_faults.md).
 TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
-  const std::string out = MakeTempDir("hung");
-  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "400"});
+  const std::string dir = MakeTempDir("hung");
+  const std::string out = dir + "/dds";
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "200"});
   WaitForText(out + "/logs/world.log", "matched and ready", seconds(60));
   const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 2 "});
   ASSERT_EQ(victims.size(), 1u);
   ASSERT_EQ(kill(victims[0], SIGSTOP), 0);  // hangs for good: never continued
+  const auto stopped = std::chrono::steady_clock::now();
+  // The replacement announces itself ("agent 2: ready", the log's second such line).
+  const auto give_up = stopped + seconds(60);
+  while (!HasNthLine(out + "/logs/agent_2.log", "agent 2: ready", 2) &&
+         std::chrono::steady_clock::now() < give_up) {
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  const double replaced_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - stopped).count();
   const ProcessResult r = swarm.Wait(seconds(120));
   kill(victims[0], SIGKILL);  // in case the run failed to
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Tolerated: 2 s from SIGSTOP to the replacement's readiness. It takes 0.25-0.3 s here, idle
+  // or loaded (100 ms stopped, 100 ms restart backoff, start and rediscovery); the watch before
+  // issue 21 needed at least 2.5 s (the world flags a robot after 2 missed ticks of 500 ms, the
+  // orchestrator killed 1.5 s later), so a return to it fails here.
+  EXPECT_LT(replaced_s, 2.0) << "SIGSTOP to the replacement's readiness";
   const nlohmann::json m = ReadJson(out + "/metrics.json");
-  EXPECT_EQ(m["episodes"], 400);
-  EXPECT_GE(m["dds"]["unresponsive_events"].get<int>(), 1);  // the world noticed
-  // The orchestrator acted; under heavy load the restarted agent can be slow enough to be
-  // killed once more before it answers, so more than one kill is allowed.
+  EXPECT_EQ(m["episodes"], 200);
+  // Under heavy load the replacement can be slow enough to be killed once more (the held rule)
+  // before it answers, so more than one kill is allowed.
   EXPECT_GE(m["dds"]["hung_agents_killed"].get<int>(), 1);
-  EXPECT_GE(m["agent_restarts"].get<int>(), 1);               // and the agent came back
+  EXPECT_GE(m["agent_restarts"].get<int>(), 1);
   EXPECT_EQ(m["dds"]["safe_hold_robots"], nlohmann::json::array());
-  EXPECT_GT(m["dds"]["held_commands"].get<int>(), 0);
   EXPECT_NE(r.output.find("agent_2"), std::string::npos) << r.output;
-  EXPECT_NE(ReadFile(out + "/logs/world.log").find("robot 2 is not answering"), std::string::npos);
-  fs::remove_all(out);
+  EXPECT_NE(r.output.find("stopped (SIGSTOP)"), std::string::npos) << r.output;
+  // Whatever the hang cost is counted: the run is its in-process twin, or metrics.json says
+  // what parted it (held commands, states left out of Eq. 13).
+  const ProcessResult twin = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/inproc",
+                                         "--progress", "off", "--episodes", "200",
+                                         "--transport", "inproc"},
+                                        seconds(120));
+  ASSERT_EQ(twin.exit_code, 0) << twin.output;
+  const bool same =
+      ReadFile(out + "/trajectories.csv") == ReadFile(dir + "/inproc/trajectories.csv");
+  const int counted = m["dds"]["held_commands"].get<int>() +
+                      m["dds"]["missed_neighbour_states"].get<int>();
+  EXPECT_TRUE(same || counted > 0) << "the run parted from its twin and no counter says so: "
+                                   << m["dds"].dump();
+  if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(SwarmFaults, KilledWorldIsRestartedAndEveryEpisodeIsOnDiskOnce) {

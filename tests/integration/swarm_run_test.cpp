@@ -2,8 +2,12 @@
 // restart after kill -9, isolation of concurrent runs, refusal of bad configs.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/ptrace.h>
+#include <sys/wait.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -135,6 +139,18 @@ TEST(SwarmDds, KilledAgentIsRestartedAndRunFinishes) {
   fs::remove_all(out);
 }
 
+// Stalls the main thread of `pid` for `how_long` with a ptrace interrupt (state t), as a loop
+// that stops answering while its process runs: the DDS threads still acknowledge and announce.
+// False if this machine forbids ptrace here.
+bool StallMainThread(pid_t pid, milliseconds how_long) {
+  if (ptrace(PTRACE_SEIZE, pid, nullptr, nullptr) != 0) return false;
+  if (ptrace(PTRACE_INTERRUPT, pid, nullptr, nullptr) != 0) return false;
+  int status = 0;
+  waitpid(pid, &status, __WALL);  // the interrupt stop
+  std::this_thread::sleep_for(how_long);
+  return ptrace(PTRACE_DETACH, pid, nullptr, nullptr) == 0;
+}
+
 TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
   const std::string out = MakeTempDir("stall");
   Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "40"});
@@ -143,12 +159,16 @@ TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "world never became ready";
     std::this_thread::sleep_for(milliseconds(50));
   }
-  // The leader (robot 0) is every follower's in-neighbour: stall it for 1.5 s.
+  // The leader (robot 0) is every follower's in-neighbour: stall its loop for 1.5 s. Not with
+  // SIGSTOP: a stopped process is replaced within 100 ms (orchestrator/run_node.cpp). A stall
+  // of a running process is a hang only once the world has flagged its robot held for 1.5 s,
+  // which takes at least 2.5 s here (2 missed ticks of 500 ms first): 1 s of margin.
   const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 0 "});
   ASSERT_EQ(victims.size(), 1u);
-  ASSERT_EQ(kill(victims[0], SIGSTOP), 0);
-  std::this_thread::sleep_for(milliseconds(1500));
-  ASSERT_EQ(kill(victims[0], SIGCONT), 0);
+  if (!StallMainThread(victims[0], milliseconds(1500))) {
+    kill(swarm.pid(), SIGKILL);
+    GTEST_SKIP() << "ptrace is not permitted here: " << std::strerror(errno);
+  }
   const ProcessResult r = swarm.Wait(seconds(150));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json m = ReadJson(out + "/metrics.json");
@@ -156,6 +176,7 @@ TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
   // are in metrics.json, so the run is visibly not the in-process twin.
   EXPECT_GT(m["dds"]["held_commands"].get<int>(), 0);
   EXPECT_GT(m["dds"]["missed_neighbour_states"].get<int>(), 0);
+  EXPECT_EQ(m["agent_restarts"], 0) << "a stall shorter than the hang rule was killed";
   fs::remove_all(out);
 }
 
