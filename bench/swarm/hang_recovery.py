@@ -24,6 +24,7 @@ import argparse
 import datetime
 import json
 import os
+import shlex
 import shutil
 import signal
 import statistics
@@ -209,7 +210,8 @@ def main():
         *rows,
         "",
         "Command: `/usr/bin/python3 bench/swarm/hang_recovery.py " +
-        " ".join(f"--build {b} --label {l}" for b, l in zip(args.build, labels)) +
+        " ".join(f"--build {shlex.quote(b)} --label {shlex.quote(l)}"
+                 for b, l in zip(args.build, labels)) +
         f" --episodes {args.episodes} --rounds {args.rounds}`",
         "",
     ])
