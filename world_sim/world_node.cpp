@@ -259,8 +259,9 @@ class WorldRun {
                  options_.run_id, robots_);
     const auto readers = static_cast<std::uint32_t>(
         core::config::AgentProcessCount(robots_, config_.deployment) + 1);
+    const auto writers = static_cast<std::uint32_t>(robots_);
     // The agents announced themselves to the world that died; a restarted one needs the matches.
-    ReadinessCheck check{ep_,     inbox_, control_, readers, static_cast<std::uint32_t>(robots_),
+    ReadinessCheck check{ep_, inbox_, control_, readers, writers,
                          /*need_announcements=*/!options_.recover};
     const wire::Readiness r =
         wire::AwaitReadiness(check, Clock::now() + Seconds(config_.runtime.discovery_timeout_s));
@@ -464,7 +465,7 @@ class WorldRun {
   WorldEndpoints ep_;
   Inbox inbox_;
   wire::RunControlWatch control_;
-  std::optional<RunRecorder> recorder_;    // from OpenResults()
+  std::optional<RunRecorder> recorder_;  // from OpenResults()
   std::optional<CsvAppender> episode_times_;
   core::math::LogHistogram latency_us_;
   // Liveness: misses_[i] ticks in a row without robot i's command; live robots are waited for.
