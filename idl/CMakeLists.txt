@@ -8,8 +8,8 @@ file(GLOB wire_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(bnl_wire STATIC ${wire_sources} ${CMAKE_CURRENT_BINARY_DIR}/swarm.c)
 add_dependencies(bnl_wire swarm_idl_types_generate)
 target_include_directories(bnl_wire PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(bnl_wire PUBLIC CycloneDDS::ddsc bnl_core_formation
-  PRIVATE bnl_warnings)
+target_link_libraries(bnl_wire PUBLIC CycloneDDS::ddsc bnl_core_formation bnl_run_files
+  PRIVATE spdlog::spdlog bnl_warnings)
 # idlc output is C we do not control: keep our warning set away from it.
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/swarm.c PROPERTIES
   GENERATED TRUE COMPILE_OPTIONS "-w")

@@ -115,6 +115,19 @@ class Writer : public Entity {
   }
 };
 
+/// Returns the loan of `count` taken samples when it goes out of scope (also by an exception).
+struct LoanReturn {
+  dds_entity_t reader;
+  void** samples;
+  dds_return_t count;
+  LoanReturn(dds_entity_t r, void** s, dds_return_t n) : reader(r), samples(s), count(n) {}
+  ~LoanReturn() {
+    if (count > 0) dds_return_loan(reader, samples, count);
+  }
+  LoanReturn(const LoanReturn&) = delete;
+  LoanReturn& operator=(const LoanReturn&) = delete;
+};
+
 /// A typed data reader. Samples are taken as loans and handed to a callback, then returned.
 template <typename T>
 class Reader : public Entity {
@@ -131,7 +144,8 @@ class Reader : public Entity {
   }
 
   /// As TakeAll, with the sample info too: on_sample(const T&, const dds_sample_info_t&) (e.g.
-  /// the writer's source_timestamp, for latencies on one host).
+  /// the writer's source_timestamp, for latencies on one host). If on_sample throws, the loan of
+  /// the batch being handed out is still returned, and the exception propagates.
   template <typename F>
   int TakeAllWithInfo(F&& on_sample) const {
     constexpr int kBatch = 64;
@@ -140,13 +154,13 @@ class Reader : public Entity {
       void* samples[kBatch] = {};
       dds_sample_info_t infos[kBatch];
       const dds_return_t n = CheckDds(dds_take(get(), samples, infos, kBatch, kBatch), "dds_take");
+      const LoanReturn loan{get(), samples, n};
       for (int i = 0; i < n; ++i) {
         if (infos[i].valid_data) {
           on_sample(*static_cast<const T*>(samples[i]), infos[i]);
           ++valid;
         }
       }
-      if (n > 0) dds_return_loan(get(), samples, n);
       if (n < kBatch) return valid;
     }
   }

@@ -1,8 +1,27 @@
 #include "idl/formation_convert.hpp"
 
+#include <cmath>
+#include <iterator>
+#include <string>
+
 namespace swarm::wire {
 
 namespace cf = core::formation;
+using runfiles::DropReason;
+
+static_assert(std::size(swarm_wire_Command{}.dropped_by_reason) == runfiles::kDropReasonCount,
+              "swarm.idl's Command.dropped_by_reason has one count per DropReason");
+
+namespace {
+
+bool Finite(std::initializer_list<double> values) {
+  for (double x : values) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 void WorldStateMessage::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t phase) {
   bodies_.resize(snapshot.bodies.size());
@@ -43,7 +62,38 @@ void WorldStateMessage::MarkHeld(int robot_id) {
   }
 }
 
-cf::WorldSnapshot FromWire(const swarm_wire_WorldState& msg) {
+Checked<cf::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg, const RunShape& shape) {
+  if (msg.bodies._length != static_cast<std::uint32_t>(shape.bodies) ||
+      msg.robots._length != static_cast<std::uint32_t>(shape.robots)) {
+    return Rejection{DropReason::kShape, std::to_string(msg.bodies._length) + " bodies and " +
+                                             std::to_string(msg.robots._length) +
+                                             " robots, the run has " +
+                                             std::to_string(shape.bodies) + " and " +
+                                             std::to_string(shape.robots)};
+  }
+  const bool tick = msg.phase == swarm_wire_kPhaseTick;
+  if ((!tick && msg.phase != swarm_wire_kPhaseRunEnd) ||
+      msg.end > static_cast<std::uint8_t>(cf::EpisodeEnd::kTimeout) || msg.tick < 0 ||
+      msg.episode < 0 || (tick && msg.episode >= shape.episodes)) {
+    return Rejection{DropReason::kRange, "phase, episode end, episode " +
+                                             std::to_string(msg.episode) + " or tick " +
+                                             std::to_string(msg.tick) + " out of range"};
+  }
+  for (std::uint32_t i = 0; i < msg.bodies._length; ++i) {
+    const swarm_wire_BodyState& b = msg.bodies._buffer[i];
+    if (b.id != i) return Rejection{DropReason::kRange, "body " + std::to_string(i) + " has another id"};
+    if (!Finite({b.px, b.py, b.vx, b.vy, b.heading, b.radius})) {
+      return Rejection{DropReason::kNonFinite, "non-finite state of body " + std::to_string(i)};
+    }
+  }
+  for (std::uint32_t i = 0; i < msg.robots._length; ++i) {
+    if (msg.robots._buffer[i].robot_id != i) {
+      return Rejection{DropReason::kRange, "robot " + std::to_string(i) + " has another id"};
+    }
+    if (!std::isfinite(msg.robots._buffer[i].reward)) {
+      return Rejection{DropReason::kNonFinite, "non-finite reward of robot " + std::to_string(i)};
+    }
+  }
   cf::WorldSnapshot s;
   s.run_id = msg.run_id;
   s.episode = msg.episode;
@@ -82,7 +132,17 @@ swarm_wire_AgentState ToWire(const cf::AgentState& state, std::uint64_t run_id, 
                                state.v_mps.y()};
 }
 
-cf::AgentState FromWire(const swarm_wire_AgentState& msg) {
+Checked<cf::AgentState> FromWire(const swarm_wire_AgentState& msg, const RunShape& shape) {
+  if (msg.robot_id >= static_cast<std::uint32_t>(shape.robots) || msg.episode < 0 ||
+      msg.episode >= shape.episodes || msg.tick < 0) {
+    return Rejection{DropReason::kRange, "robot " + std::to_string(msg.robot_id) + ", episode " +
+                                             std::to_string(msg.episode) + " or tick " +
+                                             std::to_string(msg.tick) + " out of range"};
+  }
+  if (!Finite({msg.px, msg.py, msg.vx, msg.vy})) {
+    return Rejection{DropReason::kNonFinite,
+                     "non-finite state of robot " + std::to_string(msg.robot_id)};
+  }
   cf::AgentState s;
   s.robot_id = static_cast<int>(msg.robot_id);
   s.tick = msg.tick;
@@ -106,10 +166,19 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             static_cast<int16_t>(command.explored),
                             command.rho2,
                             command.noise_variance,
-                            command.ratio};
+                            command.ratio,
+                            {}};
 }
 
-cf::Command FromWire(const swarm_wire_Command& msg) {
+Checked<cf::Command> FromWire(const swarm_wire_Command& msg, const RunShape& shape) {
+  if (msg.robot_id >= static_cast<std::uint32_t>(shape.robots) || msg.tick < -1) {
+    return Rejection{DropReason::kRange, "robot " + std::to_string(msg.robot_id) + " or tick " +
+                                             std::to_string(msg.tick) + " out of range"};
+  }
+  if (!Finite({msg.speed, msg.heading_change})) {
+    return Rejection{DropReason::kNonFinite,
+                     "non-finite command of robot " + std::to_string(msg.robot_id)};
+  }
   cf::Command c;
   c.robot_id = static_cast<int>(msg.robot_id);
   c.tick = msg.tick;
@@ -125,6 +194,21 @@ cf::Command FromWire(const swarm_wire_Command& msg) {
   c.noise_variance = msg.noise_variance;
   c.ratio = msg.ratio;
   return c;
+}
+
+void SetDrops(const runfiles::DropCounts& drops, swarm_wire_Command* msg) {
+  for (std::size_t r = 0; r < runfiles::kDropReasonCount; ++r) {
+    msg->dropped_by_reason[r] = static_cast<std::uint32_t>(drops.by_reason[r]);
+  }
+  msg->dropped_samples = static_cast<std::uint32_t>(drops.Total());
+}
+
+runfiles::DropCounts DropsOf(const swarm_wire_Command& msg) {
+  runfiles::DropCounts drops;
+  for (std::size_t r = 0; r < runfiles::kDropReasonCount; ++r) {
+    drops.by_reason[r] = msg.dropped_by_reason[r];
+  }
+  return drops;
 }
 
 }  // namespace swarm::wire

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/formation/types.hpp"
+#include "idl/run_shape.hpp"
 #include "swarm.h"
 
 namespace swarm::wire {
@@ -29,15 +30,32 @@ class WorldStateMessage {
   swarm_wire_WorldState msg_{};
 };
 
-/// The core snapshot carried by a wire WorldState.
-core::formation::WorldSnapshot FromWire(const swarm_wire_WorldState& msg);
+/// The core snapshot carried by a wire WorldState, if it fits the run (idl/run_shape.hpp).
+/// Refused: shape (not the run's body and robot counts), range (an unknown phase or episode end,
+/// a negative tick or episode, a tick sample's episode past the run's, body i or robot i without
+/// id i), non_finite (any body value or reward).
+Checked<core::formation::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg,
+                                                 const RunShape& shape);
 
 swarm_wire_AgentState ToWire(const core::formation::AgentState& state, std::uint64_t run_id,
                              int episode);
-core::formation::AgentState FromWire(const swarm_wire_AgentState& msg);
+/// The neighbour state carried by a wire AgentState, if it fits the run. Refused: range (a robot
+/// id, episode or tick outside the run's), non_finite (position or velocity). A finite but
+/// absurd position (1000 m away) is well formed: only provenance refuses it (robot i's state
+/// from robot i's writer only, idl/provenance.hpp).
+Checked<core::formation::AgentState> FromWire(const swarm_wire_AgentState& msg,
+                                              const RunShape& shape);
 
 swarm_wire_Command ToWire(const core::formation::Command& command, std::uint64_t run_id,
                           int episode);
-core::formation::Command FromWire(const swarm_wire_Command& msg);
+/// The command carried by a wire Command, if it fits the run. Refused: range (a robot id outside
+/// the run's, a tick below -1, the readiness announcement's), non_finite (speed or heading change).
+Checked<core::formation::Command> FromWire(const swarm_wire_Command& msg, const RunShape& shape);
+
+/// Sets the command's per-reason drop counts (and their total, `dropped_samples`): the samples
+/// its process refused since its last command, which the world sums into metrics.json.
+void SetDrops(const runfiles::DropCounts& drops, swarm_wire_Command* msg);
+/// The per-reason drop counts a command reports.
+runfiles::DropCounts DropsOf(const swarm_wire_Command& msg);
 
 }  // namespace swarm::wire

@@ -8,6 +8,7 @@
 
 #include "core/formation/experience_batch.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
+#include "idl/run_shape.hpp"
 #include "swarm.h"
 
 namespace swarm::wire {
@@ -29,9 +30,20 @@ class PolicyMessage {
   swarm_wire_Policy msg_{};
 };
 
-/// The snapshot carried by a wire Policy. Throws std::invalid_argument if it is malformed
-/// (inconsistent sizes, non-finite values; core::learning::Validate).
-core::learning::QPolicySnapshot FromWire(const swarm_wire_Policy& msg);
+/// The snapshot carried by a wire Policy, if it fits the run (idl/run_shape.hpp). Refused:
+/// - shape: num_actions, atoms or the network's layer sizes differ from the run's, a parameter
+///   count that does not match them, a posterior count that is not the run's (num_actions for
+///   a Bayesian policy, 0 for DQN), a packed
+///   factor that is not d (d + 1) / 2 values or a phi_y that is not d;
+/// - range: a model id outside the run's, a negative transition or observation count, a
+///   negative y'y, a discount outside [0, 1], v_min >= v_max;
+/// - non_finite: any NaN or infinity (weights, factors, phi_y, y'y, support);
+/// - not_positive_definite: a factor diagonal entry that is not > 0;
+/// - prior: prior lambda, a0 or b0 not > 0.
+/// The version is not checked: any number is a valid version; who may publish is provenance's
+/// question (only the run's learner, idl/provenance.hpp).
+Checked<core::learning::QPolicySnapshot> FromWire(const swarm_wire_Policy& msg,
+                                                  const RunShape& shape);
 
 /// A wire Experience with owned buffers, as PolicyMessage.
 class ExperienceMessage {
@@ -46,8 +58,12 @@ class ExperienceMessage {
   swarm_wire_Experience msg_{};
 };
 
-/// The batch carried by a wire Experience. Throws std::invalid_argument if a transition's two
-/// observations differ in size or a value is not finite.
-core::formation::ExperienceBatch FromWire(const swarm_wire_Experience& msg);
+/// The batch carried by a wire Experience, if it fits the run. Refused:
+/// - shape: an observation or next observation that is not observation_size values;
+/// - range: a robot id, episode (outside 0..episodes-1) or negative batch index, an action
+///   outside 0..num_actions-1;
+/// - non_finite: a NaN or infinite observation value or reward.
+Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& msg,
+                                                   const RunShape& shape);
 
 }  // namespace swarm::wire

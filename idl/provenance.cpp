@@ -88,6 +88,20 @@ bool TrustedWriter::TakeReplaced() {
   return r;
 }
 
+std::string RobotRole(std::string_view topic, int robot_id) {
+  return std::string(topic) + "_" + std::to_string(robot_id);
+}
+
+TrustedRobotWriters::TrustedRobotWriters(const fs::path& identities, std::string_view topic,
+                                         int robots) {
+  for (int i = 0; i < robots; ++i) writers_.emplace_back(IdentityFile(identities, RobotRole(topic, i)));
+}
+
+bool TrustedRobotWriters::Accept(dds_entity_t reader, std::uint32_t robot_id,
+                                 dds_instance_handle_t writer) {
+  return robot_id < writers_.size() && writers_[robot_id].Accept(reader, writer);
+}
+
 void RunControlWatch::Poll() {
   reader_.TakeAllWithInfo([&](const swarm_wire_RunControl& m, const dds_sample_info_t& info) {
     if (m.run_id != run_id_ || !orchestrator_.Accept(reader_.get(), info.publication_handle)) {

@@ -5,11 +5,22 @@
 ///
 /// Identities: every process that holds a role writes the GUID of its writer for that role into
 /// the run's identity folder (`<run>/logs/identities/<role>.guid`, written atomically) before it
-/// writes any sample: the orchestrator `run_control`, the world `world_state`, agent i
-/// `command_<i>`. A reader accepts a sample only when the GUID of the writer behind it (from the
+/// writes any sample. Every topic has its roles:
+/// - `run_control`: the orchestrator;
+/// - `world_state`: the world;
+/// - `command_<i>`, `agent_state_<i>`, `experience_<i>`: robot i's writers, in robot i's agent
+///   process (RobotRole);
+/// - `policy`: the run's learner (kPolicyRole; also when it serves a checkpoint).
+/// A reader accepts a sample only when the GUID of the writer behind it (from the
 /// discovery data Cyclone holds for its matched writers) is the one in the role's file. A
 /// restarted process writes its new GUID first, so it is accepted at once, and its dead
-/// predecessor is refused from then on.
+/// predecessor is refused from then on. This holds with and without --secure: DDS Security
+/// decides who may join the domain, the identity files who may speak for a role in it.
+///
+/// Order at a reader: a sample of another run is ignored; one that does not fit the run is
+/// dropped as malformed (FromWire, idl/run_shape.hpp); one that fits, from a writer that does not
+/// hold the role, is dropped as foreign. So an outsider's well-formed model with version
+/// 4294967295 is refused, and never outranks the learner's versions.
 ///
 /// This stops a stranger on the same DDS domain who knows the run id (the test: one who ends,
 /// stops, steers and crashes nothing). It trusts the run folder, and it authenticates nobody on
@@ -22,6 +33,8 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "idl/entities.hpp"
 #include "swarm.h"
@@ -60,6 +73,24 @@ class TrustedWriter {
   std::filesystem::file_time_type checked_at_{};
   bool replaced_{false};
   std::uint64_t refused_{0};
+};
+
+/// The role of robot `robot_id`'s writer of `topic` ("command", "agent_state", "experience"):
+/// "<topic>_<robot_id>".
+std::string RobotRole(std::string_view topic, int robot_id);
+/// The role of the learner's policy writer.
+inline constexpr std::string_view kPolicyRole = "policy";
+
+/// Robot i's samples of one topic, accepted only from the writer in RobotRole(topic, i)'s file.
+class TrustedRobotWriters {
+ public:
+  TrustedRobotWriters(const std::filesystem::path& identities, std::string_view topic, int robots);
+  /// Whether robot `robot_id`'s sample came from its own writer; false (refused) for an id
+  /// outside 0..robots-1.
+  bool Accept(dds_entity_t reader, std::uint32_t robot_id, dds_instance_handle_t writer);
+
+ private:
+  std::vector<TrustedWriter> writers_;
 };
 
 /// This run's run_control, from the orchestrator only: START and STOP, once seen, stay seen.

@@ -43,6 +43,10 @@ Qos ExperienceQos() {
 
 Qos PolicyQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
+Qos PolicyReaderQos() {
+  return Reliable(DDS_HISTORY_KEEP_LAST, 16, DDS_DURABILITY_TRANSIENT_LOCAL);
+}
+
 Qos RunControlQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
 }  // namespace swarm::wire

@@ -32,6 +32,10 @@ Qos CommandQos();
 Qos ExperienceQos();
 /// swarm/policy: reliable, transient-local, keep-last 1 per model (late joiners get the latest).
 Qos PolicyQos();
+/// The agents' swarm/policy reader: PolicyQos with keep-last 16 per model. The reader's history
+/// holds every writer's samples of a model id together, so with depth 1 one outsider's sample
+/// (refused later, idl/provenance.hpp) could push the learner's version out before it is taken.
+Qos PolicyReaderQos();
 /// swarm/run_control: reliable, transient-local, keep-last 1 (a restarted agent reads it).
 Qos RunControlQos();
 

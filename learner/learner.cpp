@@ -52,16 +52,17 @@ bool RobotComplete(const Sources& sources) {
 }  // namespace
 
 Learner::Learner(const core::config::RunConfig& config)
-    : config_(Checked(config)), robots_(core::config::RobotCount(config.scenario)) {
-  const int obs_dim = cf::ObservationSize(cf::MakeObservationConfig(config.learning));
-  const int actions = static_cast<int>(config.scenario.actions.speed_deltas_mps.size() *
-                                       config.scenario.actions.heading_deltas_rad.size());
+    : config_(Checked(config)),
+      robots_(core::config::RobotCount(config.scenario)),
+      obs_dim_(cf::ObservationSize(cf::MakeObservationConfig(config.learning))),
+      actions_(static_cast<int>(config.scenario.actions.speed_deltas_mps.size() *
+                                config.scenario.actions.heading_deltas_rad.size())) {
   const learning::QLearnerConfig lc = cf::MakeQLearnerConfig(config.run.policy, config.learning);
   const int n = cf::NumModels(config.learning, config.scenario);
   for (int m = 0; m < n; ++m) {
     const auto mu = static_cast<std::uint64_t>(m);
     core::math::Rng init = core::math::MakeRng(config.run.seed, {kLearnerInitStream, mu});
-    models_.emplace_back(obs_dim, actions, lc, init);
+    models_.emplace_back(obs_dim_, actions_, lc, init);
     train_rngs_.push_back(core::math::MakeRng(config.run.seed, {kLearnerTrainStream, mu}));
   }
   progress_.train_budget.assign(static_cast<std::size_t>(n), 0.0);
@@ -78,6 +79,20 @@ void Learner::Receive(cf::ExperienceBatch batch) {
   }
   if (batch.episode < 0 || batch.sequence < 0) {
     throw std::invalid_argument("Learner: negative episode or sequence in an experience batch");
+  }
+  // Checked here, before the batch is queued: a sync batch is ingested only when its episode is
+  // processed, far from this call, where a bad transition could not be refused any more.
+  for (const learning::Transition& t : batch.transitions) {
+    if (t.obs.size() != obs_dim_ || t.next_obs.size() != obs_dim_ || t.action < 0 ||
+        t.action >= actions_) {
+      throw std::invalid_argument("Learner: a transition of robot " +
+                                  std::to_string(batch.robot_id) + " has observations of " +
+                                  std::to_string(t.obs.size()) + "/" +
+                                  std::to_string(t.next_obs.size()) + " values (expected " +
+                                  std::to_string(obs_dim_) + ") or action " +
+                                  std::to_string(t.action) + " (expected < " +
+                                  std::to_string(actions_) + ")");
+    }
   }
   if (config_.learning.mode == core::config::LearningMode::kAsync) {
     Ingest(batch);

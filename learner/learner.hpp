@@ -65,8 +65,11 @@ class Learner {
   /// The model robot `robot_id` acts with.
   int ModelOf(int robot_id) const;
 
-  /// Queues (sync) or ingests (async) a batch. Throws std::invalid_argument for an unknown robot
-  /// or a negative episode/sequence. Repeats of a batch already held are ignored.
+  /// Queues (sync) or ingests (async) a batch. Throws std::invalid_argument, before anything is
+  /// queued or changed, for an unknown robot, a negative episode/sequence, or a transition whose
+  /// observations are not the observation size or whose action is not one of the run's (the
+  /// node refuses such samples at the edge first: learner_node.cpp). Repeats of a batch already
+  /// held are ignored.
   void Receive(core::formation::ExperienceBatch batch);
 
   /// Sync: processes every episode that is complete, in order (file comment). Returns how many
@@ -111,6 +114,8 @@ class Learner {
 
   core::config::RunConfig config_;
   int robots_;
+  int obs_dim_;  ///< values per observation
+  int actions_;  ///< discrete actions
   std::vector<core::learning::QLearner> models_;
   std::vector<core::math::Rng> train_rngs_;
   std::vector<core::learning::NStepAccumulator> n_step_;  ///< per robot

@@ -11,6 +11,7 @@
 #include "idl/learning_convert.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
+#include "idl/run_shape.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/learner.hpp"
 #include "learner/learner_report.hpp"
@@ -22,8 +23,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace fs = std::filesystem;
 
+// Declares the policy writer as the run's learner (idl/provenance.hpp) before it publishes.
 struct LearnerEndpoints {
-  explicit LearnerEndpoints(int domain_id)
+  LearnerEndpoints(int domain_id, const fs::path& identities)
       : participant(domain_id),
         experience_topic(wire::ExperienceTopic(participant)),
         policy_topic(wire::PolicyTopic(participant)),
@@ -36,6 +38,8 @@ struct LearnerEndpoints {
         waitset(participant) {
     waitset.AttachReader(experience.get());
     waitset.AttachReader(run_control.get());
+    wire::DeclareIdentity(wire::IdentityFile(identities, std::string(wire::kPolicyRole)),
+                          policy.get());
   }
   wire::Participant participant;
   wire::Topic<swarm_wire_Experience> experience_topic;
@@ -73,7 +77,7 @@ int Serve(const core::config::RunConfig& config, const LearnerNodeOptions& optio
     spdlog::error("learner: {}", e.what());
     return 2;
   }
-  LearnerEndpoints ep(options.domain_id);
+  LearnerEndpoints ep(options.domain_id, options.identities);
   Publish(ep, checkpoint.models, options.run_id);
   spdlog::info("learner: serving {} frozen model(s) from {} (trained {} episodes)",
                checkpoint.models.size(), options.serve.string(), checkpoint.header.episodes);
@@ -88,9 +92,11 @@ class TrainingLoop {
   TrainingLoop(const core::config::RunConfig& config, const LearnerNodeOptions& options)
       : config_(config),
         options_(options),
+        shape_(wire::MakeRunShape(config)),
         learner_(config),
-        ep_(options.domain_id),
-        control_(ep_.run_control, options.run_id, options.identities) {
+        ep_(options.domain_id, options.identities),
+        control_(ep_.run_control, options.run_id, options.identities),
+        agents_(options.identities, "experience", shape_.robots) {
     report_.models = learner_.NumModels();
   }
 
@@ -138,6 +144,9 @@ class TrainingLoop {
     ++report_.checkpoints;
     report_.stats = learner_.Stats();
     report_.final_version = learner_.Model(0).version;
+    report_.dropped_by_reason = drops_.Counts();
+    report_.dropped_by_reason[runfiles::DropReason::kForeign] += control_.Refused();
+    report_.dropped_samples = report_.dropped_by_reason.Total();
     WriteLearnerReport(report_, options_.out_dir / "logs" / "learner_stats.json");
     spdlog::info("learner: done: {} transitions, {} train steps, {} episodes, version {}, {} "
                  "incomplete episodes, {} dropped samples",
@@ -153,19 +162,25 @@ class TrainingLoop {
   // One pass: take what arrived, learn what can be learned, publish, checkpoint.
   void Pass() {
     bool published = false;
-    ep_.experience.TakeAll([&](const swarm_wire_Experience& m) {
+    // The edge: a batch reaches the Learner only when it fits the run (shape, ranges: so it
+    // cannot throw there) and comes from its robot's own agent writer.
+    ep_.experience.TakeAllWithInfo([&](const swarm_wire_Experience& m,
+                                       const dds_sample_info_t& info) {
       if (m.run_id != options_.run_id) return;
-      try {
-        core::formation::ExperienceBatch batch = wire::FromWire(m);
-        if (awaiting_first_batch_ && !async()) {
-          learner_.SkipTo(batch.episode, &published);
-          awaiting_first_batch_ = false;
-        }
-        learner_.Receive(std::move(batch));
-      } catch (const std::invalid_argument& e) {
-        ++report_.dropped_samples;
-        spdlog::warn("learner: dropped an experience sample: {}", e.what());
+      wire::Checked<core::formation::ExperienceBatch> batch = wire::FromWire(m, shape_);
+      if (!batch.ok()) {
+        drops_.Drop(batch.rejection());
+        return;
       }
+      if (!agents_.Accept(ep_.experience.get(), m.robot_id, info.publication_handle)) {
+        drops_.DropForeign(wire::RobotRole("experience", static_cast<int>(m.robot_id)));
+        return;
+      }
+      if (awaiting_first_batch_ && !async()) {
+        learner_.SkipTo(batch.value().episode, &published);
+        awaiting_first_batch_ = false;
+      }
+      learner_.Receive(std::move(batch.value()));
     });
     if (async()) {
       // Train in short slices so experience and STOP keep being read.
@@ -210,9 +225,12 @@ class TrainingLoop {
 
   const core::config::RunConfig& config_;
   const LearnerNodeOptions& options_;
+  const wire::RunShape shape_;  ///< what every experience sample must fit
   Learner learner_;
   LearnerEndpoints ep_;
   wire::RunControlWatch control_;
+  wire::TrustedRobotWriters agents_;  ///< robot i's experience: agent i's writer only
+  wire::SampleDrops drops_{"learner", "experience"};
   LearnerReport report_;
   bool awaiting_first_batch_{false};
   std::int64_t last_checkpoint_episodes_{0};

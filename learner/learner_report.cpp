@@ -16,6 +16,7 @@ void WriteLearnerReport(const LearnerReport& r, const std::filesystem::path& pat
                             {"final_version", r.final_version},
                             {"models", r.models},
                             {"dropped_samples", r.dropped_samples},
+                            {"dropped_by_reason", runfiles::DropCountsToJson(r.dropped_by_reason)},
                             {"checkpoints", r.checkpoints},
                             {"resumed", r.resumed},
                             {"resumed_at_episode", r.resumed_at_episode}};
@@ -39,6 +40,9 @@ LearnerReport ReadLearnerReport(const std::filesystem::path& path) {
     r.final_version = j.at("final_version").get<std::uint32_t>();
     r.models = j.at("models").get<int>();
     r.dropped_samples = j.at("dropped_samples").get<std::uint64_t>();
+    if (j.contains("dropped_by_reason")) {
+      r.dropped_by_reason = runfiles::DropCountsFromJson(j.at("dropped_by_reason"));
+    }
     r.checkpoints = j.at("checkpoints").get<std::uint64_t>();
     r.resumed = j.at("resumed").get<bool>();
     r.resumed_at_episode = j.at("resumed_at_episode").get<std::int64_t>();

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 
+#include "idl/files/sample_drops.hpp"
 #include "learner/learner.hpp"
 
 namespace swarm::learner {
@@ -13,7 +14,10 @@ struct LearnerReport {
   LearnerStats stats;
   std::uint32_t final_version{0};  ///< newest model version published
   int models{1};
-  std::uint64_t dropped_samples{0};  ///< experience samples refused as malformed
+  /// Samples refused (experience malformed or foreign, run_control foreign): the total and by
+  /// reason (idl/files/sample_drops.hpp).
+  std::uint64_t dropped_samples{0};
+  runfiles::DropCounts dropped_by_reason;
   std::uint64_t checkpoints{0};      ///< checkpoints written
   bool resumed{false};               ///< started from a checkpoint
   std::int64_t resumed_at_episode{-1};

@@ -42,6 +42,7 @@ nlohmann::json MetricsJson(const RunReport& r) {
                     {"final_version", r.learner->final_version},
                     {"models", r.learner->models},
                     {"dropped_samples", r.learner->dropped_samples},
+                    {"dropped_by_reason", runfiles::DropCountsToJson(r.learner->dropped_by_reason)},
                     {"checkpoints", r.learner->checkpoints},
                     {"resumed", r.learner->resumed},
                     {"resumed_at_episode", r.learner->resumed_at_episode}};
@@ -57,6 +58,7 @@ nlohmann::json MetricsJson(const RunReport& r) {
         {"missed_neighbour_states", r.dds->missed_neighbour_states},
         {"unresponsive_events", r.dds->unresponsive_events},
         {"dropped_samples", r.dds->dropped_samples},
+        {"dropped_by_reason", runfiles::DropCountsToJson(r.dds->dropped_by_reason)},
         {"world_state_resends", r.dds->world_state_resends},
         {"safe_hold_robots", r.dds->safe_hold_robots},
         {"hung_agents_killed", r.dds->hung_agents_killed},

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/formation/metrics.hpp"
+#include "idl/files/sample_drops.hpp"
 #include "learner/learner_report.hpp"
 #include "orchestrator/provenance.hpp"
 
@@ -27,6 +28,7 @@ struct DdsFigures {
   /// safe hold at the end, and hung agents the orchestrator killed so they would be restarted.
   std::uint64_t unresponsive_events{0};
   std::uint64_t dropped_samples{0};  ///< refused as malformed or foreign (idl/provenance.hpp)
+  runfiles::DropCounts dropped_by_reason;  ///< the same by reason (idl/files/sample_drops.hpp)
   std::uint64_t world_state_resends{0};  ///< see idl/files/run_stats.hpp
   std::vector<int> safe_hold_robots;
   int hung_agents_killed{0};

@@ -319,6 +319,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   dds.missed_neighbour_states = stats.missed_neighbour_states;
   dds.unresponsive_events = stats.unresponsive_events;
   dds.dropped_samples = stats.dropped_samples;
+  dds.dropped_by_reason = stats.dropped_by_reason;
   dds.world_state_resends = stats.world_state_resends;
   dds.safe_hold_robots = stats.unresponsive_at_end;
   dds.hung_agents_killed = hung_killed;

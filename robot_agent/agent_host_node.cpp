@@ -16,6 +16,7 @@
 #include "core/formation/learning_setup.hpp"
 #include "idl/entities.hpp"
 #include "idl/provenance.hpp"
+#include "idl/run_shape.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/resend_clock.hpp"
 #include "idl/world_state_filter.hpp"
@@ -37,7 +38,7 @@ Clock::duration Seconds(double s) {
 // newest at once).
 struct PolicyEndpoints {
   PolicyEndpoints(const wire::Participant& participant, const wire::Subscriber& subscriber)
-      : topic(wire::PolicyTopic(participant)), reader(subscriber, topic, wire::PolicyQos()) {}
+      : topic(wire::PolicyTopic(participant)), reader(subscriber, topic, wire::PolicyReaderQos()) {}
   wire::Topic<swarm_wire_Policy> topic;
   wire::Reader<swarm_wire_Policy> reader;
 };
@@ -78,22 +79,27 @@ class AgentHost {
       : config_(config),
         options_(options),
         layout_(cf::BuildLayout(config.scenario)),
+        shape_(wire::MakeRunShape(config)),
         learned_(core::config::IsLearned(config.run.policy)),
         ep_(participant, learned_),
         control_(ep_.run_control, options.run_id, options.identities),
-        world_filter_(layout_, options.run_id, options.identities) {
+        world_filter_(shape_, options.run_id, options.identities) {
     std::set<std::uint32_t> models;
     for (int i = 0; i < options.robot_count; ++i) {
       const int id = options.first_robot + i;
-      robots_.push_back(std::make_unique<RobotLink>(config, layout_, participant, ep_.publisher,
-                                                    options.run_id, options.identities, id,
-                                                    options.rejoin, options.frozen));
+      robots_.push_back(std::make_unique<RobotLink>(config, layout_, shape_, participant,
+                                                    ep_.publisher, options.run_id,
+                                                    options.identities, id, options.rejoin,
+                                                    options.frozen));
       if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
         ep_.neighbour_waitset.AttachReader(reader);
       }
       if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
     }
-    if (ep_.policy) models_.emplace(ep_.policy->reader, options.run_id, std::move(models));
+    if (ep_.policy) {
+      models_.emplace(ep_.policy->reader, shape_, options.run_id, options.identities,
+                      std::move(models));
+    }
     const bool sync_model_wait = models_ && !options.frozen &&
                                  config.learning.mode == core::config::LearningMode::kSync;
     neighbour_timeout_ = std::chrono::milliseconds(config.runtime.neighbour_timeout_ms);
@@ -249,12 +255,15 @@ class AgentHost {
     }
   }
 
-  // The samples refused since the last report, which the next command carries (the world sums
-  // them into metrics.json).
-  std::uint32_t TakeDropped() {
-    const std::uint64_t dropped = world_filter_.Dropped() + control_.Refused();
-    const auto delta = static_cast<std::uint32_t>(dropped - dropped_reported_);
-    dropped_reported_ = dropped;
+  // The samples refused since the last report, by reason, which the next command carries (the
+  // world sums them into metrics.json).
+  runfiles::DropCounts TakeDropped() {
+    runfiles::DropCounts now = world_filter_.Drops();
+    now[runfiles::DropReason::kForeign] += control_.Refused();
+    if (models_) now += models_->Drops();
+    for (const auto& robot : robots_) now += robot->Drops();
+    const runfiles::DropCounts delta = now.Since(dropped_reported_);
+    dropped_reported_ = now;
     return delta;
   }
 
@@ -265,7 +274,7 @@ class AgentHost {
     const auto deadline =
         Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
     auto resend_at = Clock::now() + resend_clock_.Interval();
-    std::uint32_t dropped = TakeDropped();
+    runfiles::DropCounts dropped = TakeDropped();
     std::size_t waiting = robots_.size();
     for (;;) {
       for (const auto& robot : robots_) {
@@ -273,7 +282,7 @@ class AgentHost {
         // awake); a robot commands once.
         if (robot->Gather() && !robot->Commanded()) {
           robot->Command(snapshot, dropped);
-          dropped = 0;
+          dropped = {};
           --waiting;
         }
       }
@@ -283,7 +292,7 @@ class AgentHost {
         for (const auto& robot : robots_) {
           if (robot->Commanded()) continue;
           robot->Command(snapshot, dropped);
-          dropped = 0;
+          dropped = {};
         }
         return;
       }
@@ -333,6 +342,7 @@ class AgentHost {
   const core::config::RunConfig& config_;
   const AgentHostOptions& options_;
   const cf::ScenarioLayout layout_;
+  const wire::RunShape shape_;  ///< what every sample must fit (idl/run_shape.hpp)
   const bool learned_;
   HostEndpoints ep_;
   wire::RunControlWatch control_;
@@ -341,7 +351,7 @@ class AgentHost {
   std::optional<ModelInbox> models_;
   std::chrono::milliseconds neighbour_timeout_{0};
   Clock::duration first_tick_timeout_{0};
-  std::uint64_t dropped_reported_{0};
+  runfiles::DropCounts dropped_reported_;
   wire::ResendClock resend_clock_;
 };
 

@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
-#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -14,26 +13,34 @@ namespace swarm::robot_agent {
 
 namespace cf = core::formation;
 
-ModelInbox::ModelInbox(const wire::Reader<swarm_wire_Policy>& reader, std::uint64_t run_id,
+ModelInbox::ModelInbox(const wire::Reader<swarm_wire_Policy>& reader, const wire::RunShape& shape,
+                       std::uint64_t run_id, const std::filesystem::path& identities,
                        std::set<std::uint32_t> models)
-    : reader_(reader), run_id_(run_id), models_(std::move(models)) {}
+    : reader_(reader),
+      shape_(shape),
+      run_id_(run_id),
+      learner_(wire::IdentityFile(identities, std::string(wire::kPolicyRole))),
+      models_(std::move(models)) {}
 
 void ModelInbox::Take() {
   std::map<std::uint32_t, core::learning::QPolicySnapshot> taken;
   reader_.TakeAllWithInfo([&](const swarm_wire_Policy& m, const dds_sample_info_t& info) {
     if (m.run_id != run_id_ || !models_.contains(m.model_id)) return;
-    try {
-      core::learning::QPolicySnapshot s = wire::FromWire(m);
-      // Publication to arrival here, on one host's clock (the learner's write timestamp).
-      latency_ms_sum_ += static_cast<double>(dds_time() - info.source_timestamp) * 1e-6;
-      ++arrivals_;
-      auto it = taken.find(m.model_id);
-      if (it == taken.end() || s.version >= it->second.version) {
-        taken.insert_or_assign(m.model_id, std::move(s));
-      }
-    } catch (const std::invalid_argument& e) {
-      ++dropped_;
-      spdlog::warn("agent process: dropped a malformed model: {}", e.what());
+    wire::Checked<core::learning::QPolicySnapshot> s = wire::FromWire(m, shape_);
+    if (!s.ok()) {
+      drops_.Drop(s.rejection());
+      return;
+    }
+    if (!learner_.Accept(reader_.get(), info.publication_handle)) {
+      drops_.DropForeign(wire::kPolicyRole);
+      return;
+    }
+    // Publication to arrival here, on one host's clock (the learner's write timestamp).
+    latency_ms_sum_ += static_cast<double>(dds_time() - info.source_timestamp) * 1e-6;
+    ++arrivals_;
+    auto it = taken.find(m.model_id);
+    if (it == taken.end() || s.value().version >= it->second.version) {
+      taken.insert_or_assign(m.model_id, std::move(s.value()));
     }
   });
   for (auto& [model, snapshot] : taken) {
@@ -54,8 +61,8 @@ std::uint64_t ModelInbox::Arrival(std::uint32_t model) const {
 }
 
 void ModelInbox::Report() const {
-  spdlog::info("agent process: {} model samples received, {} malformed dropped", arrivals_,
-               dropped_);
+  spdlog::info("agent process: {} model samples received, {} dropped (malformed or foreign)",
+               arrivals_, drops_.Counts().Total());
   if (arrivals_ > 0) {
     spdlog::info("agent process: model broadcast latency {:.2f} ms mean over {} samples",
                  latency_ms_sum_ / static_cast<double>(arrivals_), arrivals_);
@@ -64,7 +71,8 @@ void ModelInbox::Report() const {
 
 LearningLink::LearningLink(const core::config::RunConfig& config,
                            const wire::Participant& participant,
-                           const wire::Publisher& experience_publisher, int robot_id,
+                           const wire::Publisher& experience_publisher,
+                           const std::filesystem::path& identities, int robot_id,
                            std::uint64_t run_id, bool rejoin, bool frozen, LearnedPolicy* policy)
     : config_(config),
       robot_id_(robot_id),
@@ -78,6 +86,9 @@ LearningLink::LearningLink(const core::config::RunConfig& config,
   if (!frozen) {
     experience_ = std::make_unique<wire::Writer<swarm_wire_Experience>>(
         experience_publisher, experience_topic_, wire::ExperienceQos());
+    wire::DeclareIdentity(
+        wire::IdentityFile(identities, wire::RobotRole("experience", robot_id)),
+        experience_->get());
   }
 }
 

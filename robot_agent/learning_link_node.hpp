@@ -10,6 +10,7 @@
 /// batches through an ExperienceOutbox; a write that would block is retried on later ticks.
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -19,6 +20,8 @@
 #include "core/learning/q_policy_snapshot.hpp"
 #include "idl/entities.hpp"
 #include "idl/learning_convert.hpp"
+#include "idl/provenance.hpp"
+#include "idl/run_shape.hpp"
 #include "robot_agent/experience_outbox.hpp"
 #include "robot_agent/learned_policy.hpp"
 #include "swarm.h"
@@ -26,10 +29,15 @@
 namespace swarm::robot_agent {
 
 /// The newest model of each model id the process's robots use, from the process's one policy
-/// reader (a shared model is deserialised once per process, not once per robot).
+/// reader (a shared model is deserialised once per process, not once per robot). A model that
+/// does not fit the run (FromWire, idl/run_shape.hpp) or does not come from the run's learner
+/// (the `policy` identity, idl/provenance.hpp) is dropped and counted by reason: nothing is
+/// installed from it, and its version never outranks the learner's.
 class ModelInbox {
  public:
-  ModelInbox(const wire::Reader<swarm_wire_Policy>& reader, std::uint64_t run_id,
+  /// `reader` and `shape` must outlive the inbox.
+  ModelInbox(const wire::Reader<swarm_wire_Policy>& reader, const wire::RunShape& shape,
+             std::uint64_t run_id, const std::filesystem::path& identities,
              std::set<std::uint32_t> models);
 
   /// Takes what arrived; keeps, per model, the newest version of the samples taken.
@@ -41,6 +49,9 @@ class ModelInbox {
   /// Arrival number of the model NewerThan returned last for `model` (0 if none).
   std::uint64_t Arrival(std::uint32_t model) const;
 
+  /// Model samples dropped so far, by reason.
+  const runfiles::DropCounts& Drops() const { return drops_.Counts(); }
+
   void Report() const;
 
  private:
@@ -49,11 +60,13 @@ class ModelInbox {
     std::uint64_t arrival{0};
   };
   const wire::Reader<swarm_wire_Policy>& reader_;
+  const wire::RunShape& shape_;
   std::uint64_t run_id_;
+  wire::TrustedWriter learner_;
   std::set<std::uint32_t> models_;
   std::map<std::uint32_t, Held> newest_;
   std::uint64_t arrivals_{0};
-  std::uint64_t dropped_{0};
+  wire::SampleDrops drops_{"agent process", "policy"};
   double latency_ms_sum_{0.0};
 };
 
@@ -62,9 +75,11 @@ class ModelInbox {
 class LearningLink {
  public:
   /// `experience_publisher`: the default-partition publisher of the robot's process; no
-  /// experience writer when frozen (swarm eval).
+  /// experience writer when frozen (swarm eval). Declares the experience writer's identity
+  /// (`experience_<robot_id>`, idl/provenance.hpp) before anything is written.
   LearningLink(const core::config::RunConfig& config, const wire::Participant& participant,
-               const wire::Publisher& experience_publisher, int robot_id, std::uint64_t run_id,
+               const wire::Publisher& experience_publisher,
+               const std::filesystem::path& identities, int robot_id, std::uint64_t run_id,
                bool rejoin, bool frozen, LearnedPolicy* policy);
 
   std::uint32_t Model() const { return model_; }

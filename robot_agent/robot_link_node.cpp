@@ -34,20 +34,27 @@ std::vector<int> OutNeighbours(const cf::ScenarioLayout& layout, int robot_id) {
 }  // namespace
 
 RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
-                     const wire::Participant& participant, const wire::Publisher& publisher,
-                     std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
-                     bool rejoin, bool frozen)
-    : run_id_(run_id),
+                     const wire::RunShape& shape, const wire::Participant& participant,
+                     const wire::Publisher& publisher, std::uint64_t run_id,
+                     const std::filesystem::path& identities, int robot_id, bool rejoin,
+                     bool frozen)
+    : shape_(shape),
+      run_id_(run_id),
       agent_(config.scenario, robot_id, MakePolicy(config.run.policy, config, frozen),
              config.run.seed),
       out_neighbours_(OutNeighbours(layout, robot_id)),
       agent_state_topic_(wire::AgentStateTopic(participant)),
       command_topic_(wire::CommandTopic(participant)),
       own_publisher_(participant, Partitions({robot_id})),
-      command_(own_publisher_, command_topic_, wire::CommandQos()) {
+      command_(own_publisher_, command_topic_, wire::CommandQos()),
+      neighbour_writers_(identities, "agent_state", shape.robots),
+      neighbour_drops_("agent " + std::to_string(robot_id), "agent_state") {
   if (!out_neighbours_.empty()) {
     agent_state_out_ = std::make_unique<wire::Writer<swarm_wire_AgentState>>(
         own_publisher_, agent_state_topic_, wire::AgentStateQos());
+    wire::DeclareIdentity(
+        wire::IdentityFile(identities, wire::RobotRole("agent_state", robot_id)),
+        agent_state_out_->get());
   }
   const std::vector<int>& in_neighbours = agent_.InNeighbours();
   if (!in_neighbours.empty()) {
@@ -57,12 +64,13 @@ RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLa
         *neighbour_subscriber_, agent_state_topic_, wire::AgentStateQos());
   }
   if (LearnedPolicy* learned = agent_.Learned()) {
-    learning_.emplace(config, participant, publisher, robot_id, run_id, rejoin, frozen, learned);
+    learning_.emplace(config, participant, publisher, identities, robot_id, run_id, rejoin, frozen,
+                      learned);
   }
   spdlog::info("agent {}: in-neighbours {}, out-neighbours {}{}{}", robot_id,
                in_neighbours.size(), out_neighbours_.size(), rejoin ? ", rejoining" : "",
                learning_ ? ", learned policy" : "");
-  wire::DeclareIdentity(wire::IdentityFile(identities, "command_" + std::to_string(robot_id)),
+  wire::DeclareIdentity(wire::IdentityFile(identities, wire::RobotRole("command", robot_id)),
                         command_.get());
 }
 
@@ -114,13 +122,25 @@ void RobotLink::Answer(const cf::WorldSnapshot& snapshot) {
 
 bool RobotLink::Gather() {
   if (agent_state_in_) {
-    agent_state_in_->TakeAll([&](const swarm_wire_AgentState& m) {
+    agent_state_in_->TakeAllWithInfo([&](const swarm_wire_AgentState& m,
+                                         const dds_sample_info_t& info) {
+      if (m.run_id != run_id_) return;
+      wire::Checked<cf::AgentState> state = wire::FromWire(m, shape_);
+      if (!state.ok()) {
+        neighbour_drops_.Drop(state.rejection());
+        return;
+      }
+      if (!neighbour_writers_.Accept(agent_state_in_->get(), m.robot_id,
+                                     info.publication_handle)) {
+        neighbour_drops_.DropForeign(wire::RobotRole("agent_state", static_cast<int>(m.robot_id)));
+        return;
+      }
       // States of earlier ticks are late leftovers of a timed-out tick: drop them.
-      if (m.run_id != run_id_ || m.episode != episode_ || m.tick != tick_) return;
+      if (m.episode != episode_ || m.tick != tick_) return;
       for (std::size_t i = 0; i < awaited_.size(); ++i) {
         if (static_cast<std::uint32_t>(awaited_[i]) == m.robot_id && !have_[i]) {
           have_[i] = true;
-          neighbours_.push_back(wire::FromWire(m));
+          neighbours_.push_back(state.value());
         }
       }
     });
@@ -128,12 +148,12 @@ bool RobotLink::Gather() {
   return neighbours_.size() == awaited_.size();
 }
 
-void RobotLink::Command(const cf::WorldSnapshot& snapshot, std::uint32_t dropped_samples) {
+void RobotLink::Command(const cf::WorldSnapshot& snapshot, const runfiles::DropCounts& dropped) {
   cf::Command command = agent_.Act(snapshot, neighbours_);
-  command.dropped_samples = dropped_samples;
   sent_command_ = wire::ToWire(command, run_id_, snapshot.episode);
+  wire::SetDrops(dropped, &*sent_command_);
   command_.Write(*sent_command_);
-  sent_command_->dropped_samples = 0;
+  wire::SetDrops({}, &*sent_command_);
   ++commands_;
   if (learning_) learning_->Collect(snapshot.episode, /*episode_over=*/false);
 }

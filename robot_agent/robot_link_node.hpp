@@ -31,6 +31,8 @@
 #include "core/formation/layout.hpp"
 #include "core/formation/types.hpp"
 #include "idl/entities.hpp"
+#include "idl/provenance.hpp"
+#include "idl/run_shape.hpp"
 #include "robot_agent/learning_link_node.hpp"
 #include "robot_agent/robot_agent.hpp"
 #include "swarm.h"
@@ -41,12 +43,13 @@ class RobotLink {
  public:
   /// Builds the robot's agent and policy (seeded from the run seed and the robot id, as in
   /// process) and its endpoints on `participant`; `publisher` is the process's default-partition
-  /// publisher (experience). Declares the command writer's identity. Throws on DDS errors and on
-  /// a policy that cannot be made.
+  /// publisher (experience). Declares its writers' identities (command, agent_state,
+  /// experience: idl/provenance.hpp). `shape` (the process's, idl/run_shape.hpp) must outlive
+  /// the link. Throws on DDS errors and on a policy that cannot be made.
   RobotLink(const core::config::RunConfig& config, const core::formation::ScenarioLayout& layout,
-            const wire::Participant& participant, const wire::Publisher& publisher,
-            std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
-            bool rejoin, bool frozen);
+            const wire::RunShape& shape, const wire::Participant& participant,
+            const wire::Publisher& publisher, std::uint64_t run_id,
+            const std::filesystem::path& identities, int robot_id, bool rejoin, bool frozen);
 
   int RobotId() const { return agent_.RobotId(); }
   RobotAgent& Agent() { return agent_; }
@@ -64,11 +67,14 @@ class RobotLink {
   /// neighbour the world flags held is not answering: nobody waits for its state).
   void Answer(const core::formation::WorldSnapshot& snapshot);
   /// Takes the in-neighbours' states of the tick that arrived. True once all awaited are in.
+  /// A state that does not fit the run, or that robot j's own writer did not write
+  /// (`agent_state_<j>`), is dropped and counted (Drops()).
   bool Gather();
   /// command(k) for the snapshot given to Answer, from what was gathered (missing neighbours are
-  /// left out of Eq. 13), written; `dropped_samples` as the command reports it. Then collects
-  /// the learned policy's experience.
-  void Command(const core::formation::WorldSnapshot& snapshot, std::uint32_t dropped_samples);
+  /// left out of Eq. 13), written; it reports `dropped` (the process's refused samples since its
+  /// last command, by reason). Then collects the learned policy's experience.
+  void Command(const core::formation::WorldSnapshot& snapshot,
+               const runfiles::DropCounts& dropped);
   bool Commanded() const { return sent_command_.has_value(); }
   /// Writes this robot's newest answers again (the resend rule of world_node.hpp).
   void Resend();
@@ -76,9 +82,13 @@ class RobotLink {
   /// The final snapshot of an episode closes its last transition (once per episode).
   void EndEpisode(const core::formation::WorldSnapshot& final_snapshot);
 
+  /// Neighbour states dropped so far, by reason.
+  const runfiles::DropCounts& Drops() const { return neighbour_drops_.Counts(); }
+
   void Report() const;
 
  private:
+  const wire::RunShape& shape_;
   std::uint64_t run_id_;
   RobotAgent agent_;
   std::vector<int> out_neighbours_;
@@ -89,6 +99,8 @@ class RobotLink {
   std::unique_ptr<wire::Writer<swarm_wire_AgentState>> agent_state_out_;
   std::unique_ptr<wire::Subscriber> neighbour_subscriber_;
   std::unique_ptr<wire::Reader<swarm_wire_AgentState>> agent_state_in_;
+  wire::TrustedRobotWriters neighbour_writers_;
+  wire::SampleDrops neighbour_drops_;
   std::optional<LearningLink> learning_;
 
   // The tick being answered.

@@ -15,6 +15,7 @@
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/resend_clock.hpp"
+#include "idl/run_shape.hpp"
 #include "idl/files/run_stats.hpp"
 #include "core/math/log_histogram.hpp"
 #include "world_sim/result_files.hpp"
@@ -61,12 +62,12 @@ struct WorldEndpoints {
 // Commands of the tick in progress, plus the readiness announcements and run control.
 class Inbox {
  public:
-  Inbox(int robots, std::uint64_t run_id, const std::filesystem::path& identities)
-      : run_id_(run_id), ready_(robots, false), pending_(robots) {
-    for (int i = 0; i < robots; ++i) {
-      owners_.emplace_back(wire::IdentityFile(identities, "command_" + std::to_string(i)));
-    }
-  }
+  Inbox(wire::RunShape shape, std::uint64_t run_id, const std::filesystem::path& identities)
+      : shape_(std::move(shape)),
+        run_id_(run_id),
+        ready_(shape_.robots, false),
+        pending_(shape_.robots),
+        owners_(identities, "command", shape_.robots) {}
 
   void Expect(int episode, int tick) {
     episode_ = episode;
@@ -76,17 +77,21 @@ class Inbox {
     received_ = 0;
   }
 
-  // Takes the commands that arrived: robot i's from agent i's writer only (idl/provenance.hpp).
+  // Takes the commands that arrived: well formed (idl/run_shape.hpp), robot i's from agent i's
+  // writer only (idl/provenance.hpp).
   void Drain(const WorldEndpoints& ep) {
     ep.commands.TakeAllWithInfo([&](const swarm_wire_Command& m, const dds_sample_info_t& info) {
       if (m.run_id != run_id_) return;
-      if (m.robot_id >= ready_.size() || !std::isfinite(m.speed) ||
-          !std::isfinite(m.heading_change)) {
-        ++dropped_;  // malformed
+      wire::Checked<cf::Command> command = wire::FromWire(m, shape_);
+      if (!command.ok()) {
+        drops_.Drop(command.rejection());
         return;
       }
-      if (!owners_[m.robot_id].Accept(ep.commands.get(), info.publication_handle)) return;
-      dropped_by_agents_ += m.dropped_samples;
+      if (!owners_.Accept(ep.commands.get(), m.robot_id, info.publication_handle)) {
+        drops_.DropForeign(wire::RobotRole("command", static_cast<int>(m.robot_id)));
+        return;
+      }
+      dropped_by_agents_ += wire::DropsOf(m);
       // Any sample of a robot shows its agent is alive (liveness in world_node.hpp).
       if (m.robot_id < heard_.size()) heard_[m.robot_id] = true;
       if (m.tick < 0) {
@@ -95,16 +100,16 @@ class Inbox {
       }
       // Anything not for the current tick is late (its tick already timed out): drop it.
       if (m.episode != episode_ || m.tick != tick_ || pending_[m.robot_id]) return;
-      pending_[m.robot_id] = wire::FromWire(m);
+      pending_[m.robot_id] = std::move(command.value());
       ++received_;
     });
   }
 
-  /// Samples refused here (malformed, foreign) and reported refused by the agents.
-  std::uint64_t Dropped() const {
-    std::uint64_t refused = 0;
-    for (const wire::TrustedWriter& o : owners_) refused += o.Refused();
-    return dropped_ + refused + dropped_by_agents_;
+  /// Samples refused here (malformed, foreign) and reported refused by the agents, by reason.
+  runfiles::DropCounts Drops() const {
+    runfiles::DropCounts drops = drops_.Counts();
+    drops += dropped_by_agents_;
+    return drops;
   }
 
   bool AllReady() const { return NotReady().empty(); }
@@ -138,13 +143,14 @@ class Inbox {
   }
 
  private:
+  wire::RunShape shape_;
   std::uint64_t run_id_;
   std::vector<bool> ready_;
   std::vector<std::optional<cf::Command>> pending_;
   std::vector<bool> heard_;
-  std::vector<wire::TrustedWriter> owners_;  ///< robot i's commands: agent i's writer only
-  std::uint64_t dropped_{0};
-  std::uint64_t dropped_by_agents_{0};
+  wire::TrustedRobotWriters owners_;  ///< robot i's commands: agent i's writer only
+  wire::SampleDrops drops_{"world", "command"};
+  runfiles::DropCounts dropped_by_agents_;
   int episode_{-1};
   int tick_{-1};
   int received_{0};
@@ -232,7 +238,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   WorldEndpoints ep(options.domain_id, robots);
   wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
                         ep.world_state.get());
-  Inbox inbox(robots, options.run_id, options.identities);
+  Inbox inbox(wire::MakeRunShape(config), options.run_id, options.identities);
   wire::RunControlWatch control(ep.run_control, options.run_id, options.identities);
   spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options.domain_id,
                options.run_id, robots);
@@ -278,7 +284,7 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
   std::vector<bool> live(static_cast<std::size_t>(robots), true);
   wire::WorldStateMessage msg;
   const double loop_seconds_before = stats.loop_seconds;
-  const std::uint64_t dropped_before = stats.dropped_samples;
+  const runfiles::DropCounts dropped_before = stats.dropped_by_reason;
   std::int64_t ticks = 0;
   const auto loop_start = Clock::now();
   // The whole-run counters as of now (this world start added to what earlier ones left).
@@ -286,7 +292,10 @@ int RunWorldNode(const core::config::RunConfig& config, const WorldNodeOptions& 
     stats.loop_seconds =
         loop_seconds_before + std::chrono::duration<double>(Clock::now() - loop_start).count();
     stats.latency_histogram_us = latency_us.Counts();
-    stats.dropped_samples = dropped_before + inbox.Dropped() + control.Refused();
+    stats.dropped_by_reason = dropped_before;
+    stats.dropped_by_reason += inbox.Drops();
+    stats.dropped_by_reason[runfiles::DropReason::kForeign] += control.Refused();
+    stats.dropped_samples = stats.dropped_by_reason.Total();
   };
   auto next_tick = loop_start;
   wire::ResendClock resend_clock;

@@ -30,7 +30,10 @@ Transition NStepAccumulator::Front() const {
 
 void NStepAccumulator::Push(const Transition& t, std::vector<Transition>* out) {
   if (t.steps != 1) throw std::invalid_argument("NStepAccumulator::Push: needs one-step input");
-  if (!window_.empty() && (window_.back().terminal || window_.back().next_obs != t.obs)) {
+  // Sizes first: Eigen's != on vectors of different sizes is undefined behaviour with NDEBUG.
+  if (!window_.empty() &&
+      (window_.back().terminal || window_.back().next_obs.size() != t.obs.size() ||
+       window_.back().next_obs != t.obs)) {
     Flush(out);
   }
   window_.push_back(t);

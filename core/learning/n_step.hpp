@@ -20,8 +20,9 @@ class NStepAccumulator {
 
   /// Adds the next one-step transition of the stream (steps must be 1, std::invalid_argument
   /// otherwise) and appends to *out every n-step transition whose window is now complete. A
-  /// transition whose obs is not the previous one's next_obs starts a new stream (the earlier
-  /// windows are flushed first): a gap in the experience never joins unrelated steps.
+  /// transition whose obs is not the previous one's next_obs (other values or another size)
+  /// starts a new stream (the earlier windows are flushed first): a gap in the experience never
+  /// joins unrelated steps.
   void Push(const Transition& t, std::vector<Transition>* out);
 
   /// Ends the stream (episode end): appends the remaining, shorter windows.

@@ -31,21 +31,28 @@ void QActor::Install(const QPolicySnapshot& snapshot) {
     throw std::invalid_argument(
         "QActor::Install: the exploration rule needs per-action posteriors; the model has none");
   }
-  network_.emplace(snapshot.network, snapshot.num_actions, snapshot.support);
-  posteriors_.clear();
+  // Everything that can throw is built aside first; the model is replaced only once all of it
+  // succeeded (strong guarantee: a failed Install leaves the old model acting).
+  DistributionalQNetwork network(snapshot.network, snapshot.num_actions, snapshot.support);
+  std::vector<math::BayesLinReg> posteriors;
+  posteriors.reserve(snapshot.posteriors.size());
   for (const math::BayesLinRegState& state : snapshot.posteriors) {
-    posteriors_.emplace_back(snapshot.prior);
-    posteriors_.back().SetState(state);
+    posteriors.emplace_back(snapshot.prior);
+    posteriors.back().SetState(state);
   }
+  const auto actions = static_cast<Eigen::Index>(snapshot.num_actions);
+  ActDiagnostics last;
+  last.value = Eigen::VectorXd::Zero(actions);
+  last.zeta2 = Eigen::VectorXd::Zero(actions);
+  last.sigma2 = Eigen::VectorXd::Zero(actions);
+  network_.emplace(std::move(network));
+  posteriors_ = std::move(posteriors);
+  last_ = std::move(last);
   version_ = snapshot.version;
   model_transitions_ = snapshot.transitions;
   discount_ = snapshot.discount;
   decisions_since_install_ = 0;
   local_updates_ = 0;
-  const auto actions = static_cast<Eigen::Index>(snapshot.num_actions);
-  last_.value = Eigen::VectorXd::Zero(actions);
-  last_.zeta2 = Eigen::VectorXd::Zero(actions);
-  last_.sigma2 = Eigen::VectorXd::Zero(actions);
   // A new model invalidates the Thompson draw; it is made at the next decision.
   thompson_w_.resize(0, 0);
 }

@@ -54,7 +54,9 @@ class QActor {
   explicit QActor(const MdpExploration& exploration);
 
   /// Replaces the model. Throws std::invalid_argument if the snapshot is inconsistent, its
-  /// observation size differs from an earlier one, or the rule needs posteriors it lacks.
+  /// observation size differs from an earlier one, the rule needs posteriors it lacks, or a
+  /// posterior state is invalid (BayesLinReg::SetState). Strong guarantee: when it throws, the
+  /// model installed before (if any) stays installed, unchanged.
   void Install(const QPolicySnapshot& snapshot);
 
   bool HasModel() const { return network_.has_value(); }

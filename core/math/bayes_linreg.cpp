@@ -124,9 +124,12 @@ void BayesLinReg::Refit(const Eigen::Ref<const Eigen::MatrixXd>& phi,
     throw std::invalid_argument("BayesLinReg::Refit: non-finite phi or y");
   }
   // Lambda = lambda I + Phi Phi' (lower triangle via a symmetric rank-k update), then an
-  // in-place Cholesky factorisation of that triangle.
-  chol_.setZero();
-  chol_.diagonal().setConstant(config_.lambda_prior);
+  // in-place Cholesky factorisation of that triangle, all in refit_chol_: the posterior changes
+  // only once the factor is known to be good (strong guarantee), by a swap that keeps both
+  // buffers allocated.
+  Eigen::MatrixXd& chol = refit_chol_;
+  chol.setZero(d, d);
+  chol.diagonal().setConstant(config_.lambda_prior);
   // The rank-n update runs in column chunks whose packed GEMM blocks (d x chunk doubles, <= 64 KB)
   // fit Eigen's stack buffer. One big product heap-allocates blocks of d x n, and glibc returns
   // them to the OS on free, so every Refit paid fresh page faults: measured 0.7 ms instead of
@@ -134,13 +137,17 @@ void BayesLinReg::Refit(const Eigen::Ref<const Eigen::MatrixXd>& phi,
   const Eigen::Index chunk = std::max<Eigen::Index>(8, 8192 / d);
   for (Eigen::Index start = 0; start < phi.cols(); start += chunk) {
     const Eigen::Index len = std::min(chunk, phi.cols() - start);
-    chol_.selfadjointView<Eigen::Lower>().rankUpdate(phi.middleCols(start, len));
+    chol.selfadjointView<Eigen::Lower>().rankUpdate(phi.middleCols(start, len));
   }
-  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(chol_);
-  if (llt.info() != Eigen::Success) {
-    throw std::invalid_argument("BayesLinReg::Refit: precision is not positive definite");
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(chol);
+  // Finite phi can still overflow Phi Phi' to infinity, which LLT does not report (inf - inf is
+  // NaN, and NaN <= 0 is false): the factor's finiteness is checked as well (the strictly upper
+  // triangle is still the zeros of setZero: rankUpdate and LLT touch only the lower one).
+  if (llt.info() != Eigen::Success || !chol.allFinite()) {
+    throw std::invalid_argument(
+        "BayesLinReg::Refit: precision is not positive definite (or overflows)");
   }
-  chol_.triangularView<Eigen::StrictlyUpper>().setZero();
+  chol_.swap(chol);
   phi_y_.noalias() = phi * y;
   yy_ = y.squaredNorm();
   count_ = static_cast<std::int64_t>(y.size());

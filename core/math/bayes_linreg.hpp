@@ -87,7 +87,9 @@ class BayesLinReg {
   /// Replaces the posterior by the one computed from scratch from all n observations (prior +
   /// data), e.g. after a network retrain changed every feature. phi: d x n, one observation per
   /// COLUMN (the layout of Mlp feature batches); y: n x 1. n = 0 gives the prior. O(n d^2 + d^3).
-  /// Throws std::invalid_argument on a size mismatch or non-finite input.
+  /// Throws std::invalid_argument on a size mismatch, non-finite input or a precision that is
+  /// not positive definite in floating point (e.g. Phi Phi' overflows); then the posterior is
+  /// unchanged (strong guarantee).
   void Refit(const Eigen::Ref<const Eigen::MatrixXd>& phi,
              const Eigen::Ref<const Eigen::VectorXd>& y);
 
@@ -165,6 +167,7 @@ class BayesLinReg {
   Eigen::VectorXd phi_y_;    // r = Phi y, d x 1
   Eigen::VectorXd mu_;       // cached posterior mean, d x 1
   Eigen::VectorXd scratch_;  // rank-one update workspace, d x 1
+  Eigen::MatrixXd refit_chol_;  // Refit's factor under construction, d x d (swapped into chol_)
   double yy_{0.0};
   std::int64_t count_{0};
   double a_{0.0};

@@ -71,6 +71,7 @@ void WriteWorldRunStats(const WorldRunStats& s, const std::filesystem::path& pat
       {"world_starts", s.world_starts},
       {"unresponsive_events", s.unresponsive_events},
       {"dropped_samples", s.dropped_samples},
+      {"dropped_by_reason", DropCountsToJson(s.dropped_by_reason)},
       {"world_state_resends", s.world_state_resends},
       {"unresponsive_at_end", s.unresponsive_at_end},
   };
@@ -109,6 +110,9 @@ WorldRunStats ReadWorldRunStats(const std::filesystem::path& path) {
     s.world_starts = j.at("world_starts").get<std::uint32_t>();
     s.unresponsive_events = j.at("unresponsive_events").get<std::uint64_t>();
     s.dropped_samples = j.at("dropped_samples").get<std::uint64_t>();
+    if (j.contains("dropped_by_reason")) {
+      s.dropped_by_reason = DropCountsFromJson(j.at("dropped_by_reason"));
+    }
     s.world_state_resends = j.at("world_state_resends").get<std::uint64_t>();
     s.unresponsive_at_end = j.at("unresponsive_at_end").get<std::vector<int>>();
     return s;

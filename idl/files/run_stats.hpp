@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/formation/metrics.hpp"
+#include "idl/files/sample_drops.hpp"
 
 namespace swarm::runfiles {
 
@@ -43,6 +44,7 @@ struct WorldRunStats {
   /// Samples refused as malformed or as from a writer not entitled to them (idl/provenance.hpp),
   /// by the world and, as their commands report, by the agents.
   std::uint64_t dropped_samples{0};
+  runfiles::DropCounts dropped_by_reason;  ///< the same by reason (sample_drops.hpp)
   /// world_state samples written again because a live agent had not answered within
   /// kResendAfter (world_node.hpp: a lost sample Cyclone was not repairing).
   std::uint64_t world_state_resends{0};

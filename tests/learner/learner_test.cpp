@@ -92,6 +92,28 @@ TEST(LearnerTest, ProcessesEpisodesInOrderOnlyWhenEveryRobotIsComplete) {
   EXPECT_THROW(learner.Receive(Batch(c, 7, 2, 0, true, 1)), std::invalid_argument);
 }
 
+// Receive checks a batch before it queues it (issue 21): the ReplayBuffer::Add that used to
+// throw at the episode's processing, outside the code that drops and counts, is never reached
+// with a bad transition, and the learner is unchanged by the refused batch.
+TEST(LearnerTest, ReceiveRefusesABadBatchBeforeQueueingIt) {
+  const core::config::RunConfig c = SmallRun();
+  Learner learner(c);
+  cf::ExperienceBatch short_obs = Batch(c, 0, 0, 0, true, 3);
+  short_obs.transitions[1].obs = Eigen::VectorXf::Zero(3);
+  EXPECT_THROW(learner.Receive(short_obs), std::invalid_argument);
+  cf::ExperienceBatch bad_action = Batch(c, 0, 0, 0, true, 3);
+  bad_action.transitions[2].action = 999;
+  EXPECT_THROW(learner.Receive(bad_action), std::invalid_argument);
+  EXPECT_THROW(learner.Receive(Batch(c, 7, 0, 0, true, 3)), std::invalid_argument);
+  // The good batches of episode 0 still complete it, as if nothing else had come.
+  bool published = false;
+  learner.Receive(Batch(c, 0, 0, 0, true, 3));
+  learner.Receive(Batch(c, 1, 0, 0, true, 3));
+  EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 1);
+  EXPECT_EQ(learner.Stats().transitions, 6);
+  EXPECT_EQ(learner.Stats().incomplete_episodes, 0);
+}
+
 TEST(LearnerTest, ARestartedAgentsStreamCompletesTheEpisode) {
   const core::config::RunConfig c = SmallRun();
   Learner learner(c);

@@ -57,6 +57,40 @@ TEST(QActorTest, LastZeta2IsTheRulesOwnOrComputedOnDemand) {
   EXPECT_TRUE(std::isnan(dqn.LastZeta2(0)));
 }
 
+// Install's strong guarantee (issue 21): a model whose posterior state is invalid (a zero
+// Cholesky diagonal, which only SetState rejects) or that lacks the posteriors the rule needs is
+// refused, and the model installed before keeps acting exactly as before.
+TEST(QActorTest, AFailedInstallLeavesTheOldModelInPlace) {
+  QLearnerConfig c;
+  c.network.hidden_sizes = {8, 8};
+  c.network.support = {11, -1.0, 1.0};
+  math::Rng init(4);
+  QLearner learner(2, 3, c, init);
+  const QPolicySnapshot good = learner.Latest();
+  QActor actor(MdpInformationDirected{});
+  actor.Install(good);
+  const Eigen::Vector2f x(0.3f, -0.2f);
+  math::Rng rng_a(9);
+  const int before = actor.Act(x, rng_a);
+  const ActDiagnostics decision = actor.LastDecision();
+
+  QPolicySnapshot zero_diagonal = good;
+  zero_diagonal.version = 5;
+  zero_diagonal.network.values[0] += 1.0f;  // another network: it must not be installed
+  zero_diagonal.posteriors[2].precision_cholesky(1, 1) = 0.0;
+  EXPECT_THROW(actor.Install(zero_diagonal), std::invalid_argument);
+  QPolicySnapshot bare = zero_diagonal;
+  bare.posteriors.clear();
+  EXPECT_THROW(actor.Install(bare), std::invalid_argument);
+
+  EXPECT_EQ(actor.Version(), good.version);
+  ASSERT_EQ(actor.Posteriors().size(), 3u);
+  math::Rng rng_b(9);
+  EXPECT_EQ(actor.Act(x, rng_b), before);
+  EXPECT_EQ(actor.LastDecision().value, decision.value);
+  EXPECT_EQ(actor.LastDecision().zeta2, decision.zeta2);
+}
+
 // n = 3, gamma = 0.5 on a hand-worked stream: an episode of four steps ending in a terminal one,
 // then one truncated after two. The actor holds the learner's version 0 (prior posteriors) and
 // absorbs the n-step transitions by rank-one updates; the learner stores the same ones and

@@ -92,5 +92,19 @@ TEST(NStepTest, FlushEndsATruncatedStreamAndGapsStartNewOnes) {
   EXPECT_THROW(NStepAccumulator(0, 0.9), std::invalid_argument);
 }
 
+// Observations of another size are a gap too, told by their sizes before any value is compared
+// (Eigen's != on different sizes is undefined behaviour with NDEBUG; issue 21).
+TEST(NStepTest, AnObservationOfAnotherSizeStartsANewStream) {
+  NStepAccumulator acc(3, 0.9);
+  std::vector<Transition> out;
+  acc.Push(Step(0, 1.0), &out);
+  Transition longer = Step(1, 1.0);
+  longer.obs = Eigen::VectorXf::Constant(5, 1.0f);
+  acc.Push(longer, &out);
+  ASSERT_EQ(out.size(), 1u);  // the first stream was flushed: one window of one step
+  EXPECT_EQ(out[0].steps, 1);
+  EXPECT_EQ(out[0].obs.size(), 2);
+}
+
 }  // namespace
 }  // namespace swarm::core::learning

@@ -309,5 +309,27 @@ TEST(BayesLinReg, RejectsBadInput) {
   EXPECT_THROW(small_a.NoiseVariance(), std::logic_error);
 }
 
+// Refit's strong guarantee (issue 21): Phi Phi' that overflows to infinity (finite phi of 1e200)
+// is refused, and the posterior fitted before stays exactly as it was.
+TEST(BayesLinReg, AFailedRefitLeavesThePosteriorUnchanged) {
+  BayesLinReg m(BayesLinRegConfig{3, 0.25, 6.0, 6.0});
+  const Eigen::MatrixXd phi = (Eigen::MatrixXd(3, 4) << 1, 0, 2, 1, 0, 1, 1, -1, 3, 1, 0, 2)
+                                  .finished();
+  m.Refit(phi, Eigen::Vector4d(0.5, -1.0, 2.0, 0.25));
+  const BayesLinRegState before = m.State();
+  const Eigen::VectorXd mean = m.Mean();
+  const double b = m.B();
+  EXPECT_THROW(m.Refit(Eigen::MatrixXd::Constant(3, 2, 1e200), Eigen::Vector2d(1.0, 1.0)),
+               std::invalid_argument);
+  EXPECT_EQ(m.PrecisionCholesky(), before.precision_cholesky);
+  EXPECT_EQ(m.State().phi_y, before.phi_y);
+  EXPECT_EQ(m.Count(), before.count);
+  EXPECT_EQ(m.Mean(), mean);
+  EXPECT_EQ(m.B(), b);
+  // And the next good Refit still works from there.
+  m.Refit(phi, Eigen::Vector4d(0.5, -1.0, 2.0, 0.25));
+  EXPECT_EQ(m.PrecisionCholesky(), before.precision_cholesky);
+}
+
 }  // namespace
 }  // namespace swarm::core::math

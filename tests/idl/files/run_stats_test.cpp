@@ -30,6 +30,9 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   s.unresponsive_at_end = {1, 3};
   s.peak_command_writers = 64;
   s.mode = "realtime";
+  s.dropped_by_reason[DropReason::kNonFinite] = 3;
+  s.dropped_by_reason[DropReason::kForeign] = 5;
+  s.dropped_samples = 8;
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("bnl_run_stats_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -52,6 +55,8 @@ TEST(RunStats, JsonRoundTripKeepsEveryFieldAndInfinity) {
   EXPECT_EQ(r.unresponsive_at_end, (std::vector<int>{1, 3}));
   EXPECT_EQ(r.peak_command_writers, 64u);
   EXPECT_EQ(r.mode, "realtime");
+  EXPECT_EQ(r.dropped_samples, 8u);
+  EXPECT_EQ(r.dropped_by_reason, s.dropped_by_reason);
   EXPECT_THROW(ReadWorldRunStats(path.string() + ".missing"), std::runtime_error);
   std::filesystem::remove_all(dir);
 }
