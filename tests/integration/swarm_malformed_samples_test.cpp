@@ -45,7 +45,7 @@ using std::chrono::seconds;
 const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
-constexpr int kEpisodes = 4;
+constexpr int kEpisodes = 20;
 constexpr int kAgentProcesses = 4;  // formation_opposite: 4 robots, one per process
 
 // formation_opposite with the small, fast learner of swarm_learning_test.cpp, on the host's
@@ -56,10 +56,13 @@ std::string LearningConfig(const std::string& dir) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, from.size(), "policy: bnl-ids");
+  const std::string runtime = "\nruntime:\n";
+  const std::size_t runtime_at = text.find(runtime);
+  EXPECT_NE(runtime_at, std::string::npos);
+  text.insert(runtime_at + runtime.size(), "  network_isolation: off\n");
   text += "learning:\n  hidden_sizes: [32, 32]\n  batch_size: 32\n  learning_starts: 50\n"
           "  replay_capacity: 5000\n  refit_samples: 2000\n  publish_every_episodes: 1\n"
-          "  checkpoint_every_episodes: 2\n  sync_timeout_s: 60\n"
-          "runtime:\n  network_isolation: off\n";
+          "  checkpoint_every_episodes: 2\n  sync_timeout_s: 60\n";
   const std::string path = dir + "/learn.yaml";
   std::ofstream(path) << text;
   return path;
@@ -93,6 +96,12 @@ class Insider {
   bool Matched() const {
     return experience_.Matched() >= 1 && policy_.Matched() >= kAgentProcesses &&
            robot0_state_.Matched() >= 3 && robot1_state_.Matched() >= 3;
+  }
+  std::string MatchReport() const {
+    return "experience readers " + std::to_string(experience_.Matched()) + "/1, policy readers " +
+           std::to_string(policy_.Matched()) + "/" + std::to_string(kAgentProcesses) +
+           ", agent_state readers " + std::to_string(robot0_state_.Matched()) + "/3 and " +
+           std::to_string(robot1_state_.Matched()) + "/3";
   }
 
   // The newest tick sample of the run's world (episode, tick), or {-1, -1}.
@@ -204,17 +213,20 @@ TEST(SwarmMalformedSamples, EachKindIsDroppedAndCountedAndTheRunIsUnchanged) {
   ASSERT_GE(ids.domain, 0) << "no world log";
   Insider insider(ids.domain, ids.run_id, config);
   while (!insider.Matched()) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the insider never matched";
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline)
+        << "the insider never matched: " << insider.MatchReport() << "\n"
+        << ReadFile(out + "/logs/world.log");
     std::this_thread::sleep_for(milliseconds(10));
   }
-  // Mid-run: episode 1 at tick 5 or later (episode 0 gives the learner something to hold).
+  // Mid-episode (tick 2 or later), early enough that every agent commands again after it (the
+  // commands carry the agents' drop counts to the world).
   std::pair<int, int> tick = insider.Tick();
-  while (tick.first < 1 || tick.second < 5) {
-    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the run never reached episode 1";
-    ASSERT_LT(tick.first, 2) << "missed episode 1: the run went faster than the insider looked";
+  while (tick.second < 2) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the insider saw no tick";
     std::this_thread::sleep_for(milliseconds(2));
     tick = insider.Tick();
   }
+  ASSERT_LT(tick.first, kEpisodes - 2) << "the insider joined too late to attack";
   insider.WriteMalformedStates(tick.first, tick.second);
   insider.WriteMalformedExperience(tick.first);
   insider.WriteMalformedPolicies();
