@@ -173,8 +173,10 @@ void RobotLink::EndEpisode(const cf::WorldSnapshot& final_snapshot) {
 
 void RobotLink::Report() const {
   if (learning_) learning_->Report();
-  spdlog::info("agent {}: done, {} commands ({} resends), {} missing neighbour states", RobotId(),
-               commands_, resends_, agent_.MissingNeighbours());
+  spdlog::info("agent {}: done, {} commands ({} resends), {} missing neighbour states, {} "
+               "neighbour states refused (malformed or foreign)",
+               RobotId(), commands_, resends_, agent_.MissingNeighbours(),
+               neighbour_drops_.Counts().Total());
 }
 
 }  // namespace swarm::robot_agent

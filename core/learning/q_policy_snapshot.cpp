@@ -1,10 +1,9 @@
 #include "core/learning/q_policy_snapshot.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
-
-#include "core/learning/distributional_q_network.hpp"
 
 namespace swarm::core::learning {
 namespace {
@@ -32,7 +31,9 @@ void Validate(const QPolicySnapshot& s) {
                 static_cast<std::size_t>(sizes[l]);
     }
   }
-  if (sizes.back() != DistributionalQNetwork::OutputSize(s.num_actions, s.support.atoms)) {
+  // In 64 bits: num_actions and atoms may come from a file or the wire, and their int product
+  // could overflow (undefined behaviour) before the comparison refuses them.
+  if (std::int64_t{sizes.back()} != std::int64_t{s.num_actions} * s.support.atoms) {
     Fail("network output " + std::to_string(sizes.back()) + " != num_actions x atoms (" +
          std::to_string(s.num_actions) + " x " + std::to_string(s.support.atoms) + ")");
   }

@@ -91,6 +91,20 @@ TEST(QActorTest, AFailedInstallLeavesTheOldModelInPlace) {
   EXPECT_EQ(actor.LastDecision().zeta2, decision.zeta2);
 }
 
+// Validate compares the network's output with num_actions x atoms in 64 bits: values whose int
+// product overflows are refused, not undefined behaviour (a checkpoint file is untrusted too;
+// before, UBSan flagged the wrapped product).
+TEST(QPolicySnapshotTest, OutputSizeNearTwoToTheThirtyOneIsRefusedWithoutOverflow) {
+  QLearnerConfig c;
+  c.network.hidden_sizes = {4};
+  c.network.support = {11, -1.0, 1.0};
+  math::Rng init(1);
+  QPolicySnapshot s = QLearner(2, 3, c, init).Latest();
+  s.num_actions = 1 << 29;
+  s.support.atoms = 16;  // 2^33: wraps in int
+  EXPECT_THROW(Validate(s), std::invalid_argument);
+}
+
 // n = 3, gamma = 0.5 on a hand-worked stream: an episode of four steps ending in a terminal one,
 // then one truncated after two. The actor holds the learner's version 0 (prior posteriors) and
 // absorbs the n-step transitions by rank-one updates; the learner stores the same ones and
