@@ -39,8 +39,8 @@ void WorldStateMessage::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t pha
   robots_.resize(snapshot.robots.size());
   for (std::size_t i = 0; i < snapshot.robots.size(); ++i) {
     const cf::RobotStatus& r = snapshot.robots[i];
-    robots_[i] = swarm_wire_RobotOutcome{static_cast<uint32_t>(r.id), r.reward, r.done, r.collided,
-                                         r.at_goal, r.held};
+    robots_[i] = swarm_wire_RobotOutcome{
+        static_cast<uint32_t>(r.id), r.reward, r.done, r.collided, r.at_goal, r.held};
   }
   msg_.run_id = snapshot.run_id;
   msg_.episode = snapshot.episode;
@@ -65,11 +65,10 @@ void WorldStateMessage::MarkHeld(int robot_id) {
 Checked<cf::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg, const RunShape& shape) {
   if (msg.bodies._length != static_cast<std::uint32_t>(shape.bodies) ||
       msg.robots._length != static_cast<std::uint32_t>(shape.robots)) {
-    return Rejection{DropReason::kShape, std::to_string(msg.bodies._length) + " bodies and " +
-                                             std::to_string(msg.robots._length) +
-                                             " robots, the run has " +
-                                             std::to_string(shape.bodies) + " and " +
-                                             std::to_string(shape.robots)};
+    return Rejection{DropReason::kShape,
+                     std::to_string(msg.bodies._length) + " bodies and " +
+                         std::to_string(msg.robots._length) + " robots, the run has " +
+                         std::to_string(shape.bodies) + " and " + std::to_string(shape.robots)};
   }
   const bool tick = msg.phase == swarm_wire_kPhaseTick;
   if ((!tick && msg.phase != swarm_wire_kPhaseRunEnd) ||
@@ -81,7 +80,8 @@ Checked<cf::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg, const RunS
   }
   for (std::uint32_t i = 0; i < msg.bodies._length; ++i) {
     const swarm_wire_BodyState& b = msg.bodies._buffer[i];
-    if (b.id != i) return Rejection{DropReason::kRange, "body " + std::to_string(i) + " has another id"};
+    if (b.id != i)
+      return Rejection{DropReason::kRange, "body " + std::to_string(i) + " has another id"};
     if (!Finite({b.px, b.py, b.vx, b.vy, b.heading, b.radius})) {
       return Rejection{DropReason::kNonFinite, "non-finite state of body " + std::to_string(i)};
     }
@@ -115,8 +115,8 @@ Checked<cf::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg, const RunS
   s.robots.resize(msg.robots._length);
   for (uint32_t i = 0; i < msg.robots._length; ++i) {
     const swarm_wire_RobotOutcome& r = msg.robots._buffer[i];
-    s.robots[i] = cf::RobotStatus{static_cast<int>(r.robot_id), r.reward, r.done, r.collided,
-                                  r.at_goal, r.held};
+    s.robots[i] = cf::RobotStatus{
+        static_cast<int>(r.robot_id), r.reward, r.done, r.collided, r.at_goal, r.held};
   }
   return s;
 }

@@ -93,7 +93,8 @@ std::optional<Rejection> PolicyProblem(const swarm_wire_Policy& m, const RunShap
   for (uint32_t l = 0; same_layers && l < m.layer_sizes._length; ++l) {
     same_layers = m.layer_sizes._buffer[l] == sizes[l];
   }
-  if (!same_layers) return Refuse(DropReason::kShape, "the network's layer sizes are not the run's");
+  if (!same_layers)
+    return Refuse(DropReason::kShape, "the network's layer sizes are not the run's");
   std::int64_t params = 0;
   for (std::size_t l = 1; l < sizes.size(); ++l) {
     params += std::int64_t{sizes[l]} * sizes[l - 1] + sizes[l];
@@ -120,8 +121,8 @@ std::optional<Rejection> PolicyProblem(const swarm_wire_Policy& m, const RunShap
     }
   }
   if (m.model_id >= static_cast<std::uint32_t>(shape.models)) {
-    return Refuse(DropReason::kRange, "model id " + std::to_string(m.model_id) +
-                                          ", the run has " + std::to_string(shape.models));
+    return Refuse(DropReason::kRange, "model id " + std::to_string(m.model_id) + ", the run has " +
+                                          std::to_string(shape.models));
   }
   if (m.transitions < 0) return Refuse(DropReason::kRange, "negative transition count");
   if (!AllFinite(m.weights)) return Refuse(DropReason::kNonFinite, "non-finite network weight");
@@ -144,18 +145,17 @@ std::optional<Rejection> PolicyProblem(const swarm_wire_Policy& m, const RunShap
     for (std::int64_t i = 0; i < d; ++i) {
       const double diagonal = p.precision_cholesky._buffer[i * (i + 3) / 2];
       if (!(diagonal > 0.0)) {
-        return Refuse(DropReason::kNotPositiveDefinite,
-                      which + ": Cholesky diagonal entry " + std::to_string(i) + " is " +
-                          std::to_string(diagonal) + ", not > 0");
+        return Refuse(DropReason::kNotPositiveDefinite, which + ": Cholesky diagonal entry " +
+                                                            std::to_string(i) + " is " +
+                                                            std::to_string(diagonal) + ", not > 0");
       }
     }
   }
   for (double x : {m.prior_lambda, m.prior_a0, m.prior_b0}) {
     if (!(std::isfinite(x) && x > 0.0)) {
-      return Refuse(DropReason::kPrior, "prior lambda, a0 and b0 must be > 0, got " +
-                                            std::to_string(m.prior_lambda) + ", " +
-                                            std::to_string(m.prior_a0) + ", " +
-                                            std::to_string(m.prior_b0));
+      return Refuse(DropReason::kPrior,
+                    "prior lambda, a0 and b0 must be > 0, got " + std::to_string(m.prior_lambda) +
+                        ", " + std::to_string(m.prior_a0) + ", " + std::to_string(m.prior_b0));
     }
   }
   return std::nullopt;
@@ -227,21 +227,20 @@ Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& 
                                                    const RunShape& shape) {
   if (m.robot_id >= static_cast<std::uint32_t>(shape.robots) || m.episode < 0 ||
       m.episode >= shape.episodes || m.batch_index < 0) {
-    return Refuse(DropReason::kRange,
-                  "robot " + std::to_string(m.robot_id) + ", episode " + std::to_string(m.episode) +
-                      ", batch " + std::to_string(m.batch_index) + " outside the run's " +
-                      std::to_string(shape.robots) + " robots and " +
-                      std::to_string(shape.episodes) + " episodes");
+    return Refuse(DropReason::kRange, "robot " + std::to_string(m.robot_id) + ", episode " +
+                                          std::to_string(m.episode) + ", batch " +
+                                          std::to_string(m.batch_index) + " outside the run's " +
+                                          std::to_string(shape.robots) + " robots and " +
+                                          std::to_string(shape.episodes) + " episodes");
   }
   const auto obs_size = static_cast<std::uint32_t>(shape.observation_size);
   for (uint32_t i = 0; i < m.transitions._length; ++i) {
     const swarm_wire_Transition& w = m.transitions._buffer[i];
     if (w.obs._length != obs_size || w.next_obs._length != obs_size) {
-      return Refuse(DropReason::kShape, "transition " + std::to_string(i) + " has observations of " +
-                                            std::to_string(w.obs._length) + "/" +
-                                            std::to_string(w.next_obs._length) +
-                                            " values, the run's have " +
-                                            std::to_string(obs_size));
+      return Refuse(DropReason::kShape,
+                    "transition " + std::to_string(i) + " has observations of " +
+                        std::to_string(w.obs._length) + "/" + std::to_string(w.next_obs._length) +
+                        " values, the run's have " + std::to_string(obs_size));
     }
     if (w.action < 0 || w.action >= shape.num_actions) {
       return Refuse(DropReason::kRange, "transition " + std::to_string(i) + " has action " +
@@ -249,8 +248,7 @@ Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& 
                                             std::to_string(shape.num_actions));
     }
     if (!AllFinite(w.obs) || !AllFinite(w.next_obs) || !std::isfinite(w.reward)) {
-      return Refuse(DropReason::kNonFinite,
-                    "non-finite value in transition " + std::to_string(i));
+      return Refuse(DropReason::kNonFinite, "non-finite value in transition " + std::to_string(i));
     }
   }
   core::formation::ExperienceBatch b;

@@ -40,9 +40,8 @@ void SampleDrops::Drop(const Rejection& rejection) {
 }
 
 void SampleDrops::DropForeign(std::string_view writer_role) {
-  Drop({runfiles::DropReason::kForeign,
-        "its writer is not the one named in the run's " + std::string(writer_role) +
-            " identity file"});
+  Drop({runfiles::DropReason::kForeign, "its writer is not the one named in the run's " +
+                                            std::string(writer_role) + " identity file"});
 }
 
 }  // namespace swarm::wire

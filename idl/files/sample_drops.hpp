@@ -15,9 +15,9 @@
 namespace swarm::runfiles {
 
 enum class DropReason : std::uint8_t {
-  kShape,                ///< a size differs from the run's (observation, network, posterior, bodies)
-  kRange,                ///< an id, action, episode, tick or count outside the run's range
-  kNonFinite,            ///< a NaN or infinite value
+  kShape,      ///< a size differs from the run's (observation, network, posterior, bodies)
+  kRange,      ///< an id, action, episode, tick or count outside the run's range
+  kNonFinite,  ///< a NaN or infinite value
   kNotPositiveDefinite,  ///< a Cholesky factor with a zero, negative or non-finite diagonal
   kPrior,                ///< a posterior prior parameter (lambda, a0, b0) that is not > 0
   kForeign,              ///< from a writer that does not hold the role (idl/provenance.hpp)

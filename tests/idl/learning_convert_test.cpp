@@ -97,7 +97,9 @@ TEST(LearningConvertTest, EveryMalformedPolicyIsRefusedWithItsReason) {
          m->atoms = std::numeric_limits<std::int32_t>::max();
        }},
       {"phi_y of the wrong size", DropReason::kShape,
-       [](swarm_wire_Policy* m, std::vector<double>*) { m->posteriors._buffer[0].phi_y._length = 2; }},
+       [](swarm_wire_Policy* m, std::vector<double>*) {
+         m->posteriors._buffer[0].phi_y._length = 2;
+       }},
       {"no posteriors for a Bayesian run", DropReason::kShape,
        [](swarm_wire_Policy* m, std::vector<double>*) { m->posteriors._length = 0; }},
       {"another hidden layer size", DropReason::kShape,
@@ -113,7 +115,9 @@ TEST(LearningConvertTest, EveryMalformedPolicyIsRefusedWithItsReason) {
          m->weights._buffer[3] = std::numeric_limits<float>::quiet_NaN();
        }},
       {"NaN phi_y", DropReason::kNonFinite,
-       [](swarm_wire_Policy* m, std::vector<double>*) { m->posteriors._buffer[0].phi_y._buffer[2] = kNaN; }},
+       [](swarm_wire_Policy* m, std::vector<double>*) {
+         m->posteriors._buffer[0].phi_y._buffer[2] = kNaN;
+       }},
       {"infinite factor entry", DropReason::kNonFinite,
        [](swarm_wire_Policy*, std::vector<double>* f) {
          (*f)[1] = std::numeric_limits<double>::infinity();
@@ -143,8 +147,7 @@ TEST(LearningConvertTest, EveryMalformedPolicyIsRefusedWithItsReason) {
     c.Break(&bad, &factor);
     const Checked<core::learning::QPolicySnapshot> checked = FromWire(bad, shape);
     ASSERT_FALSE(checked.ok()) << c.what;
-    EXPECT_EQ(checked.rejection().reason, c.reason)
-        << c.what << ": " << checked.rejection().detail;
+    EXPECT_EQ(checked.rejection().reason, c.reason) << c.what << ": " << checked.rejection().detail;
     EXPECT_FALSE(checked.rejection().detail.empty()) << c.what;
   }
 }
@@ -213,7 +216,9 @@ TEST(LearningConvertTest, EveryMalformedExperienceIsRefusedWithItsReason) {
          }
        }},
       {"mixed lengths", DropReason::kShape,
-       [](core::formation::ExperienceBatch* b) { b->transitions[1].next_obs = Eigen::VectorXf::Zero(2); }},
+       [](core::formation::ExperienceBatch* b) {
+         b->transitions[1].next_obs = Eigen::VectorXf::Zero(2);
+       }},
       {"action 999", DropReason::kRange,
        [](core::formation::ExperienceBatch* b) { b->transitions[0].action = 999; }},
       {"negative action", DropReason::kRange,
@@ -240,8 +245,7 @@ TEST(LearningConvertTest, EveryMalformedExperienceIsRefusedWithItsReason) {
     message.Fill(b, 9);
     const Checked<core::formation::ExperienceBatch> checked = FromWire(message.msg(), shape);
     ASSERT_FALSE(checked.ok()) << c.what;
-    EXPECT_EQ(checked.rejection().reason, c.reason)
-        << c.what << ": " << checked.rejection().detail;
+    EXPECT_EQ(checked.rejection().reason, c.reason) << c.what << ": " << checked.rejection().detail;
   }
 }
 

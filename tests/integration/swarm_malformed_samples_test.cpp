@@ -60,9 +60,10 @@ std::string LearningConfig(const std::string& dir) {
   const std::size_t runtime_at = text.find(runtime);
   EXPECT_NE(runtime_at, std::string::npos);
   text.insert(runtime_at + runtime.size(), "  network_isolation: off\n");
-  text += "learning:\n  hidden_sizes: [32, 32]\n  batch_size: 32\n  learning_starts: 50\n"
-          "  replay_capacity: 5000\n  refit_samples: 2000\n  publish_every_episodes: 1\n"
-          "  checkpoint_every_episodes: 2\n  sync_timeout_s: 60\n";
+  text +=
+      "learning:\n  hidden_sizes: [32, 32]\n  batch_size: 32\n  learning_starts: 50\n"
+      "  replay_capacity: 5000\n  refit_samples: 2000\n  publish_every_episodes: 1\n"
+      "  checkpoint_every_episodes: 2\n  sync_timeout_s: 60\n";
   const std::string path = dir + "/learn.yaml";
   std::ofstream(path) << text;
   return path;
@@ -133,11 +134,11 @@ class Insider {
       message.Fill(b, run_id_);
       experience_.Write(message.msg());
     };
-    batch(3, 3, 0, episode);                                     // shape: 3 values, not obs
-    batch(obs, obs - 1, 0, episode);                             // shape: mixed lengths
-    batch(obs, obs, 999, episode);                               // range: action 999
+    batch(3, 3, 0, episode);                                       // shape: 3 values, not obs
+    batch(obs, obs - 1, 0, episode);                               // shape: mixed lengths
+    batch(obs, obs, 999, episode);                                 // range: action 999
     batch(obs, obs, 0, std::numeric_limits<std::int32_t>::max());  // range: episode 2^31-1
-    batch(obs, obs, 0, episode);                                 // foreign: not robot 0's agent
+    batch(obs, obs, 0, episode);                                   // foreign: not robot 0's agent
   }
 
   void WriteMalformedPolicies() {
@@ -168,8 +169,8 @@ class Insider {
 
   void WriteMalformedStates(int episode, int tick) {
     const auto state = [&](int robot, double px) {
-      return swarm_wire_AgentState{static_cast<std::uint32_t>(robot), run_id_, episode, tick,
-                                   px,    0.0,     0.0,     0.0};
+      return swarm_wire_AgentState{
+          static_cast<std::uint32_t>(robot), run_id_, episode, tick, px, 0.0, 0.0, 0.0};
     };
     robot0_state_.Write(state(0, std::numeric_limits<double>::quiet_NaN()));
     robot1_state_.Write(state(1, 1000.0));  // well formed: provenance's
@@ -236,7 +237,11 @@ TEST(SwarmMalformedSamples, EachKindIsDroppedAndCountedAndTheRunIsUnchanged) {
   const nlohmann::json m = ReadJson(out + "/metrics.json");
   EXPECT_EQ(m["episodes"], kEpisodes);
   EXPECT_EQ(m["restarts"], 0);  // nothing crashed on a sample
-  EXPECT_EQ(m["learner"]["final_version"], kEpisodes);  // the outsider's 4294967295 was refused
+  // The learner published once per episode, and every episode was played with its version
+  // (the world records the smallest version per episode): the outsider's 4294967295 was never
+  // adopted, nor did it stall a sync wait.
+  EXPECT_EQ(m["learner"]["final_version"], kEpisodes);
+  EXPECT_EQ(m["learner"]["incomplete_episodes"], 0);
   // Counts: every endpoint is reliable and nothing restarted, so each reader takes each of the
   // insider's samples exactly once; the agents report theirs with their next command (the run
   // has episodes left after the attack). The learner: 2 shape, 2 range, 1 foreign experience.

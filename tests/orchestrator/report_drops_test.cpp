@@ -1,13 +1,12 @@
 // learner_stats.json keeps the dropped samples by reason, and metrics.json shows them beside
 // the total for the learner and for the DDS run (docs/run_folder.md).
-#include "learner/learner_report.hpp"
-
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
 
+#include "learner/learner_report.hpp"
 #include "orchestrator/report.hpp"
 
 namespace swarm::orchestrator {
