@@ -408,6 +408,7 @@ RunReport CollectReport(const RunJob& job, const RunNetwork& network,
   dds.missed_neighbour_states = stats.missed_neighbour_states;
   dds.unresponsive_events = stats.unresponsive_events;
   dds.dropped_samples = stats.dropped_samples;
+  dds.dropped_by_reason = stats.dropped_by_reason;
   dds.world_state_resends = stats.world_state_resends;
   dds.safe_hold_robots = stats.unresponsive_at_end;
   dds.hung_agents_killed = watch.hung_killed;

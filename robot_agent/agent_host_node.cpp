@@ -16,6 +16,7 @@
 #include "core/formation/learning_setup.hpp"
 #include "idl/entities.hpp"
 #include "idl/provenance.hpp"
+#include "idl/run_shape.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/readiness.hpp"
 #include "idl/tick_barrier.hpp"
@@ -38,7 +39,7 @@ Clock::duration Seconds(double s) {
 // newest at once).
 struct PolicyEndpoints {
   PolicyEndpoints(const wire::Participant& participant, const wire::Subscriber& subscriber)
-      : topic(wire::PolicyTopic(participant)), reader(subscriber, topic, wire::PolicyQos()) {}
+      : topic(wire::PolicyTopic(participant)), reader(subscriber, topic, wire::PolicyReaderQos()) {}
   wire::Topic<swarm_wire_Policy> topic;
   wire::Reader<swarm_wire_Policy> reader;
 };
@@ -79,23 +80,28 @@ class AgentHost {
       : config_(config),
         options_(options),
         layout_(cf::BuildLayout(config.scenario)),
+        shape_(wire::MakeRunShape(config)),
         learned_(core::config::IsLearned(config.run.policy)),
         ep_(participant, learned_),
         control_(ep_.run_control, options.run_id, options.identities),
-        world_filter_(layout_, options.run_id, options.identities),
+        world_filter_(shape_, options.run_id, options.identities),
         async_(config.learning.mode == core::config::LearningMode::kAsync) {
     std::set<std::uint32_t> models;
     for (int i = 0; i < options.robot_count; ++i) {
       const int id = options.first_robot + i;
-      robots_.push_back(std::make_unique<RobotLink>(config, layout_, participant, ep_.publisher,
-                                                    options.run_id, options.identities, id,
-                                                    options.rejoin, options.frozen));
+      robots_.push_back(std::make_unique<RobotLink>(config, layout_, shape_, participant,
+                                                    ep_.publisher, options.run_id,
+                                                    options.identities, id, options.rejoin,
+                                                    options.frozen));
       if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
         ep_.neighbour_waitset.AttachReader(reader);
       }
       if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
     }
-    if (ep_.policy) models_.emplace(ep_.policy->reader, options.run_id, std::move(models));
+    if (ep_.policy) {
+      models_.emplace(ep_.policy->reader, shape_, options.run_id, options.identities,
+                      std::move(models));
+    }
     const bool sync_model_wait = models_ && !options.frozen &&
                                  config.learning.mode == core::config::LearningMode::kSync;
     neighbour_timeout_ = std::chrono::milliseconds(config.runtime.neighbour_timeout_ms);
@@ -301,12 +307,15 @@ class AgentHost {
     }
   }
 
-  // The samples refused since the last report, which the next command carries (the world sums
-  // them into metrics.json).
-  std::uint32_t TakeDropped() {
-    const std::uint64_t dropped = world_filter_.Dropped() + control_.Refused();
-    const auto delta = static_cast<std::uint32_t>(dropped - dropped_reported_);
-    dropped_reported_ = dropped;
+  // The samples refused since the last report, by reason, which the next command carries (the
+  // world sums them into metrics.json).
+  runfiles::DropCounts TakeDropped() {
+    runfiles::DropCounts now = world_filter_.Drops();
+    now[runfiles::DropReason::kForeign] += control_.Refused();
+    if (models_) now += models_->Drops();
+    for (const auto& robot : robots_) now += robot->Drops();
+    const runfiles::DropCounts delta = now.Since(dropped_reported_);
+    dropped_reported_ = now;
     return delta;
   }
 
@@ -315,7 +324,7 @@ class AgentHost {
   struct NeighbourWait {
     AgentHost& host;
     const cf::WorldSnapshot& snapshot;
-    std::uint32_t dropped;
+    runfiles::DropCounts dropped;
     std::size_t waiting;
 
     bool Collect() {
@@ -324,7 +333,7 @@ class AgentHost {
         // awake); a robot commands once.
         if (robot->Gather() && !robot->Commanded()) {
           robot->Command(snapshot, dropped);
-          dropped = 0;
+          dropped = {};
           --waiting;
         }
       }
@@ -348,7 +357,7 @@ class AgentHost {
     for (const auto& robot : robots_) {
       if (robot->Commanded()) continue;
       robot->Command(snapshot, wait.dropped);
-      wait.dropped = 0;
+      wait.dropped = {};
     }
   }
 
@@ -389,6 +398,7 @@ class AgentHost {
   const core::config::RunConfig& config_;
   const AgentHostOptions& options_;
   const cf::ScenarioLayout layout_;
+  const wire::RunShape shape_;  ///< what every sample must fit (idl/run_shape.hpp)
   const bool learned_;
   HostEndpoints ep_;
   wire::RunControlWatch control_;
@@ -397,7 +407,7 @@ class AgentHost {
   std::optional<ModelInbox> models_;
   std::chrono::milliseconds neighbour_timeout_{0};
   Clock::duration first_tick_timeout_{0};
-  std::uint64_t dropped_reported_{0};
+  runfiles::DropCounts dropped_reported_;
   const bool async_;
   wire::TickBarrier barrier_;
   // The newest tick answered (episode, tick) and when its world_state came.
