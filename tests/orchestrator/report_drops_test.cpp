@@ -20,10 +20,11 @@ TEST(ReportTest, DropsByReasonRoundTripIntoMetricsJson) {
   r.dropped_by_reason[DropReason::kRange] = 2;
   r.dropped_by_reason[DropReason::kForeign] = 1;
   r.dropped_samples = r.dropped_by_reason.Total();
+  r.run_id = 77;
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("bnl_learner_report_" + std::to_string(::getpid()) + ".json");
   learner::WriteLearnerReport(r, path);
-  const learner::LearnerReport back = learner::ReadLearnerReport(path);
+  const learner::LearnerReport back = learner::ReadLearnerReport(path, 77);
   std::filesystem::remove(path);
   EXPECT_EQ(back.dropped_samples, 5u);
   EXPECT_EQ(back.dropped_by_reason, r.dropped_by_reason);
