@@ -1,5 +1,7 @@
 #include "idl/provenance.hpp"
 
+#include "idl/files/file_write.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -38,15 +40,9 @@ fs::path IdentityFile(const fs::path& identities, const std::string& role) {
 }
 
 void DeclareIdentity(const fs::path& file, dds_entity_t writer) {
-  fs::create_directories(file.parent_path());
-  fs::path tmp = file;
-  tmp += ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << EntityGuid(writer) << "\n";
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, file);
+  // The run folder's one atomic writer: a full disk is a WriteError naming the file and why
+  // (a restarted process must not go on with an empty identity that every reader refuses).
+  runfiles::WriteFileAtomically(file, EntityGuid(writer) + "\n");
 }
 
 namespace {

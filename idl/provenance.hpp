@@ -52,7 +52,7 @@ std::string PublicationGuid(dds_entity_t reader, dds_instance_handle_t publicati
 std::filesystem::path IdentityFile(const std::filesystem::path& identities,
                                    const std::string& role);
 /// Declares that `writer` holds the role whose file is `file` (atomic write; creates the folder).
-/// Throws std::runtime_error if it cannot be written.
+/// Throws runfiles::WriteError (idl/files/file_write.hpp) if it cannot be written.
 void DeclareIdentity(const std::filesystem::path& file, dds_entity_t writer);
 
 /// Accepts samples of one role: from the writer named in its identity file only.
