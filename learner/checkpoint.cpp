@@ -28,22 +28,24 @@ constexpr std::size_t kPreamble = 8 + 4 + 4 + 8 + 4;
 constexpr int kMaxModels = 100000;
 
 // The body of each kind after the header: one declaration for the writer and the reader.
+// `format`: the file's (formats before 5 hold no agents' updates).
 template <core::math::StateOf<PolicyCheckpoint> S, typename V>
-void VisitBody(S& c, V& v) {
+void VisitBody(S& c, V& v, std::uint32_t /*format*/) {
   v.StructList(c.models, core::math::StateField{"models"});
 }
 
 template <core::math::StateOf<TrainingCheckpoint> S, typename V>
-void VisitBody(S& c, V& v) {
+void VisitBody(S& c, V& v, std::uint32_t format) {
   v.StructList(c.models, core::math::StateField{"models"});
   v.Struct(c.progress, core::math::StateField{"progress"});
+  if (format >= 5) v.StructList(c.actors, core::math::StateField{"actors"});
 }
 
 template <typename Checkpoint>
 void WriteCheckpoint(const fs::path& path, CheckpointKind kind, const Checkpoint& c) {
   ByteWriter payload;
   VisitFields(c.header, payload);
-  VisitBody(c, payload);
+  VisitBody(c, payload, kCheckpointFormat);
   const std::string& body = payload.Bytes();
   ByteWriter preamble;
   for (char ch : kMagic) preamble.Put(ch);
@@ -130,7 +132,7 @@ template <typename Checkpoint>
 Checkpoint ReadPayload(const Container& c, const fs::path& path) {
   ByteReader r(c.payload, path.string());
   Checkpoint out;
-  if (c.format == kCheckpointFormat) {
+  if (c.format >= 4) {  // format 5's header is format 4's
     VisitFields(out.header, r);
   } else {
     out.header = ReadLegacyHeader(r, c.format);
@@ -138,7 +140,7 @@ Checkpoint ReadPayload(const Container& c, const fs::path& path) {
   if (out.header.models < 1 || out.header.models > kMaxModels) {
     r.Fail("corrupt header (model count " + std::to_string(out.header.models) + ")");
   }
-  VisitBody(out, r);
+  VisitBody(out, r, c.format);
   if (!r.AtEnd()) r.Fail("corrupt (trailing bytes)");
   if (out.models.size() != static_cast<std::size_t>(out.header.models)) {
     r.Fail("holds " + std::to_string(out.models.size()) + " models, its header says " +
@@ -170,7 +172,8 @@ void WriteRunCheckpoints(const fs::path& run_dir, const core::config::RunConfig&
   PolicyCheckpoint policy{header, {}};
   for (int m = 0; m < learner.NumModels(); ++m) policy.models.push_back(learner.Model(m));
   WriteTrainingCheckpoint(TrainingCheckpointPath(run_dir),
-                          {header, learner.ModelStates(), learner.Progress()});
+                          {header, learner.ModelStates(), learner.Progress(),
+                           learner.ActorUpdatesSincePublication()});
   WritePolicyCheckpoint(PolicyCheckpointPath(run_dir), policy);
 }
 

@@ -4,9 +4,12 @@
 /// Two kinds share one container:
 ///   - a policy checkpoint: the frozen models (QPolicySnapshot per model), all `swarm eval` and
 ///     the shipped models/*.ckpt need (kilobytes to a few MB);
-///   - a training checkpoint: everything to continue training exactly (per model the online and
+///   - a training checkpoint: everything to continue the run exactly (per model the online and
 ///     target networks, Adam state, replay buffer, last published snapshot; the learner's
-///     progress and random engines).
+///     progress and random engines; per robot the rank-one updates its agent made since the
+///     last publication). The agents' other state at an episode start is made afresh each
+///     episode (their random streams are seeded per episode and robot, their n-step windows
+///     flushed at every episode end), so nothing else changes their future.
 ///
 /// File layout (little-endian):
 ///   magic "BNLSWCKP" (8 bytes) | format u32 | kind u32 | payload bytes u64 | CRC-32 of the
@@ -34,13 +37,16 @@
 
 namespace swarm::learner {
 
-/// The format this build writes; it reads formats 1 to 4. Format 4 writes the header from its
+/// The format this build writes; it reads formats 1 to 5. Format 5 adds, after the progress, the
+/// agents' rank-one updates since the last publication (ActorUpdates, one list per robot), so a
+/// resumed run plays exactly the episodes of the uninterrupted one; a format-4 training
+/// checkpoint resumes with empty lists. Format 4 writes the header from its
 /// declaration and adds the training settings (TrainingSettings) that a resume must keep. Formats
 /// 1-3 wrote the header by hand (checkpoint_legacy.hpp: format 2 added the threat gate, format 3
 /// the safety shield); their bodies are stored as format 4 stores them, so their models load
 /// bit for bit (the shipped models/bnl_ids_formation.ckpt is format 3). A format-1-3 training
 /// checkpoint reads, but cannot be resumed (CheckResumable).
-inline constexpr std::uint32_t kCheckpointFormat = 4;
+inline constexpr std::uint32_t kCheckpointFormat = 5;
 
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 
@@ -61,6 +67,7 @@ struct TrainingCheckpoint {
   CheckpointHeader header;
   std::vector<core::learning::QLearnerState> models;
   LearnerProgress progress;
+  std::vector<ActorUpdates> actors;  ///< per robot; empty when read from format 4 and older
 };
 
 /// Atomic writes in format kCheckpointFormat. Throw FileWriteError naming the file and the reason

@@ -40,11 +40,13 @@ bool StreamComplete(const std::map<int, cf::ExperienceBatch>& batches) {
 }
 
 // A robot's experience of an episode is complete when one of its agent processes sent all of
-// it (after a restart the old process's stream stays incomplete, the new one completes).
+// it (after a restart the old process's stream stays incomplete, the new one completes). In an
+// episode a learner joined in progress (JoinAt), the stream's last batch is enough.
 template <typename Sources>
-bool RobotComplete(const Sources& sources) {
+bool RobotComplete(const Sources& sources, bool joined = false) {
   for (const auto& [source, stream] : sources) {
     if (StreamComplete(stream)) return true;
+    if (joined && !stream.empty() && stream.rbegin()->second.last_of_episode) return true;
   }
   return false;
 }
@@ -67,6 +69,7 @@ Learner::Learner(const core::config::RunConfig& config)
   progress_.train_budget.assign(static_cast<std::size_t>(n), 0.0);
   n_step_.assign(static_cast<std::size_t>(robots_),
                  learning::NStepAccumulator(config.learning.n_step, config.learning.discount));
+  actors_.resize(static_cast<std::size_t>(robots_));
 }
 
 int Learner::ModelOf(int robot_id) const { return cf::ModelOf(config_.learning, robot_id); }
@@ -104,6 +107,11 @@ void Learner::Ingest(const cf::ExperienceBatch& batch) {
   for (const learning::Transition& t : batch.transitions) n_step.Push(t, &ready);
   if (batch.last_of_episode) n_step.Flush(&ready);
   for (const learning::Transition& t : ready) model.Add(t);
+  if (config_.learning.local_posterior_updates) {
+    std::vector<learning::Transition>& actor =
+        actors_[static_cast<std::size_t>(batch.robot_id)].transitions;
+    actor.insert(actor.end(), ready.begin(), ready.end());
+  }
   const auto n = static_cast<std::int64_t>(ready.size());
   progress_.stats.transitions += n;
   // The budget grows only once the model may train, so warm-up data does not cause a burst.
@@ -126,6 +134,7 @@ void Learner::Train(int m, int max_steps) {
 
 void Learner::PublishAll() {
   for (learning::QLearner& model : models_) model.Publish();
+  for (ActorUpdates& a : actors_) a.transitions.clear();  // the agents install the new models
 }
 
 void Learner::ProcessEpisode(bool* published) {
@@ -167,9 +176,10 @@ int Learner::ProcessCompleteEpisodes(bool* published) {
   for (;;) {
     const auto it = queue_.find(progress_.next_episode);
     if (it == queue_.end()) return processed;
+    const bool joined = progress_.next_episode == joined_episode_;
     for (int r = 0; r < robots_; ++r) {
       const auto robot = it->second.find(r);
-      if (robot == it->second.end() || !RobotComplete(robot->second)) return processed;
+      if (robot == it->second.end() || !RobotComplete(robot->second, joined)) return processed;
     }
     ProcessEpisode(published);
     ++processed;
@@ -211,6 +221,11 @@ void Learner::SkipTo(int episode, bool* published) {
   while (progress_.next_episode < episode) ProcessEpisode(published);
 }
 
+void Learner::JoinAt(int episode, bool in_progress, bool* published) {
+  SkipTo(episode, published);
+  joined_episode_ = in_progress ? episode : -1;
+}
+
 std::vector<learning::QLearnerState> Learner::ModelStates() const {
   std::vector<learning::QLearnerState> out;
   for (const learning::QLearner& m : models_) out.push_back(m.State());
@@ -225,13 +240,18 @@ LearnerProgress Learner::Progress() const {
 }
 
 void Learner::Restore(const std::vector<learning::QLearnerState>& models,
-                      const LearnerProgress& progress) {
+                      const LearnerProgress& progress, const std::vector<ActorUpdates>& actors) {
   const auto n = static_cast<std::size_t>(NumModels());
   if (models.size() != n || progress.train_budget.size() != n || progress.train_rng.size() != n ||
       progress.next_episode < 0) {
     throw std::invalid_argument("Learner::Restore: the checkpoint holds " +
                                 std::to_string(models.size()) + " models, this run has " +
                                 std::to_string(n));
+  }
+  if (!actors.empty() && actors.size() != static_cast<std::size_t>(robots_)) {
+    throw std::invalid_argument("Learner::Restore: the checkpoint holds the updates of " +
+                                std::to_string(actors.size()) + " robots, this run has " +
+                                std::to_string(robots_));
   }
   std::vector<core::math::Rng> rngs(n);
   for (std::size_t m = 0; m < n; ++m) {
@@ -248,6 +268,7 @@ void Learner::Restore(const std::vector<learning::QLearnerState>& models,
   progress_ = progress;
   progress_.train_rng.clear();
   queue_.clear();
+  actors_ = actors.empty() ? std::vector<ActorUpdates>(static_cast<std::size_t>(robots_)) : actors;
 }
 
 }  // namespace swarm::learner

@@ -25,6 +25,7 @@
 #include "core/learning/n_step.hpp"
 #include "core/learning/q_learner.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
+#include "core/learning/transition.hpp"
 #include "core/math/rng.hpp"
 #include "core/formation/experience_batch.hpp"
 
@@ -50,6 +51,14 @@ struct LearnerProgress {
   std::vector<std::string> train_rng;  ///< per model, the engine state as text
   std::int64_t steps_since_publish{0};  ///< async
   LearnerStats stats;
+};
+
+/// One robot's n-step transitions since the last publication, in order: exactly what its actor
+/// absorbed by rank-one updates into the model it holds (learning.local_posterior_updates,
+/// robot_agent/learned_policy.hpp: the same n-step windows of the same stream). A resumed agent
+/// absorbs them again, so it continues with the posterior it had.
+struct ActorUpdates {
+  std::vector<core::learning::Transition> transitions;
 };
 
 class Learner {
@@ -84,6 +93,11 @@ class Learner {
   /// learner calls it with the first episode it hears of: what was sent to its predecessor
   /// after the last checkpoint is gone.
   void SkipTo(int episode, bool* published);
+  /// Sync: a learner started in a running run (a restart) joins it at the world's `episode`:
+  /// SkipTo(episode), and if the world is already inside it (`in_progress`) its first batches
+  /// went to the predecessor, so each robot's experience of it counts as complete once its last
+  /// batch has arrived, whatever came before (processed as incomplete).
+  void JoinAt(int episode, bool in_progress, bool* published);
 
   /// Async: trains up to max_steps steps from the budget; publishes every
   /// async_publish_every_steps. Returns true if it published.
@@ -99,8 +113,12 @@ class Learner {
   /// std::invalid_argument when the state does not fit (model count or sizes).
   std::vector<core::learning::QLearnerState> ModelStates() const;
   LearnerProgress Progress() const;
+  /// Per robot (empty lists without local posterior updates).
+  const std::vector<ActorUpdates>& ActorUpdatesSincePublication() const { return actors_; }
+  /// `actors`: one entry per robot, or none (a checkpoint of format 4 and older did not hold
+  /// them; the agents then start from the published model).
   void Restore(const std::vector<core::learning::QLearnerState>& models,
-               const LearnerProgress& progress);
+               const LearnerProgress& progress, const std::vector<ActorUpdates>& actors = {});
 
  private:
   void Ingest(const core::formation::ExperienceBatch& batch);
@@ -114,10 +132,12 @@ class Learner {
   std::vector<core::learning::QLearner> models_;
   std::vector<core::math::Rng> train_rngs_;
   std::vector<core::learning::NStepAccumulator> n_step_;  ///< per robot
+  std::vector<ActorUpdates> actors_;                      ///< per robot
   LearnerProgress progress_;
   // Sync queue: episode -> robot -> source -> sequence -> batch.
   using Stream = std::map<int, core::formation::ExperienceBatch>;
   std::map<int, std::map<int, std::map<std::uint32_t, Stream>>> queue_;
+  int joined_episode_{-1};  ///< JoinAt's episode in progress (-1: none)
 };
 
 }  // namespace swarm::learner

@@ -11,6 +11,7 @@
 #include "idl/learning_convert.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
+#include "idl/world_state_filter.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/learner.hpp"
 #include "learner/learner_report.hpp"
@@ -64,6 +65,47 @@ std::vector<core::learning::QPolicySnapshot> Models(const Learner& learner) {
   return out;
 }
 
+// Where the run's world is, from its world_state (the world's writer only, well formed:
+// idl/world_state_filter.hpp): what a restarted learner joins. Read only until it has joined,
+// so a learner does not take every tick's sample for the whole run.
+class WorldWatch {
+ public:
+  WorldWatch(const LearnerEndpoints& ep, const core::config::RunConfig& config,
+             const LearnerNodeOptions& options)
+      : topic_(wire::WorldStateTopic(ep.participant)),
+        reader_(ep.subscriber, topic_, wire::WorldStateMonitorQos()),
+        layout_(core::formation::BuildLayout(config.scenario)),
+        filter_(layout_, options.run_id, options.identities) {}
+
+  // Takes what arrived; the newest sample says where the world is.
+  void Take() {
+    reader_.TakeAllWithInfo([&](const swarm_wire_WorldState& m, const dds_sample_info_t& info) {
+      if (const std::optional<core::formation::WorldSnapshot> s =
+              filter_.Accept(reader_.get(), m, info)) {
+        episode_ = s->episode;
+        tick_ = s->tick;
+      }
+    });
+  }
+  bool Heard() const { return episode_ >= 0; }
+  int Episode() const { return episode_; }
+  int Tick() const { return tick_; }
+
+ private:
+  wire::Topic<swarm_wire_WorldState> topic_;
+  wire::Reader<swarm_wire_WorldState> reader_;
+  core::formation::ScenarioLayout layout_;
+  wire::WorldStateFilter filter_;
+  int episode_{-1};
+  int tick_{0};
+};
+
+// How long a joined episode may stay incomplete once the world has moved past it: its last
+// batches were sent at the world's last tick of it (or retried by an agent whose write would
+// have blocked), so what is still coming arrives well within this, also on a loaded machine;
+// what never comes went to the learner's predecessor.
+constexpr std::chrono::seconds kJoinedEpisodeGrace{2};
+
 int Serve(const core::config::RunConfig& config, const LearnerNodeOptions& options) {
   PolicyCheckpoint checkpoint;
   try {
@@ -95,14 +137,21 @@ class TrainingLoop {
   }
 
   // Restores from the run's training checkpoint if asked and one exists. Returns false (and
-  // logs) for a checkpoint that does not fit.
+  // logs) for a checkpoint that does not fit. A resumed learner in sync mode (a restart, or
+  // `swarm run --resume`) joins the run where its world is (Join).
   bool MaybeResume() {
+    if (!options_.resume) return true;
+    if (!async()) world_.emplace(ep_, config_, options_);
     const fs::path path = TrainingCheckpointPath(options_.out_dir);
-    if (!options_.resume || !fs::exists(path)) return true;
+    if (!fs::exists(path)) {
+      spdlog::info("learner: no checkpoint in {} yet; starting afresh, at the world's episode",
+                   path.parent_path().string());
+      return true;
+    }
     try {
       const TrainingCheckpoint c = ReadTrainingCheckpoint(path);
       CheckResumable(c.header, config_, path);
-      learner_.Restore(c.models, c.progress);
+      learner_.Restore(c.models, c.progress, c.actors);
     } catch (const CheckpointError& e) {
       spdlog::error("learner: {}", e.what());
       return false;
@@ -112,7 +161,6 @@ class TrainingLoop {
     }
     report_.resumed = true;
     report_.resumed_at_episode = learner_.NextEpisode();
-    awaiting_first_batch_ = true;
     last_checkpoint_episodes_ = learner_.Stats().episodes_processed;
     spdlog::info("learner: resumed from {} at episode {} (model version {})", path.string(),
                  learner_.NextEpisode(), learner_.Model(0).version);
@@ -150,23 +198,53 @@ class TrainingLoop {
  private:
   bool async() const { return config_.learning.mode == core::config::LearningMode::kAsync; }
 
+  // A resumed learner joins the run at its world's episode (Learner::JoinAt): at once, whether
+  // its predecessor died before its first checkpoint or after, instead of waiting for episodes
+  // that were sent to the predecessor and never come again. An episode joined in progress that
+  // stays incomplete once the world has moved past it for kJoinedEpisodeGrace is processed with
+  // what arrived. Returns false while the world has not been heard of (nothing is learned yet).
+  bool Join(bool* published) {
+    if (!world_) return true;
+    world_->Take();
+    if (!world_->Heard()) return false;
+    if (!joined_episode_) {
+      joined_episode_ = world_->Episode();
+      const bool in_progress = world_->Tick() > 0;
+      learner_.JoinAt(*joined_episode_, in_progress, published);
+      spdlog::info("learner: joined the run at episode {} (tick {}), learning from episode {}",
+                   world_->Episode(), world_->Tick(), learner_.NextEpisode());
+      if (!in_progress) joined_episode_ = -1;
+    }
+    if (learner_.NextEpisode() > *joined_episode_) {
+      world_.reset();  // joined: the watch's work is done
+      return true;
+    }
+    if (world_->Episode() <= *joined_episode_) {
+      world_moved_on_.reset();
+    } else if (!world_moved_on_) {
+      world_moved_on_ = Clock::now();
+    } else if (Clock::now() - *world_moved_on_ >= kJoinedEpisodeGrace) {
+      spdlog::warn("learner: episode {} joined in progress is incomplete; learning from what "
+                   "arrived",
+                   *joined_episode_);
+      learner_.SkipTo(world_->Episode(), published);
+    }
+    return true;
+  }
+
   // One pass: take what arrived, learn what can be learned, publish, checkpoint.
   void Pass() {
     bool published = false;
     ep_.experience.TakeAll([&](const swarm_wire_Experience& m) {
       if (m.run_id != options_.run_id) return;
       try {
-        core::formation::ExperienceBatch batch = wire::FromWire(m);
-        if (awaiting_first_batch_ && !async()) {
-          learner_.SkipTo(batch.episode, &published);
-          awaiting_first_batch_ = false;
-        }
-        learner_.Receive(std::move(batch));
+        learner_.Receive(wire::FromWire(m));
       } catch (const std::invalid_argument& e) {
         ++report_.dropped_samples;
         spdlog::warn("learner: dropped an experience sample: {}", e.what());
       }
     });
+    if (!Join(&published)) return;
     if (async()) {
       // Train in short slices so experience and STOP keep being read.
       const auto slice_end = Clock::now() + std::chrono::milliseconds(50);
@@ -214,7 +292,9 @@ class TrainingLoop {
   LearnerEndpoints ep_;
   wire::RunControlWatch control_;
   LearnerReport report_;
-  bool awaiting_first_batch_{false};
+  std::optional<WorldWatch> world_;  ///< while a resumed learner joins (Join)
+  std::optional<int> joined_episode_;  ///< the episode joined in progress; -1: joined between two
+  std::optional<Clock::time_point> world_moved_on_;
   std::int64_t last_checkpoint_episodes_{0};
   std::optional<Clock::time_point> stalled_since_;
 };

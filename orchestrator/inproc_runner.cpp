@@ -52,7 +52,9 @@ InprocResult RunInproc(const core::config::RunConfig& config,
   std::vector<robot_agent::ExperienceOutbox> outboxes;
   if (learned && !frozen) {
     learner.emplace(config);
-    if (options.resume) learner->Restore(options.resume->models, options.resume->progress);
+    if (options.resume) {
+      learner->Restore(options.resume->models, options.resume->progress, options.resume->actors);
+    }
     for (int i = 0; i < n; ++i) outboxes.emplace_back(i, config.learning.experience_batch);
   }
   if (frozen) {
@@ -91,6 +93,12 @@ InprocResult RunInproc(const core::config::RunConfig& config,
         const core::learning::QPolicySnapshot& m = learner->Model(learner->ModelOf(a.RobotId()));
         if (!a.Learned()->HasModel() || a.Learned()->Version() != m.version) a.Learned()->Install(m);
       }
+      // A resumed run's agents continue with the posteriors they had updated themselves.
+      if (options.resume && episode == options.first_episode) {
+        for (std::size_t i = 0; i < options.resume->actors.size(); ++i) {
+          agents[i].Learned()->Absorb(options.resume->actors[i].transitions);
+        }
+      }
     }
     world.ResetEpisode(episode);
     recorder.Record(world.Snapshot());
@@ -127,6 +135,7 @@ InprocResult RunInproc(const core::config::RunConfig& config,
       episode_times->Append(world_sim::EpisodeTimeRow(episode, t.count()) + '\n');
     }
   }
+  if (learner && options.at_end) options.at_end(*learner);
   const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - start;
   InprocResult result{recorder.Metrics(), wall.count(), std::nullopt, 0, interrupted};
   if (learner) {

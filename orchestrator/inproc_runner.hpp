@@ -31,13 +31,17 @@ struct InprocOptions {
   std::vector<core::learning::QPolicySnapshot> frozen_models;
   /// Called after the learner processed each episode (e.g. to write checkpoints).
   std::function<void(const learner::Learner&)> after_episode;
+  /// Called once when the episode loop ends, finished or interrupted (should_stop), with the
+  /// learner as it stands after the last finished episode (the final checkpoint).
+  std::function<void(const learner::Learner&)> at_end;
   /// Called after each episode with its result (progress display).
   std::function<void(const core::formation::EpisodeResult&)> on_episode;
   /// Polled before every tick; true ends the run at once (SIGINT/SIGTERM). The episode in
   /// progress is dropped: the files hold the finished episodes only.
   std::function<bool()> should_stop;
   /// A resumed run: play episodes first_episode.. and append to the result files; the learner
-  /// starts from `resume` (a training checkpoint of this run).
+  /// starts from `resume` (a training checkpoint of this run), and its agents absorb the updates
+  /// it holds for them (TrainingCheckpoint::actors) after their first install.
   int first_episode{0};
   bool append{false};
   const learner::TrainingCheckpoint* resume{nullptr};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "learner/checkpoint.hpp"
 #include "orchestrator/host_launch.hpp"
 
 namespace swarm::orchestrator {
@@ -96,6 +97,10 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
       agent.argv.insert(agent.argv.end(), {"--robots", std::to_string(host.robot_count)});
     }
     if (frozen) agent.argv.push_back("--frozen");
+    if (p.resume && LearnerIndex(config) >= 0) {
+      agent.argv.insert(agent.argv.end(),
+                        {"--resume-from", learner::TrainingCheckpointPath(p.out_dir).string()});
+    }
     agent.restart_on_crash = true;
     agent.restart_args = {"--rejoin"};
     plan.push_back(agent);

@@ -58,17 +58,25 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
   options.first_episode = job.first_episode;
   options.append = job.resume;
   if (job.resume_checkpoint) options.resume = &*job.resume_checkpoint;
-  std::int64_t last_checkpoint = job.resume_checkpoint ? job.first_episode : 0;
+  std::int64_t last_checkpoint =
+      job.resume_checkpoint ? job.resume_checkpoint->progress.stats.episodes_processed : 0;
   std::uint64_t checkpoints = 0;
   if (swarm::core::config::IsLearned(job.config.run.policy) && !job.eval) {
+    const auto checkpoint = [&](const swarm::learner::Learner& learner) {
+      swarm::learner::WriteRunCheckpoints(job.out_dir, job.config, learner);
+      last_checkpoint = learner.Stats().episodes_processed;
+      ++checkpoints;
+    };
     options.after_episode = [&](const swarm::learner::Learner& learner) {
       const std::int64_t done = learner.Stats().episodes_processed;
-      if (done - last_checkpoint >= job.config.learning.checkpoint_every_episodes ||
-          learner.NextEpisode() == job.config.run.episodes) {
-        swarm::learner::WriteRunCheckpoints(job.out_dir, job.config, learner);
-        last_checkpoint = done;
-        ++checkpoints;
+      if (done - last_checkpoint >= job.config.learning.checkpoint_every_episodes) {
+        checkpoint(learner);
       }
+    };
+    // The last finished episode's checkpoint, also when a signal ended the run early: a
+    // `--resume` continues from there (nothing to write when no episode finished since the last).
+    options.at_end = [&](const swarm::learner::Learner& learner) {
+      if (learner.Stats().episodes_processed != last_checkpoint) checkpoint(learner);
     };
   }
   orch::ProgressLine progress(job.progress, job.config.run.episodes);

@@ -93,6 +93,13 @@ class AgentHost {
       }
       if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
     }
+    if (!options.resume_from.empty() && !options.rejoin) {
+      std::vector<LearningLink*> links;
+      for (const auto& robot : robots_) {
+        if (LearningLink* link = robot->Learning()) links.push_back(link);
+      }
+      ResumeLocalUpdates(options.resume_from, links);
+    }
     if (ep_.policy) models_.emplace(ep_.policy->reader, options.run_id, std::move(models));
     const bool sync_model_wait = models_ && !options.frozen &&
                                  config.learning.mode == core::config::LearningMode::kSync;

@@ -42,6 +42,10 @@ struct AgentHostOptions {
   bool rejoin{false};
   /// Evaluation of a frozen learned policy: greedy, no experience sent (swarm eval).
   bool frozen{false};
+  /// A resumed run (`swarm run --resume`): the run's training checkpoint, whose agents' updates
+  /// the robots absorb (robot_agent/learning_link_node.hpp, ResumeLocalUpdates); ignored with
+  /// rejoin.
+  std::filesystem::path resume_from;
 };
 
 /// Builds every robot (in robot order) and runs the loop until the world announces the end of

@@ -108,7 +108,7 @@ void LearnedPolicy::Complete(const PolicyInput& input) {
                        input.consensus, &t.next_obs);
   ready_.clear();
   n_step_.Push(t, &ready_);
-  AbsorbReady();
+  Absorb(ready_);
   outbox_.push_back(std::move(t));
   ++stats_.transitions;
   pending_.reset();
@@ -176,12 +176,12 @@ void LearnedPolicy::EndEpisode(const PolicyInput& final_input) {
 void LearnedPolicy::FlushNStep() {
   ready_.clear();
   n_step_.Flush(&ready_);
-  AbsorbReady();
+  Absorb(ready_);
 }
 
-void LearnedPolicy::AbsorbReady() {
+void LearnedPolicy::Absorb(const std::vector<learning::Transition>& n_step_transitions) {
   if (!local_updates_ || !actor_.HasModel()) return;
-  for (const learning::Transition& r : ready_) actor_.UpdatePosterior(r);
+  for (const learning::Transition& t : n_step_transitions) actor_.UpdatePosterior(t);
 }
 
 std::vector<learning::Transition> LearnedPolicy::TakeExperience() {

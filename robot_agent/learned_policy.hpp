@@ -93,6 +93,11 @@ class LearnedPolicy {
   /// Moves out the transitions recorded since the last call, in time order.
   std::vector<core::learning::Transition> TakeExperience();
 
+  /// Rank-one updates of the installed model's posteriors with n-step transitions, in order (if
+  /// local updates are on). A resumed agent absorbs those it had absorbed into the same model
+  /// version before the interruption (learner::ActorUpdates), so it holds the posterior it had.
+  void Absorb(const std::vector<core::learning::Transition>& n_step_transitions);
+
   const LearnedPolicyStats& Stats() const { return stats_; }
   const core::learning::QActor& Actor() const { return actor_; }
 
@@ -101,8 +106,6 @@ class LearnedPolicy {
   void Complete(const PolicyInput& input);
   // Ends the n-step stream (episode end) and absorbs its last windows.
   void FlushNStep();
-  // Rank-one updates with the n-step transitions in ready_ (if local updates are on).
-  void AbsorbReady();
 
   // Size of a correction in [0, 1] (training reward, file comment).
   double CorrectionSize(int action) const;

@@ -9,6 +9,7 @@
 
 #include "core/formation/learning_setup.hpp"
 #include "idl/qos_profiles.hpp"
+#include "learner/checkpoint.hpp"
 
 namespace swarm::robot_agent {
 
@@ -93,6 +94,39 @@ void LearningLink::InstallFrom(const ModelInbox& inbox) {
   if (policy_->HasModel() && s->version < policy_->Version()) return;
   policy_->Install(*s);
   ++installs_;
+  if (resume_) {
+    if (s->version == resume_->version) {
+      policy_->Absorb(resume_->updates);
+      spdlog::info("agent {}: resumed {} rank-one updates of model version {}", robot_id_,
+                   resume_->updates.size(), s->version);
+    } else {
+      spdlog::warn("agent {}: first model is version {}, the checkpoint's is {}; its {} "
+                   "rank-one updates are dropped",
+                   robot_id_, s->version, resume_->version, resume_->updates.size());
+    }
+    resume_.reset();
+  }
+}
+
+void LearningLink::ResumeWith(std::vector<core::learning::Transition> updates,
+                              std::uint32_t version) {
+  resume_ = Resumed{std::move(updates), version};
+}
+
+void ResumeLocalUpdates(const std::filesystem::path& checkpoint,
+                        const std::vector<LearningLink*>& links) {
+  learner::TrainingCheckpoint c = learner::ReadTrainingCheckpoint(checkpoint);
+  if (c.actors.empty()) return;
+  for (LearningLink* link : links) {
+    const auto robot = static_cast<std::size_t>(link->RobotId());
+    if (robot >= c.actors.size() || link->Model() >= c.models.size()) {
+      throw std::invalid_argument(checkpoint.string() + ": holds " +
+                                  std::to_string(c.actors.size()) + " robots' updates and " +
+                                  std::to_string(c.models.size()) + " models; robot " +
+                                  std::to_string(robot) + " has none");
+    }
+    link->ResumeWith(std::move(c.actors[robot].transitions), c.models[link->Model()].latest.version);
+  }
 }
 
 void LearningLink::SyncTimedOut(int episode, std::uint32_t version) {

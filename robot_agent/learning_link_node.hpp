@@ -10,10 +10,12 @@
 /// batches through an ExperienceOutbox; a write that would block is retried on later ticks.
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
 #include <set>
+#include <vector>
 
 #include "core/config/run_config.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
@@ -77,6 +79,12 @@ class LearningLink {
   /// Installs the newest model of this robot that arrived since its last install, unless it is
   /// older than the one it holds.
   void InstallFrom(const ModelInbox& inbox);
+  /// A resumed run: `updates` (this robot's learner::ActorUpdates from the run's training
+  /// checkpoint) are absorbed right after the robot's first install, which must be of model
+  /// `version` (the checkpoint's; another is logged and the updates dropped).
+  void ResumeWith(std::vector<core::learning::Transition> updates, std::uint32_t version);
+  int RobotId() const { return robot_id_; }
+
   /// The robot gave up waiting for `version` (sync mode): counted and logged.
   void SyncTimedOut(int episode, std::uint32_t version);
 
@@ -105,6 +113,19 @@ class LearningLink {
   std::uint64_t installs_{0};
   std::uint64_t sync_timeouts_{0};
   std::uint64_t deferred_writes_{0};
+  struct Resumed {
+    std::vector<core::learning::Transition> updates;
+    std::uint32_t version{0};
+  };
+  std::optional<Resumed> resume_;
 };
+
+/// A resumed run's agent process (not a restarted one, which lost its robots' updates): hands
+/// each link its robot's updates from the run's training checkpoint `checkpoint`
+/// (learner/checkpoint.hpp; one of format 4 and older holds none). Throws
+/// learner::CheckpointError naming the file, std::invalid_argument for a checkpoint of another
+/// robot count.
+void ResumeLocalUpdates(const std::filesystem::path& checkpoint,
+                        const std::vector<LearningLink*>& links);
 
 }  // namespace swarm::robot_agent

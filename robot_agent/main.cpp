@@ -33,6 +33,8 @@ int main(int argc, char** argv) {
                  "folder of the writer identities to trust (idl/provenance.hpp)")
       ->required();
   app.add_flag("--rejoin", options.rejoin, "join a run that is already ticking (after a restart)");
+  app.add_option("--resume-from", options.resume_from,
+                 "a resumed run's training checkpoint: the robots' rank-one updates to absorb");
   app.add_flag("--frozen", options.frozen,
                "evaluate a frozen learned policy: greedy, no experience (swarm eval)");
   swarm::cli::Decorate(&app, "swarm-agent", swarm::cli::ExitStatusFooter());

@@ -77,7 +77,7 @@ std::vector<ProcessGrant> RunGrants(int robots, bool learner) {
   if (learner) {
     ProcessGrant l = Grant("learner");
     l.publish = {{{kPolicyTopic}, {}}};
-    l.subscribe = {{{kExperienceTopic, kRunControlTopic}, {}}};
+    l.subscribe = {{{kExperienceTopic, kRunControlTopic, kWorldStateTopic}, {}}};
     grants.push_back(l);
   }
   return grants;

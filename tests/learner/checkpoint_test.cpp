@@ -59,6 +59,15 @@ std::string Body(const TrainingCheckpoint& c) {
   return w.Bytes();
 }
 
+// What format 5 adds after the body of a training checkpoint: the agents' updates.
+std::string Actors(const PolicyCheckpoint&) { return ""; }
+
+std::string Actors(const TrainingCheckpoint& c) {
+  ByteWriter w;
+  w.StructList(c.actors, StateField{"actors"});
+  return w.Bytes();
+}
+
 // The payload of a checkpoint file (after the 28-byte preamble).
 std::string Payload(const fs::path& file) { return ReadBytes(file).substr(28); }
 
@@ -67,7 +76,8 @@ int FileFormat(const fs::path& file) {
 }
 
 // A format-1-3 checkpoint reads with the models its file holds, byte for byte (the file's body
-// is exactly this build's encoding of them), and rewritten in format 4 they read back the same.
+// is exactly this build's encoding of them), and rewritten in this build's format they read back the
+// same.
 template <typename Checkpoint>
 void ExpectLoadsBitForBit(const fs::path& file, const Checkpoint& c, const fs::path& dir) {
   EXPECT_TRUE(Payload(file).ends_with(Body(c))) << file;
@@ -79,8 +89,8 @@ void ExpectLoadsBitForBit(const fs::path& file, const Checkpoint& c, const fs::p
     WriteTrainingCheckpoint(rewritten, c);
     EXPECT_EQ(Body(ReadTrainingCheckpoint(rewritten)), Body(c));
   }
-  EXPECT_EQ(FileFormat(rewritten), 4);
-  EXPECT_TRUE(Payload(rewritten).ends_with(Body(c)));
+  EXPECT_EQ(FileFormat(rewritten), static_cast<int>(kCheckpointFormat));
+  EXPECT_TRUE(Payload(rewritten).ends_with(Body(c) + Actors(c)));
 }
 
 // The shipped policy (models/README.md: format 3, 81 inputs, 20 actions x 51 atoms, the shield
@@ -243,6 +253,40 @@ TEST(CheckpointCompatibility, AResumeWithAnEditedTrainingSettingIsRefusedNamingI
   fs::remove_all(dir);
 }
 
+// A format-4 training checkpoint (format 5 without the agents' updates after the progress) still
+// reads and resumes; its agents start from the published models, as they did before format 5.
+TEST(CheckpointFormats, AFormat4TrainingCheckpointResumesWithoutTheAgentsUpdates) {
+  const core::config::RunConfig c = SmallRun();
+  const fs::path dir = FreshDir("ckpt_format4");
+  WriteRunCheckpoints(dir, c, Learner(c));
+  const fs::path file = TrainingCheckpointPath(dir);
+  const TrainingCheckpoint t5 = ReadTrainingCheckpoint(file);
+  ASSERT_EQ(t5.actors.size(), 2u);  // one (empty) list per robot
+  const std::string bytes = ReadBytes(file);
+  std::string payload = bytes.substr(28);
+  ASSERT_TRUE(payload.ends_with(Actors(t5)));
+  payload.resize(payload.size() - Actors(t5).size());
+  std::string old = bytes.substr(0, 8);
+  const std::uint32_t format = 4;
+  const std::uint32_t kind = 2;
+  const std::uint64_t size = payload.size();
+  const std::uint32_t crc =
+      Crc32(reinterpret_cast<const unsigned char*>(payload.data()), payload.size());
+  old.append(reinterpret_cast<const char*>(&format), 4);
+  old.append(reinterpret_cast<const char*>(&kind), 4);
+  old.append(reinterpret_cast<const char*>(&size), 8);
+  old.append(reinterpret_cast<const char*>(&crc), 4);
+  WriteBytes(file, old + payload);
+  const TrainingCheckpoint t4 = ReadTrainingCheckpoint(file);
+  EXPECT_TRUE(t4.actors.empty());
+  EXPECT_EQ(Body(t4), Body(t5));
+  EXPECT_NO_THROW(CheckResumable(t4.header, c, file));
+  Learner restored(c);
+  EXPECT_NO_THROW(restored.Restore(t4.models, t4.progress, t4.actors));
+  EXPECT_EQ(restored.ActorUpdatesSincePublication().size(), 2u);
+  fs::remove_all(dir);
+}
+
 // A payload whose checksum is right but whose bytes end inside a field: the message names the
 // file and the field being read.
 TEST(CheckpointFormats, AReaderErrorNamesTheFileAndTheField) {
@@ -288,7 +332,8 @@ TEST(CheckpointWrites, AFailedWriteLeavesTheOldCheckpointIntact) {
   ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
   try {
-    WriteTrainingCheckpoint(file, {MakeHeader(c, 7), learner.ModelStates(), learner.Progress()});
+    WriteTrainingCheckpoint(file, {MakeHeader(c, 7), learner.ModelStates(), learner.Progress(),
+                                   learner.ActorUpdatesSincePublication()});
   } catch (const FileWriteError& e) {
     message = e.what();
   }

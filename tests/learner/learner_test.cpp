@@ -195,6 +195,82 @@ TEST(LearnerTest, CheckpointRoundTripContinuesIdentically) {
   fs::remove_all(dir);
 }
 
+// A learner restarted inside an episode joins it: the robots' first batches went to its
+// predecessor, so each robot's last batch completes the episode; the next one needs every batch.
+TEST(LearnerTest, AnEpisodeJoinedInProgressCompletesWithEachRobotsLastBatch) {
+  const core::config::RunConfig c = SmallRun();
+  Learner learner(c);
+  bool published = false;
+  learner.JoinAt(3, /*in_progress=*/true, &published);
+  EXPECT_EQ(learner.NextEpisode(), 3);  // episodes 0-2 are lost
+  EXPECT_TRUE(published);
+  EXPECT_EQ(learner.Model(0).version, 1u);  // published after episode 1 (every 2 episodes)
+  learner.Receive(Batch(c, 0, 3, 2, true, 3));  // robot 0's batches 0 and 1 went elsewhere
+  EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 0);
+  learner.Receive(Batch(c, 1, 3, 1, true, 3));
+  EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 1);
+  EXPECT_EQ(learner.Stats().incomplete_episodes, 4);  // 0-2 empty, 3 with gaps
+  // Episode 4 is played after the join: a gap there is a gap.
+  learner.Receive(Batch(c, 0, 4, 1, true, 3));
+  learner.Receive(Batch(c, 1, 4, 0, true, 3));
+  EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 0);
+  learner.Receive(Batch(c, 0, 4, 0, false, 3));
+  EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 1);
+  // Joined between two episodes, nothing is relaxed.
+  Learner between(c);
+  between.JoinAt(2, /*in_progress=*/false, &published);
+  between.Receive(Batch(c, 0, 2, 1, true, 3));
+  between.Receive(Batch(c, 1, 2, 0, true, 3));
+  EXPECT_EQ(between.ProcessCompleteEpisodes(&published), 0);
+}
+
+// The n-step windows of each robot since the last publication (what its agent absorbed into the
+// model it holds) are kept per robot, emptied by a publication, and a checkpoint carries them.
+TEST(LearnerTest, TheAgentsUpdatesSinceThePublicationAreCheckpointed) {
+  const core::config::RunConfig c = SmallRun();  // publishes every 2 episodes, n-step 3
+  Learner learner(c);
+  bool published = false;
+  learner.Receive(Batch(c, 0, 0, 0, true, 5));
+  learner.Receive(Batch(c, 1, 0, 0, true, 4));
+  learner.ProcessCompleteEpisodes(&published);
+  EXPECT_FALSE(published);
+  const std::vector<ActorUpdates>& updates = learner.ActorUpdatesSincePublication();
+  ASSERT_EQ(updates.size(), 2u);
+  // One n-step window starts at every transition of an episode (flushed at its end).
+  ASSERT_EQ(updates[0].transitions.size(), 5u);
+  EXPECT_EQ(updates[1].transitions.size(), 4u);
+  EXPECT_EQ(updates[0].transitions[0].steps, 3);
+  EXPECT_EQ(updates[0].transitions[4].steps, 1);
+  const fs::path dir = fs::temp_directory_path() / "bnl_learner_actors_test";
+  fs::remove_all(dir);
+  WriteRunCheckpoints(dir, c, learner);
+  const TrainingCheckpoint t = ReadTrainingCheckpoint(TrainingCheckpointPath(dir));
+  ASSERT_EQ(t.actors.size(), 2u);
+  for (std::size_t r = 0; r < 2; ++r) {
+    ASSERT_EQ(t.actors[r].transitions.size(), updates[r].transitions.size());
+    for (std::size_t i = 0; i < updates[r].transitions.size(); ++i) {
+      const core::learning::Transition& a = t.actors[r].transitions[i];
+      const core::learning::Transition& b = updates[r].transitions[i];
+      EXPECT_EQ(a.obs, b.obs);
+      EXPECT_EQ(a.next_obs, b.next_obs);
+      EXPECT_EQ(a.action, b.action);
+      EXPECT_EQ(a.reward, b.reward);
+      EXPECT_EQ(a.terminal, b.terminal);
+      EXPECT_EQ(a.steps, b.steps);
+    }
+  }
+  Learner restored(c);
+  restored.Restore(t.models, t.progress, t.actors);
+  EXPECT_EQ(restored.ActorUpdatesSincePublication()[0].transitions.size(), 5u);
+  EXPECT_THROW(restored.Restore(t.models, t.progress, {t.actors[0]}), std::invalid_argument);
+  learner.Receive(Batch(c, 0, 1, 0, true, 2));
+  learner.Receive(Batch(c, 1, 1, 0, true, 2));
+  learner.ProcessCompleteEpisodes(&published);
+  EXPECT_TRUE(published);
+  EXPECT_TRUE(learner.ActorUpdatesSincePublication()[0].transitions.empty());
+  fs::remove_all(dir);
+}
+
 TEST(CheckpointTest, RejectsCorruptTruncatedForeignAndMismatched) {
   const core::config::RunConfig c = SmallRun();
   Learner learner(c);
@@ -249,14 +325,14 @@ TEST(CheckpointTest, RecordsTheThreatGateAndEvaluationAdoptsIt) {
   gated.learning.threat_gate = {true, 2.0, 0.25, 1.0, true};
   const fs::path dir = fs::temp_directory_path() / "bnl_ckpt_gate_test";
   fs::remove_all(dir);
-  // Without the gate: read back as no gate (every checkpoint is written in format 4).
+  // Without the gate: read back as no gate (every checkpoint is written in this build's format).
   WriteRunCheckpoints(dir / "plain", plain, Learner(plain));
-  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "plain")), 4);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "plain")), static_cast<int>(kCheckpointFormat));
   const PolicyCheckpoint p = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "plain"));
   EXPECT_FALSE(p.header.threat_gate.enabled);
   // With it: both checkpoints carry the gate.
   WriteRunCheckpoints(dir / "gated", gated, Learner(gated));
-  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "gated")), 4);
+  EXPECT_EQ(FileFormat(PolicyCheckpointPath(dir / "gated")), static_cast<int>(kCheckpointFormat));
   const PolicyCheckpoint g = ReadPolicyCheckpoint(PolicyCheckpointPath(dir / "gated"));
   EXPECT_TRUE(g.header.threat_gate == gated.learning.threat_gate);
   EXPECT_TRUE(ReadTrainingCheckpoint(TrainingCheckpointPath(dir / "gated")).header.threat_gate ==
@@ -289,7 +365,7 @@ TEST(CheckpointTest, RecordsTheSafetyShieldAndEvaluationAdoptsIt) {
   for (const core::config::RunConfig* c : {&shielded, &both}) {
     const fs::path run = dir / (c == &both ? "both" : "shielded");
     WriteRunCheckpoints(run, *c, Learner(*c));
-    EXPECT_EQ(FileFormat(PolicyCheckpointPath(run)), 4);
+    EXPECT_EQ(FileFormat(PolicyCheckpointPath(run)), static_cast<int>(kCheckpointFormat));
     for (const CheckpointHeader& h : {ReadPolicyCheckpoint(PolicyCheckpointPath(run)).header,
                                       ReadTrainingCheckpoint(TrainingCheckpointPath(run)).header}) {
       EXPECT_TRUE(h.safety_shield == c->learning.safety_shield);

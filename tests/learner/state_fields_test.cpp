@@ -174,6 +174,14 @@ TEST(StateFields, EveryMemberIsDeclared) {
     EXPECT_EQ(DeclaredFields<LearnerProgress>(), 5);
   }
   {
+    [[maybe_unused]] const auto& [a, b, c, d, e, f] = learning::Transition{};
+    EXPECT_EQ(DeclaredFields<learning::Transition>(), 6);
+  }
+  {
+    [[maybe_unused]] const auto& [a] = ActorUpdates{};
+    EXPECT_EQ(DeclaredFields<ActorUpdates>(), 1);
+  }
+  {
     [[maybe_unused]] const auto& [a, b, c, d, e, f, g, h, i, j] = TrainingSettings{};
     EXPECT_EQ(DeclaredFields<TrainingSettings>(), 10);
   }
@@ -197,6 +205,7 @@ TEST(StateFields, EveryDeclaredFieldSurvivesTheCheckpointEncoding) {
   ExpectRoundTrip(Filled<learning::QPolicySnapshot>());
   ExpectRoundTrip(Filled<learning::QLearnerState>());
   ExpectRoundTrip(Filled<LearnerProgress>());
+  ExpectRoundTrip(Filled<ActorUpdates>());
   ExpectRoundTrip(Filled<CheckpointHeader>());
   // Spot checks by name: the decoded value is the filled one, not merely the same bytes.
   const learning::QPolicySnapshot s = Filled<learning::QPolicySnapshot>();
@@ -234,15 +243,19 @@ TEST(StateFields, AReaderNamesTheFieldWhereTheBytesEnd) {
   }
 }
 
-// The stored layout of format 4, pinned: the size and CRC-32 of each declared struct's encoding
+// The stored layout of format 5, pinned: the size and CRC-32 of each declared struct's encoding
 // (filled as above). A change to a declaration or to the encoding changes them; then bump
 // kCheckpointFormat (learner/checkpoint.hpp), keep a reader for the old layout
-// (checkpoint_legacy.hpp) and update these figures, so that no file changes without a new format.
-TEST(StateFields, TheFormat4LayoutIsPinned) {
+// (checkpoint_legacy.hpp, or a format test in the reader) and update these figures, so that no
+// file changes without a new format. Format 5 is format 4 and the agents' updates.
+TEST(StateFields, TheFormat5LayoutIsPinned) {
   auto crc = [](const std::string& bytes) {
     return Crc32(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
   };
-  EXPECT_EQ(kCheckpointFormat, 4u);
+  EXPECT_EQ(kCheckpointFormat, 5u);
+  const std::string actors = EncodeFields(Filled<ActorUpdates>());
+  EXPECT_EQ(actors.size(), 138u);
+  EXPECT_EQ(crc(actors), 942689080u);
   const std::string header = EncodeFields(Filled<CheckpointHeader>());
   const std::string snapshot = EncodeFields(Filled<learning::QPolicySnapshot>());
   const std::string state = EncodeFields(Filled<learning::QLearnerState>());
