@@ -3,15 +3,20 @@
 /// the Learner (learner.hpp) and publishes each new model version on swarm/policy
 /// (transient-local, keep-last 1 per model, so a late or restarted agent gets the newest at once).
 ///
-/// Endpoints: readers swarm/experience and swarm/run_control, writer swarm/policy.
+/// Endpoints: readers swarm/experience and swarm/run_control (and swarm/world_state while a
+/// resumed learner joins), writer swarm/policy.
 ///
 /// Checkpoints (checkpoint.hpp) go to <run>/checkpoints/: learner.ckpt (training state) and
 /// policy.ckpt (the models alone, what `swarm eval` takes) every
-/// learning.checkpoint_every_episodes episodes and at the end. With --resume the learner starts
-/// from learner.ckpt when it exists (a restart after a crash, or `swarm run --resume`): episodes
-/// played since that checkpoint are lost to learning, and the first experience it hears of tells
-/// it where the run is (Learner::SkipTo). In sync mode an episode whose experience stays
-/// incomplete for learning.sync_timeout_s (a dead agent) is processed with what arrived.
+/// learning.checkpoint_every_episodes episodes and at the end (STOP, also when the run was
+/// interrupted: the checkpoint of the episodes processed). With --resume the learner starts from
+/// learner.ckpt when it exists (a restart after a crash, or `swarm run --resume`), afresh
+/// otherwise (a restart before the first checkpoint): episodes played since that checkpoint are
+/// lost to learning. In sync mode it then reads swarm/world_state (the world's writer only) until
+/// it has joined the run at the world's episode (Learner::JoinAt); an episode joined in progress
+/// that stays incomplete 2 s after the world moved past it is processed with what arrived. In
+/// sync mode an episode whose experience stays incomplete for learning.sync_timeout_s while
+/// later ones arrive (a dead agent) is processed with what arrived.
 ///
 /// Serving (--serve FILE, `swarm eval`): publishes the models of a policy checkpoint and waits
 /// for STOP; nothing is learned.
