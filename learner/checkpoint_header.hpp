@@ -83,8 +83,9 @@ void VisitFields(S& t, V& v) {
   v.Field(t.replay_capacity, StateField{"replay_capacity"});
 }
 
-/// The header of formats 4 and 5, in this order. The gate and the shield are visited through their config
-/// schema (core/config/learning_schema.hpp): their fields are declared once, for YAML and files.
+/// The header of formats 4 and 5, in this order. The gate and the shield are visited through
+/// their config schema (core/config/learning_schema.hpp): their fields are declared once, for
+/// YAML and files.
 template <core::math::StateOf<CheckpointHeader> S, typename V>
 void VisitFields(S& h, V& v) {
   v.Field(h.policy, HeaderField{"run.policy", Match::kModel});

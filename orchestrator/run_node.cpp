@@ -270,9 +270,10 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   progress.Finish();
 
   // Agents leave on the world's run-end sample; STOP catches any that missed it, and tells the
-  // learner to write its last checkpoint. The learner may still be training on the last episode.
+  // learner to write its last checkpoint (also after a signal: a --resume continues from it). The
+  // learner may still be training on the last episode.
   SendControl(ep, run_id, swarm_wire_kControlStop, config);
-  const auto grace = std::chrono::milliseconds(interrupted ? 5000 : learner >= 0 ? 60000 : 5000);
+  const auto grace = std::chrono::milliseconds(learner >= 0 ? 60000 : 5000);
   if (!supervisor.WaitAll(grace)) supervisor.TerminateAll(std::chrono::milliseconds(2000));
   const int world_status = supervisor.ExitStatus(kWorldIndex);
   if (interrupted) outcome.exit_code = 130;
