@@ -153,6 +153,20 @@ TEST(LearnedPolicyTest, PosteriorUpdatesUseTheLearnersNStepTransitions) {
   // To float precision: the refit runs the network on a batch of observations, the actor on one
   // at a time, and on this observation size Eigen's float matrix-matrix and matrix-vector
   // products round differently (about 1e-8 relative here; a one-step target is off by O(1)).
+  // A resumed agent (learner::ActorUpdates): the same model installed afresh, then the same
+  // windows absorbed, holds exactly the posteriors the playing agent built.
+  LearnedPolicy resumed(c, c.run.policy, /*frozen=*/false);
+  resumed.Install(learner.Latest());
+  resumed.Absorb(ready);
+  ASSERT_EQ(resumed.Actor().Posteriors().size(), policy.Actor().Posteriors().size());
+  for (std::size_t a = 0; a < policy.Actor().Posteriors().size(); ++a) {
+    const core::math::BayesLinRegState x = resumed.Actor().Posteriors()[a].State();
+    const core::math::BayesLinRegState y = policy.Actor().Posteriors()[a].State();
+    EXPECT_EQ(x.phi_y, y.phi_y) << "action " << a;
+    EXPECT_EQ(x.precision_cholesky, y.precision_cholesky) << "action " << a;
+    EXPECT_EQ(x.yy, y.yy) << "action " << a;
+    EXPECT_EQ(x.count, y.count) << "action " << a;
+  }
   core::learning::ExpectRankOneIsTheRefit(policy.Actor().Posteriors(), learner.Publish(), 1e-6);
 }
 
