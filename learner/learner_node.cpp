@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -84,12 +85,15 @@ class WorldWatch {
               filter_.Accept(reader_.get(), m, info)) {
         episode_ = s->episode;
         tick_ = s->tick;
+        ended_ = s->end != core::formation::EpisodeEnd::kNone;
       }
     });
   }
   bool Heard() const { return episode_ >= 0; }
   int Episode() const { return episode_; }
   int Tick() const { return tick_; }
+  /// Whether the world has finished `episode` (it is past it, or its final snapshot came).
+  bool Finished(int episode) const { return episode_ > episode || (episode_ == episode && ended_); }
 
  private:
   wire::Topic<swarm_wire_WorldState> topic_;
@@ -98,6 +102,7 @@ class WorldWatch {
   wire::WorldStateFilter filter_;
   int episode_{-1};
   int tick_{0};
+  bool ended_{false};
 };
 
 // How long a joined episode may stay incomplete once the world has moved past it: its last
@@ -182,6 +187,16 @@ class TrainingLoop {
       ep_.waitset.Wait(std::chrono::milliseconds(50));
       Pass();
     }
+    // The world has stopped: a joined episode it finished that is still waiting has lost its
+    // missing batches for good. (One it did not finish stays unprocessed, as in any interrupted
+    // run: its results are not on disk either.)
+    if (world_ && joined_episode_ && learner_.NextEpisode() <= *joined_episode_ &&
+        JoinedEpisodeOver()) {
+      bool published = false;
+      ForceJoinedEpisode(&published);
+      learner_.ProcessCompleteEpisodes(&published);
+      if (published) Publish(ep_, Models(learner_), options_.run_id);
+    }
     WriteRunCheckpoints(options_.out_dir, config_, learner_);
     ++report_.checkpoints;
     report_.stats = learner_.Stats();
@@ -198,38 +213,59 @@ class TrainingLoop {
  private:
   bool async() const { return config_.learning.mode == core::config::LearningMode::kAsync; }
 
-  // A resumed learner joins the run at its world's episode (Learner::JoinAt): at once, whether
-  // its predecessor died before its first checkpoint or after, instead of waiting for episodes
-  // that were sent to the predecessor and never come again. An episode joined in progress that
-  // stays incomplete once the world has moved past it for kJoinedEpisodeGrace is processed with
-  // what arrived. Returns false while the world has not been heard of (nothing is learned yet).
+  // A resumed learner joins the run where its world is (Learner::JoinAt): at once, whether its
+  // predecessor died before its first checkpoint or after, instead of waiting for episodes that
+  // were sent to the predecessor and never come again. The world's episode comes from its
+  // world_state, or, if experience comes first, from the oldest batch heard (the world is inside
+  // or past that episode). An episode joined in progress that stays incomplete for
+  // kJoinedEpisodeGrace once the world has finished it is processed with what arrived. Returns
+  // false while neither has been heard of (nothing is learned yet).
   bool Join(bool* published) {
     if (!world_) return true;
     world_->Take();
-    if (!world_->Heard()) return false;
     if (!joined_episode_) {
-      joined_episode_ = world_->Episode();
-      const bool in_progress = world_->Tick() > 0;
-      learner_.JoinAt(*joined_episode_, in_progress, published);
-      spdlog::info("learner: joined the run at episode {} (tick {}), learning from episode {}",
-                   world_->Episode(), world_->Tick(), learner_.NextEpisode());
-      if (!in_progress) joined_episode_ = -1;
+      if (world_->Heard()) {
+        JoinAt(world_->Episode(), world_->Tick() > 0, "world_state", published);
+      } else if (first_batch_episode_) {
+        JoinAt(*first_batch_episode_, true, "its first experience", published);
+      } else {
+        return false;
+      }
     }
     if (learner_.NextEpisode() > *joined_episode_) {
       world_.reset();  // joined: the watch's work is done
       return true;
     }
-    if (world_->Episode() <= *joined_episode_) {
+    if (!JoinedEpisodeOver()) {
       world_moved_on_.reset();
     } else if (!world_moved_on_) {
       world_moved_on_ = Clock::now();
     } else if (Clock::now() - *world_moved_on_ >= kJoinedEpisodeGrace) {
-      spdlog::warn("learner: episode {} joined in progress is incomplete; learning from what "
-                   "arrived",
-                   *joined_episode_);
-      learner_.SkipTo(world_->Episode(), published);
+      ForceJoinedEpisode(published);
     }
     return true;
+  }
+
+  void JoinAt(int episode, bool in_progress, const char* from, bool* published) {
+    learner_.JoinAt(episode, in_progress, published);
+    joined_episode_ = in_progress ? episode : -1;
+    spdlog::info("learner: joined the run at episode {} ({}, {}), learning from episode {}",
+                 episode, from, in_progress ? "in progress" : "at its start",
+                 learner_.NextEpisode());
+  }
+
+  // Whether the world has finished the episode joined in progress: it said so, or experience of
+  // a later episode is waiting.
+  bool JoinedEpisodeOver() const {
+    return world_->Finished(*joined_episode_) || learner_.Stalled();
+  }
+
+  // Processes the episode joined in progress with what arrived.
+  void ForceJoinedEpisode(bool* published) {
+    spdlog::warn("learner: episode {} joined in progress is incomplete; learning from what "
+                 "arrived",
+                 *joined_episode_);
+    learner_.SkipTo(*joined_episode_ + 1, published);
   }
 
   // One pass: take what arrived, learn what can be learned, publish, checkpoint.
@@ -238,7 +274,12 @@ class TrainingLoop {
     ep_.experience.TakeAll([&](const swarm_wire_Experience& m) {
       if (m.run_id != options_.run_id) return;
       try {
-        learner_.Receive(wire::FromWire(m));
+        core::formation::ExperienceBatch batch = wire::FromWire(m);
+        if (world_ && !joined_episode_) {
+          first_batch_episode_ = std::min(first_batch_episode_.value_or(batch.episode),
+                                          batch.episode);
+        }
+        learner_.Receive(std::move(batch));
       } catch (const std::invalid_argument& e) {
         ++report_.dropped_samples;
         spdlog::warn("learner: dropped an experience sample: {}", e.what());
@@ -295,6 +336,7 @@ class TrainingLoop {
   std::optional<WorldWatch> world_;  ///< while a resumed learner joins (Join)
   std::optional<int> joined_episode_;  ///< the episode joined in progress; -1: joined between two
   std::optional<Clock::time_point> world_moved_on_;
+  std::optional<int> first_batch_episode_;  ///< oldest experience heard before joining
   std::int64_t last_checkpoint_episodes_{0};
   std::optional<Clock::time_point> stalled_since_;
 };

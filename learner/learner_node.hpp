@@ -13,8 +13,9 @@
 /// learner.ckpt when it exists (a restart after a crash, or `swarm run --resume`), afresh
 /// otherwise (a restart before the first checkpoint): episodes played since that checkpoint are
 /// lost to learning. In sync mode it then reads swarm/world_state (the world's writer only) until
-/// it has joined the run at the world's episode (Learner::JoinAt); an episode joined in progress
-/// that stays incomplete 2 s after the world moved past it is processed with what arrived. In
+/// it has joined the run at the world's episode (Learner::JoinAt; at the oldest experience heard
+/// if that comes first); an episode joined in progress that stays incomplete 2 s after the world
+/// finished it (or at STOP) is processed with what arrived. In
 /// sync mode an episode whose experience stays incomplete for learning.sync_timeout_s while
 /// later ones arrive (a dead agent) is processed with what arrived.
 ///

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "process_runner.hpp"
@@ -128,12 +129,17 @@ TEST(SwarmResume, TerminatedDdsRunResumesToTheUninterruptedResults) {
 TEST(SwarmResume, LearnerKilledBeforeItsFirstCheckpointRejoinsAtTheWorldsEpisode) {
   const std::string dir = MakeTempDir("resume-kill");
   const std::string out = dir + "/out";
-  // sync_timeout_s 120 (the default): a restarted learner that waited for the episodes sent to
+  // A new model every episode, so the world waits at every episode's tick 0 until the learner
+  // has learned the last one: the run cannot end without the restarted learner. With
+  // sync_timeout_s 120 (the default), a restarted learner that waited for the episodes sent to
   // its predecessor would stall the run for at least that long.
   std::string config = ReadFile(ResumeConfig(dir));
-  const std::string timeout = "sync_timeout_s: 60";
-  ASSERT_NE(config.find(timeout), std::string::npos);
-  config.replace(config.find(timeout), timeout.size(), "sync_timeout_s: 120");
+  for (const auto& [from, to] : {std::pair<std::string, std::string>{"sync_timeout_s: 60",
+                                                                     "sync_timeout_s: 120"},
+                                 {"publish_every_episodes: 100", "publish_every_episodes: 1"}}) {
+    ASSERT_NE(config.find(from), std::string::npos) << from;
+    config.replace(config.find(from), from.size(), to);
+  }
   std::ofstream(dir + "/kill.yaml") << config;
   Process swarm({kSwarm, "run", dir + "/kill.yaml", "--out", out, "--episodes", "12",
                  "--progress", "off"});
