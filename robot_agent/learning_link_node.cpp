@@ -125,7 +125,8 @@ void ResumeLocalUpdates(const std::filesystem::path& checkpoint,
                                   std::to_string(c.models.size()) + " models; robot " +
                                   std::to_string(robot) + " has none");
     }
-    link->ResumeWith(std::move(c.actors[robot].transitions), c.models[link->Model()].latest.version);
+    link->ResumeWith(std::move(c.actors[robot].transitions),
+                     c.models[link->Model()].latest.version);
   }
 }
 

@@ -76,8 +76,8 @@ int FileFormat(const fs::path& file) {
 }
 
 // A format-1-3 checkpoint reads with the models its file holds, byte for byte (the file's body
-// is exactly this build's encoding of them), and rewritten in this build's format they read back the
-// same.
+// is exactly this build's encoding of them), and rewritten in this build's format they read back
+// the same.
 template <typename Checkpoint>
 void ExpectLoadsBitForBit(const fs::path& file, const Checkpoint& c, const fs::path& dir) {
   EXPECT_TRUE(Payload(file).ends_with(Body(c))) << file;
