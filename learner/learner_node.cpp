@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/run_shape.hpp"
+#include "idl/world_state_filter.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/learner.hpp"
 #include "learner/learner_report.hpp"
@@ -69,6 +71,51 @@ std::vector<core::learning::QPolicySnapshot> Models(const Learner& learner) {
   return out;
 }
 
+// Where the run's world is, from its world_state (the world's writer only, well formed:
+// idl/world_state_filter.hpp): what a restarted learner joins. Read only until it has joined,
+// so a learner does not take every tick's sample for the whole run.
+class WorldWatch {
+ public:
+  WorldWatch(const LearnerEndpoints& ep, const core::config::RunConfig& config,
+             const LearnerNodeOptions& options)
+      : topic_(wire::WorldStateTopic(ep.participant)),
+        reader_(ep.subscriber, topic_, wire::WorldStateMonitorQos()),
+        layout_(core::formation::BuildLayout(config.scenario)),
+        filter_(layout_, options.run_id, options.identities) {}
+
+  // Takes what arrived; the newest sample says where the world is.
+  void Take() {
+    reader_.TakeAllWithInfo([&](const swarm_wire_WorldState& m, const dds_sample_info_t& info) {
+      if (const std::optional<core::formation::WorldSnapshot> s =
+              filter_.Accept(reader_.get(), m, info)) {
+        episode_ = s->episode;
+        tick_ = s->tick;
+        ended_ = s->end != core::formation::EpisodeEnd::kNone;
+      }
+    });
+  }
+  bool Heard() const { return episode_ >= 0; }
+  int Episode() const { return episode_; }
+  int Tick() const { return tick_; }
+  /// Whether the world has finished `episode` (it is past it, or its final snapshot came).
+  bool Finished(int episode) const { return episode_ > episode || (episode_ == episode && ended_); }
+
+ private:
+  wire::Topic<swarm_wire_WorldState> topic_;
+  wire::Reader<swarm_wire_WorldState> reader_;
+  core::formation::ScenarioLayout layout_;
+  wire::WorldStateFilter filter_;
+  int episode_{-1};
+  int tick_{0};
+  bool ended_{false};
+};
+
+// How long a joined episode may stay incomplete once the world has moved past it: its last
+// batches were sent at the world's last tick of it (or retried by an agent whose write would
+// have blocked), so what is still coming arrives well within this, also on a loaded machine;
+// what never comes went to the learner's predecessor.
+constexpr std::chrono::seconds kJoinedEpisodeGrace{2};
+
 int Serve(const core::config::RunConfig& config, const LearnerNodeOptions& options) {
   PolicyCheckpoint checkpoint;
   try {
@@ -103,14 +150,21 @@ class TrainingLoop {
   }
 
   // Restores from the run's training checkpoint if asked and one exists. Returns false (and
-  // logs) for a checkpoint that does not fit.
+  // logs) for a checkpoint that does not fit. A resumed learner in sync mode (a restart, or
+  // `swarm run --resume`) joins the run where its world is (Join).
   bool MaybeResume() {
+    if (!options_.resume) return true;
+    if (!async()) world_.emplace(ep_, config_, options_);
     const fs::path path = TrainingCheckpointPath(options_.out_dir);
-    if (!options_.resume || !fs::exists(path)) return true;
+    if (!fs::exists(path)) {
+      spdlog::info("learner: no checkpoint in {} yet; starting afresh, at the world's episode",
+                   path.parent_path().string());
+      return true;
+    }
     try {
       const TrainingCheckpoint c = ReadTrainingCheckpoint(path);
       CheckResumable(c.header, config_, path);
-      learner_.Restore(c.models, c.progress);
+      learner_.Restore(c.models, c.progress, c.actors);
     } catch (const CheckpointError& e) {
       spdlog::error("learner: {}", e.what());
       return false;
@@ -120,7 +174,6 @@ class TrainingLoop {
     }
     report_.resumed = true;
     report_.resumed_at_episode = learner_.NextEpisode();
-    awaiting_first_batch_ = true;
     last_checkpoint_episodes_ = learner_.Stats().episodes_processed;
     spdlog::info("learner: resumed from {} at episode {} (model version {})", path.string(),
                  learner_.NextEpisode(), learner_.Model(0).version);
@@ -142,6 +195,16 @@ class TrainingLoop {
       ep_.waitset.Wait(std::chrono::milliseconds(50));
       Pass();
     }
+    // The world has stopped: a joined episode it finished that is still waiting has lost its
+    // missing batches for good. (One it did not finish stays unprocessed, as in any interrupted
+    // run: its results are not on disk either.)
+    if (world_ && joined_episode_ && learner_.NextEpisode() <= *joined_episode_ &&
+        JoinedEpisodeOver()) {
+      bool published = false;
+      ForceJoinedEpisode(&published);
+      learner_.ProcessCompleteEpisodes(&published);
+      if (published) Publish(ep_, Models(learner_), options_.run_id);
+    }
     SaveCheckpoints();
     report_.stats = learner_.Stats();
     report_.final_version = learner_.Model(0).version;
@@ -160,6 +223,61 @@ class TrainingLoop {
  private:
   bool async() const { return config_.learning.mode == core::config::LearningMode::kAsync; }
 
+  // A resumed learner joins the run where its world is (Learner::JoinAt): at once, whether its
+  // predecessor died before its first checkpoint or after, instead of waiting for episodes that
+  // were sent to the predecessor and never come again. The world's episode comes from its
+  // world_state, or, if experience comes first, from the oldest batch heard (the world is inside
+  // or past that episode). An episode joined in progress that stays incomplete for
+  // kJoinedEpisodeGrace once the world has finished it is processed with what arrived. Returns
+  // false while neither has been heard of (nothing is learned yet).
+  bool Join(bool* published) {
+    if (!world_) return true;
+    world_->Take();
+    if (!joined_episode_) {
+      if (world_->Heard()) {
+        JoinAt(world_->Episode(), world_->Tick() > 0, "world_state", published);
+      } else if (first_batch_episode_) {
+        JoinAt(*first_batch_episode_, true, "its first experience", published);
+      } else {
+        return false;
+      }
+    }
+    if (learner_.NextEpisode() > *joined_episode_) {
+      world_.reset();  // joined: the watch's work is done
+      return true;
+    }
+    if (!JoinedEpisodeOver()) {
+      world_moved_on_.reset();
+    } else if (!world_moved_on_) {
+      world_moved_on_ = Clock::now();
+    } else if (Clock::now() - *world_moved_on_ >= kJoinedEpisodeGrace) {
+      ForceJoinedEpisode(published);
+    }
+    return true;
+  }
+
+  void JoinAt(int episode, bool in_progress, const char* from, bool* published) {
+    learner_.JoinAt(episode, in_progress, published);
+    joined_episode_ = in_progress ? episode : -1;
+    spdlog::info("learner: joined the run at episode {} ({}, {}), learning from episode {}",
+                 episode, from, in_progress ? "in progress" : "at its start",
+                 learner_.NextEpisode());
+  }
+
+  // Whether the world has finished the episode joined in progress: it said so, or experience of
+  // a later episode is waiting.
+  bool JoinedEpisodeOver() const {
+    return world_->Finished(*joined_episode_) || learner_.Stalled();
+  }
+
+  // Processes the episode joined in progress with what arrived.
+  void ForceJoinedEpisode(bool* published) {
+    spdlog::warn("learner: episode {} joined in progress is incomplete; learning from what "
+                 "arrived",
+                 *joined_episode_);
+    learner_.SkipTo(*joined_episode_ + 1, published);
+  }
+
   // One pass: take what arrived, learn what can be learned, publish, checkpoint.
   void Pass() {
     bool published = false;
@@ -177,12 +295,13 @@ class TrainingLoop {
         drops_.DropForeign(wire::RobotRole("experience", static_cast<int>(m.robot_id)));
         return;
       }
-      if (awaiting_first_batch_ && !async()) {
-        learner_.SkipTo(batch.value().episode, &published);
-        awaiting_first_batch_ = false;
+      if (world_ && !joined_episode_) {
+        first_batch_episode_ =
+            std::min(first_batch_episode_.value_or(batch.value().episode), batch.value().episode);
       }
       learner_.Receive(std::move(batch.value()));
     });
+    if (!Join(&published)) return;
     if (async()) {
       // Train in short slices so experience and STOP keep being read.
       const auto slice_end = Clock::now() + std::chrono::milliseconds(50);
@@ -240,7 +359,10 @@ class TrainingLoop {
   wire::TrustedRobotWriters agents_;  ///< robot i's experience: agent i's writer only
   wire::SampleDrops drops_{"learner", "experience"};
   LearnerReport report_;
-  bool awaiting_first_batch_{false};
+  std::optional<WorldWatch> world_;  ///< while a resumed learner joins (Join)
+  std::optional<int> joined_episode_;  ///< the episode joined in progress; -1: joined between two
+  std::optional<Clock::time_point> world_moved_on_;
+  std::optional<int> first_batch_episode_;  ///< oldest experience heard before joining
   std::int64_t last_checkpoint_episodes_{0};
   std::optional<Clock::time_point> stalled_since_;
 };

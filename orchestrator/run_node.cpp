@@ -349,7 +349,8 @@ RunEndCheck StopAndCheckExits(const RunJob& job, const OrchestratorEndpoints& ep
                               std::uint64_t run_id, bool interrupted, Supervisor& supervisor) {
   const int learner = LearnerIndex(job.config);
   // Agents leave on the world's run-end sample; STOP catches any that missed it, and tells the
-  // learner to write its last checkpoint. The learner may still be training on the last episode.
+  // learner to write its last checkpoint (also after a signal: a --resume continues from it). The
+  // learner may still be training on the last episode.
   SendControl(ep, run_id, swarm_wire_kControlStop, job.config);
   RunEndContext end{.world_index = kWorldIndex,
                     .learner_index = learner,

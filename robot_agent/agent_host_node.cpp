@@ -98,6 +98,13 @@ class AgentHost {
       }
       if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
     }
+    if (!options.resume_from.empty() && !options.rejoin) {
+      std::vector<LearningLink*> links;
+      for (const auto& robot : robots_) {
+        if (LearningLink* link = robot->Learning()) links.push_back(link);
+      }
+      ResumeLocalUpdates(options.resume_from, links);
+    }
     if (ep_.policy) {
       models_.emplace(ep_.policy->reader, shape_, options.run_id, options.identities,
                       std::move(models));
