@@ -80,8 +80,8 @@ class WorldWatch {
              const LearnerNodeOptions& options)
       : topic_(wire::WorldStateTopic(ep.participant)),
         reader_(ep.subscriber, topic_, wire::WorldStateMonitorQos()),
-        layout_(core::formation::BuildLayout(config.scenario)),
-        filter_(layout_, options.run_id, options.identities) {}
+        shape_(wire::MakeRunShape(config)),
+        filter_(shape_, options.run_id, options.identities) {}
 
   // Takes what arrived; the newest sample says where the world is.
   void Take() {
@@ -103,7 +103,7 @@ class WorldWatch {
  private:
   wire::Topic<swarm_wire_WorldState> topic_;
   wire::Reader<swarm_wire_WorldState> reader_;
-  core::formation::ScenarioLayout layout_;
+  wire::RunShape shape_;  ///< outlives filter_ (declared before it)
   wire::WorldStateFilter filter_;
   int episode_{-1};
   int tick_{0};
