@@ -110,6 +110,18 @@ nlohmann::json Summary(const ControlOptions& o, const std::vector<ControlRun>& r
           {"config", settings}};
 }
 
+// training_curves.csv: curves.csv's columns (eval_curve.hpp) over ControlRun::training, the
+// mean return of the behaviour policy's episodes per interval ("nan" when none ended).
+void WriteTrainingCurvesCsv(const std::vector<ControlRun>& runs, const fs::path& path) {
+  struct TrainingCurve {
+    std::uint64_t seed;
+    std::vector<EvalPoint> evals;
+  };
+  std::vector<TrainingCurve> curves;
+  for (const ControlRun& r : runs) curves.push_back({r.seed, r.training});
+  WriteCurvesCsv(curves, path);
+}
+
 }  // namespace
 
 CLI::App* AddControlCommand(CLI::App& app, ControlOptions* o) {
@@ -162,6 +174,7 @@ int RunControlCommand(const ControlOptions& o) {
   const nlohmann::json summary = Summary(o, runs, Settings(o, config));
   WriteJson(summary, fs::path(o.out) / "summary.json");
   WriteCurvesCsv(runs, fs::path(o.out) / "curves.csv");
+  WriteTrainingCurvesCsv(runs, fs::path(o.out) / "training_curves.csv");
   PlotRun("plot_mdp.py", fs::path(o.out));  // the same curves.csv columns as bnl-bench mdp
   std::printf("%-6s %s seeds=%d steps=%d final return %.1f +- %.1f, %.0f steps/s\n",
               o.algo.c_str(), o.env.c_str(), o.seeds, o.steps,

@@ -1,6 +1,7 @@
 #include "bench/bnl_bench/control_run.hpp"
 
 #include <chrono>
+#include <limits>
 #include <stdexcept>
 
 #include "core/envs/continuous_env.hpp"
@@ -46,14 +47,21 @@ ControlRun RunControl(const learning::DdpgConfig& config, const ControlRunSettin
   ControlRun run;
   run.seed = seed;
   double train_seconds = 0.0;
+  double episode_return = 0.0;
+  double ended_returns = 0.0;  // of the training episodes ended since the last point
+  int ended = 0;
   auto started = Clock::now();
   Eigen::VectorXf obs = envs::Reset(env, reset_rng);
   for (int step = 1; step <= settings.steps; ++step) {
     const Eigen::VectorXd action = agent.Act(obs, action_rng);
     const envs::EnvStep s = envs::Step(env, action);
     agent.Observe(obs, action, s.reward, s.observation, s.terminated, learn_rng);
+    episode_return += s.reward;
     if (s.terminated || s.truncated) {
       ++run.training_episodes;
+      ended_returns += episode_return;
+      ++ended;
+      episode_return = 0.0;
       obs = envs::Reset(env, reset_rng);
     } else {
       obs = s.observation;
@@ -63,6 +71,11 @@ ControlRun RunControl(const learning::DdpgConfig& config, const ControlRunSettin
       train_seconds += std::chrono::duration<double>(Clock::now() - started).count();
       run.evals.push_back(
           {step, train_seconds, Evaluate(agent, settings.env, settings.eval_episodes, seed)});
+      run.training.push_back({step, train_seconds,
+                              ended > 0 ? ended_returns / ended
+                                        : std::numeric_limits<double>::quiet_NaN()});
+      ended_returns = 0.0;
+      ended = 0;
       started = Clock::now();
     }
   }

@@ -22,6 +22,10 @@ struct ControlRunSettings {
 struct ControlRun {
   std::uint64_t seed{0};
   std::vector<EvalPoint> evals;  ///< in step order; the last one is at `steps`
+  /// What exploration found, at the same steps as `evals`: the mean return of the training
+  /// (behaviour-policy, with action noise) episodes that ended since the previous point; NaN
+  /// when none ended. On the sparse Pendulums it counts the steps spent upright.
+  std::vector<EvalPoint> training;
   int training_episodes{0};
   double train_seconds{0.0};
   int nonfinite_steps{0};

@@ -1,5 +1,5 @@
 // `bnl-bench control` as a user runs it: a tiny DDPG and BDDPG run writes summary.json,
-// curves.csv and the return plot with the `mdp` contract, and bad input gets one clear line,
+// curves.csv, training_curves.csv and the return plot with the `mdp` contract, and bad input gets one clear line,
 // exit status 2 and no output folder.
 #include <gtest/gtest.h>
 
@@ -63,6 +63,25 @@ TEST(BnlBenchControl, TinyRunWritesSummaryAndCurves) {
     std::vector<int> steps;
     while (std::getline(csv, line)) steps.push_back(std::stoi(line.substr(0, line.find(','))));
     EXPECT_EQ(steps, (std::vector<int>{200, 400}));
+    // What exploration found: one 200-step training episode ends in each interval, so every
+    // row holds each seed's behaviour-policy return, in Pendulum's range.
+    std::istringstream training(ReadFile((out / "training_curves.csv").string()));
+    std::getline(training, line);
+    EXPECT_EQ(line, "step,mean,std,train_seconds_mean,seed_0,seed_1");
+    int rows = 0;
+    while (std::getline(training, line)) {
+      ++rows;
+      std::vector<double> cells;
+      std::istringstream row(line);
+      for (std::string cell; std::getline(row, cell, ',');) cells.push_back(std::stod(cell));
+      ASSERT_EQ(cells.size(), 6u) << line;
+      for (std::size_t seed = 4; seed < 6; ++seed) {
+        EXPECT_TRUE(std::isfinite(cells[seed])) << line;
+        EXPECT_LE(cells[seed], 0.0) << line;
+        EXPECT_GE(cells[seed], -16.3 * 200) << line;
+      }
+    }
+    EXPECT_EQ(rows, 2);
     // The return curve is drawn into the folder (tools/plot_mdp.py; CI's python3 has matplotlib).
     EXPECT_GT(fs::file_size(out / "plots" / "returns.png"), 1000u);
     fs::remove_all(out.parent_path());

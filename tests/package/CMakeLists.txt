@@ -1,6 +1,7 @@
 # Tests of the delivered product: the installed CMake package (a consumer project builds against
 # it), the .deb (contents, Depends, the extracted programs run), tools/reproduce.sh's arguments,
-# the Fig. 5 comparison script on a tiny budget, the MDP validation protocol's scripts.
+# the Fig. 5 comparison script on a tiny budget, the MDP validation protocol's scripts, the
+# load-test wrapper of the suite.
 add_test(NAME package.install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME package.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR})
@@ -13,3 +14,6 @@ add_test(NAME package.mdp_validation
 set_tests_properties(package.install_consumer package.deb package.reproduce_arguments
                      package.mdp_comparison package.mdp_validation
   PROPERTIES LABELS package TIMEOUT 300)
+add_test(NAME package.tests_under_load
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/under_load_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.tests_under_load PROPERTIES LABELS package TIMEOUT 60)
