@@ -37,6 +37,7 @@ void CheckOptions(const ControlOptions& o) {
   if (o.eval_interval <= 0) throw UsageError("--eval-interval must be > 0");
   if (o.draw_interval == 0 || o.draw_interval < -1) throw UsageError("--draw-interval must be >= 1");
   if (o.eval_episodes <= 0) throw UsageError("--eval-episodes must be > 0");
+  if (o.refit_samples == 0 || o.refit_samples < -1) throw UsageError("--refit-samples must be >= 1");
   if (o.out.empty()) throw UsageError("--out DIR is required");
 }
 
@@ -52,6 +53,7 @@ learning::DdpgConfig MakeConfig(const ControlOptions& o) {
   c.bayesian = o.algo == "bddpg";
   if (o.draw_interval > 0) c.draw_interval = o.draw_interval;
   if (!o.draw_scale.empty()) c.draw_scale = *core::math::PosteriorScaleFromName(o.draw_scale);
+  if (o.refit_samples > 0) c.refit_samples = o.refit_samples;
   return c;
 }
 
@@ -150,6 +152,9 @@ CLI::App* AddControlCommand(CLI::App& app, ControlOptions* o) {
                               "bddpg: critic draws N(mu, Sigma) (unit) or with sigma^2 ~ IG(a, b)"),
               {"unit", "noise-scaled"},
               std::string(core::math::PosteriorScaleName(defaults.draw_scale)));
+  cmd->add_option("--refit-samples", o->refit_samples,
+                  "bddpg: newest replay transitions each posterior refit uses, >= 1 (default " +
+                      std::to_string(defaults.refit_samples) + ")");
   return cmd;
 }
 

@@ -22,6 +22,7 @@ struct ControlOptions {
   std::string progress{"auto"};
   int draw_interval{-1};   ///< bddpg: train steps a critic draw is held (default: DdpgConfig's)
   std::string draw_scale;  ///< bddpg: "unit" | "noise-scaled" (empty: DdpgConfig's)
+  int refit_samples{-1};   ///< bddpg: newest transitions a refit uses (default: DdpgConfig's)
 };
 
 CLI::App* AddControlCommand(CLI::App& app, ControlOptions* options);
