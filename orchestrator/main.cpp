@@ -69,7 +69,8 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
       last_checkpoint = learner.Stats().episodes_processed;
       ++checkpoints;
     };
-    options.after_episode = [&](const swarm::learner::Learner& learner) {
+    // `checkpoint` is copied in: it ends with this block, the callbacks run later.
+    options.after_episode = [&, checkpoint](const swarm::learner::Learner& learner) {
       const std::int64_t done = learner.Stats().episodes_processed;
       if (done - last_checkpoint >= job.config.learning.checkpoint_every_episodes) {
         checkpoint(learner);
@@ -77,7 +78,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
     };
     // The last finished episode's checkpoint, also when a signal ended the run early: a
     // `--resume` continues from there (nothing to write when no episode finished since the last).
-    options.at_end = [&](const swarm::learner::Learner& learner) {
+    options.at_end = [&, checkpoint](const swarm::learner::Learner& learner) {
       if (learner.Stats().episodes_processed != last_checkpoint) checkpoint(learner);
     };
   }
