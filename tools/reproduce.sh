@@ -17,7 +17,8 @@
 #          docs/results/mdp.md). Full: 5 seeds, 50k-300k steps per task (about 40 min on 2 cores).
 #          --quick: 2 seeds and a tenth of each budget (a few minutes).
 #   fig6   Pendulum, sparse Pendulums and HalfCheetah, DDPG vs BDDPG (§VII-C): 5 seeds x 50000
-#          steps (HalfCheetah 100000; about 21 min). --quick: 2 seeds x 5000 steps.
+#          steps on Pendulum, 1000000 on the sparse ones, 100000 on HalfCheetah (about 1 h on
+#          2 cores). --quick: 2 seeds x 5000 steps.
 #   fig7   learned formation with dynamic obstacles (§VII-D) over DDS: trains BNL-IDS, BNL-TS and
 #          DQN (3 seeds x 2000 episodes, several hours), evaluates them, the shipped policy
 #          (models/bnl_ids_formation.ckpt) and the consensus, scripted and ORCA baselines on 200
