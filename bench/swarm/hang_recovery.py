@@ -33,27 +33,11 @@ import sys
 import tempfile
 import time
 
+from faults import children  # the same folder: pids of a process's children by command
+
 REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCENARIO = os.path.join(REPO, "configs/scenarios/formation_opposite.yaml")
 SECTION = "## Hang recovery (`bench/swarm/hang_recovery.py`)"
-
-
-def children(pid, word):
-    """Pids of the direct children of `pid` whose command line contains `word`."""
-    out = []
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as f:
-                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
-            with open(f"/proc/{entry}/cmdline", "rb") as f:
-                cmd = f.read().replace(b"\0", b" ").decode()
-        except (OSError, ValueError, IndexError):
-            continue
-        if ppid == pid and word in cmd:
-            out.append(int(entry))
-    return out
 
 
 def read_text(path):
