@@ -192,14 +192,17 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
 }
 
 TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
-  constexpr int kEpisodes = 300;
+  // The run must outlast the three intruders (2 s each, plus their handshakes). A busy machine
+  // only makes it longer; the fastest lockstep tick measured here, 3500 ticks/s on an idle
+  // machine, gives 800 episodes (about 46 000 ticks) about 13 s, twice what the intruders need.
+  // (300 episodes took 5.7 s there and ended first.)
+  constexpr int kEpisodes = 800;
   if (!SecurityAvailable()) GTEST_SKIP() << "Cyclone's security plugins are not installed";
   const std::string dir = MakeTempDir("security_intruders");
   // Isolation off: the intruders share the host's network, as on a real network.
   const std::string config = dir + "/shared.yaml";
   std::ofstream(config) << ReadFile(kSmall) << "\nruntime:\n  network_isolation: off\n";
   const std::string out = dir + "/secure";
-  // Long enough (about 15 s here) to outlast the three intruders (2 s each).
   Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes",
                  std::to_string(kEpisodes), "--seed", "3", "--secure"});
   const RunIds ids = WaitForRunIds(out, seconds(90));
@@ -227,7 +230,7 @@ TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
   const Attempt insider = Intrude(domain, run_id, agent0, milliseconds(2000));
   EXPECT_EQ(ReadFile(out + "/metrics.json"), "") << "the run ended before the intruders did";
 
-  const ProcessResult r = swarm.Wait(seconds(120));
+  const ProcessResult r = swarm.Wait(seconds(300));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Strangers: every sample written, nothing matched, nothing read.
   for (const Attempt* a : {&bare, &foreign}) {
@@ -255,7 +258,7 @@ TEST(SwarmSecurity, IntrudersCannotReadEndStopOrSteerASecureRun) {
       RunProcess({kSwarm, "run", config, "--out", dir + "/inproc", "--progress", "off",
                   "--episodes", std::to_string(kEpisodes), "--seed", "3", "--transport",
                   "inproc"},
-                 seconds(60));
+                 seconds(120));
   ASSERT_EQ(twin.exit_code, 0) << twin.output;
   for (const char* f : {"/episodes.csv", "/trajectories.csv"}) {
     EXPECT_EQ(ReadFile(out + f), ReadFile(dir + "/inproc" + f)) << f;
