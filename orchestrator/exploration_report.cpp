@@ -1,12 +1,13 @@
 #include "orchestrator/exploration_report.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "core/learning/exploration_log.hpp"
+#include "idl/files/file_write.hpp"
 #include "orchestrator/report.hpp"
 #include "world_sim/csv_rows.hpp"
 #include "world_sim/run_recorder.hpp"
@@ -30,7 +31,7 @@ double Cell(const std::string& text, const fs::path& path, int line) {
                            "' is not a number");
 }
 
-void WriteRow(std::ofstream& out, int from, int to, std::int64_t decisions,
+void WriteRow(std::ostringstream& out, int from, int to, std::int64_t decisions,
               const learning::ExplorationInterval& e) {
   out << from << "," << to << "," << decisions << "," << e.non_greedy_share;
   for (const learning::Percentiles* p : {&e.zeta2, &e.rho2, &e.noise_variance, &e.ratio}) {
@@ -49,8 +50,7 @@ bool WriteExplorationReport(const fs::path& exe_dir, const fs::path& run_dir,
   const fs::path decisions = run_dir / "decisions.csv";
   if (!fs::exists(decisions)) return false;
   const fs::path path = run_dir / "exploration.csv";
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
+  std::ostringstream out;
   out.precision(6);
   out << "episode_from,episode_to,decisions,non_greedy_share";
   for (const char* q : {"zeta2", "rho2", "noise_variance", "ratio"}) {
@@ -83,8 +83,7 @@ bool WriteExplorationReport(const fs::path& exe_dir, const fs::path& run_dir,
         return true;
       });
   if (from >= 0) WriteRow(out, from, last, count, log.Close(last));
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out.close();
+  runfiles::WriteFileAtomically(path, out.str());
   RunPlotScript(exe_dir, run_dir, "plot_exploration.py", {path.string()});
   return true;
 }

@@ -17,7 +17,8 @@ namespace swarm::orchestrator {
 /// (>= 1) episodes, then draws plots/exploration.png with tools/plot_exploration.py (a missing
 /// python3 or matplotlib is logged to plots/plot.log and skipped). Returns false, writing
 /// nothing, when the run has no decisions.csv (no learned policy). Throws std::runtime_error for
-/// an unreadable or malformed decisions.csv or an unwritable exploration.csv.
+/// an unreadable or malformed decisions.csv, and runfiles::WriteError (the file and the
+/// reason, idl/files/file_write.hpp) for an unwritable exploration.csv, written atomically.
 bool WriteExplorationReport(const std::filesystem::path& exe_dir,
                             const std::filesystem::path& run_dir, int interval_episodes);
 

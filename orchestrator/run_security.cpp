@@ -9,9 +9,9 @@
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
-#include <fstream>
 #include <stdexcept>
 
+#include "idl/files/file_write.hpp"
 #include "orchestrator/launch_plan.hpp"
 
 extern char** environ;
@@ -57,9 +57,7 @@ void OpenSsl(const std::vector<std::string>& args, const fs::path& log, const st
 }
 
 void WriteText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out.flush()) throw std::runtime_error("DDS Security: cannot write " + path.string());
+  runfiles::WriteFileAtomically(path, text);  // a WriteError names the file and the reason
 }
 
 // Owner-only access for the folder tree and its files (keys and all).

@@ -6,13 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "idl/files/file_write.hpp"
 #include "world_sim/csv_rows.hpp"
 #include "world_sim/run_recorder.hpp"
 
@@ -87,6 +90,21 @@ TEST_F(ExplorationReportTest, NothingWithoutDecisionsAndAMalformedFileIsRefused)
   WriteDecisions("0,0,0,3,x,1,0.25,0.5,2\n");
   EXPECT_THROW(WriteExplorationReport("/nonexistent", dir_, 50), std::runtime_error);
   EXPECT_THROW(WriteExplorationReport("/nonexistent", dir_, 0), std::invalid_argument);
+}
+
+TEST_F(ExplorationReportTest, AnUnwritableReportNamesTheFileAndTheReason) {
+  WriteDecisions("0,0,0,3,0.5,1,0.25,0.5,2\n");
+  fs::create_directories(dir_ / "exploration.csv");  // a folder where the file goes
+  try {
+    WriteExplorationReport("/nonexistent", dir_, 50);
+    ADD_FAILURE() << "wrote over a folder";
+  } catch (const runfiles::WriteError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cannot write " + (dir_ / "exploration.csv").string()), std::string::npos)
+        << what;
+    EXPECT_NE(what.find(std::strerror(EISDIR)), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "exploration.csv.tmp"));
 }
 
 }  // namespace
