@@ -1,12 +1,12 @@
 # bench/: the `bnl-bench` CLI (paper experiments, sources in bench/bnl_bench/) and the Google
-# Benchmark micro-benchmarks (bench/micro/*_bench.cpp -> bnl-micro-bench).
+# Benchmark micro-benchmarks (bench/micro/*_bench.cpp and its main.cpp -> bnl-micro-bench).
 find_package(benchmark REQUIRED)
 
 file(GLOB micro_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/micro/*_bench.cpp)
 if(micro_sources)
-  add_executable(bnl-micro-bench ${micro_sources})
+  add_executable(bnl-micro-bench ${micro_sources} ${CMAKE_CURRENT_SOURCE_DIR}/micro/main.cpp)
   target_link_libraries(bnl-micro-bench PRIVATE bnl_core_learning bnl_core_envs bnl_core_control
-    bnl_core_math benchmark::benchmark_main bnl_warnings)
+    bnl_core_math benchmark::benchmark bnl_cli bnl_warnings)
   # inproc_bench.cpp: the in-process runner on configs/scenarios/scale_*.yaml
   target_link_libraries(bnl-micro-bench PRIVATE bnl_orchestrator bnl_run_files)
   target_compile_definitions(bnl-micro-bench PRIVATE BNL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

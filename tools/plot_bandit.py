@@ -18,6 +18,8 @@ import math
 import os
 import sys
 
+from plot_labels import seeds_label
+
 try:
     import matplotlib
     matplotlib.use("Agg")
@@ -88,7 +90,7 @@ def fig2(results, figures, lines):
     plt.close(fig)
 
     lines.append(f"### Final cumulative regret after {next(iter(summaries.values()))['steps']} "
-                 f"steps ({n} seeds)\n")
+                 f"steps ({seeds_label(n)})\n")
     lines.append("| algo | pseudo-regret mean ± std | realised mean ± std | wall s/run | "
                  "collapsed runs | max dead units / width |")
     lines.append("|---|---|---|---|---|---|")

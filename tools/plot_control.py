@@ -11,6 +11,7 @@ import os
 import sys
 
 from bench_run_folder import load_run
+from plot_labels import seeds_label, spread_label
 
 ALGOS = ("ddpg", "bddpg")
 # The paper's panel order; any other env found comes after these, by name.
@@ -80,7 +81,7 @@ def plot(out_dir, envs, results):
             s, c = results[env][algo]
             lo = [m - e for m, e in zip(c["mean"], c["std"])]
             hi = [m + e for m, e in zip(c["mean"], c["std"])]
-            line, = ax.plot(c["step"], c["mean"], label=f"{algo.upper()} ({s['seeds']} seeds)")
+            line, = ax.plot(c["step"], c["mean"], label=f"{algo.upper()} ({seeds_label(s['seeds'])})")
             ax.fill_between(c["step"], lo, hi, alpha=0.2, color=line.get_color())
         ax.set_title(env)
         ax.set_xlabel("environment steps")
@@ -89,7 +90,8 @@ def plot(out_dir, envs, results):
         ax.legend(loc="best", fontsize=8)
     for ax in list(axes.flat)[len(envs):]:
         ax.set_visible(False)
-    fig.suptitle("DDPG vs BDDPG: evaluation return (mean ± std over seeds)")
+    seeds = max(results[env][algo][0]["seeds"] for env in envs for algo in ALGOS)
+    fig.suptitle(f"DDPG vs BDDPG: evaluation return ({spread_label(seeds)})")
     fig.tight_layout()
     path = os.path.join(out_dir, "fig6.png")
     fig.savefig(path, dpi=110)

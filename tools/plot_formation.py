@@ -19,6 +19,8 @@ import re
 import statistics
 import sys
 
+from plot_labels import seeds_label
+
 try:
     import matplotlib
     matplotlib.use("Agg")
@@ -76,7 +78,7 @@ def plot_training(exp, window):
                 ax = axes[row][col]
                 mean, std = mean_std([c[y_key] for c in curves])
                 xs = mean_std([c[x_key] for c in curves])[0]
-                label = f"{algo} ({len(curves)} seeds)"
+                label = f"{algo} ({seeds_label(len(curves))})"
                 line, = ax.plot(xs, mean, label=label)
                 ax.fill_between(xs, [m - s for m, s in zip(mean, std)],
                                 [m + s for m, s in zip(mean, std)], color=line.get_color(), alpha=0.2)
