@@ -108,7 +108,8 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App* eval = app.add_subcommand("eval", "evaluate a frozen learned policy");
   eval->add_option("config", o.config, "run config (YAML)")->required();
   eval->add_option("--checkpoint", o.checkpoint,
-                   "policy or training checkpoint (its policy replaces run.policy)")
+                   "policy or training checkpoint (its policy replaces run.policy), or a run "
+                   "folder: its checkpoints/policy.ckpt")
       ->required();
   eval->add_option("--out", o.out_dir, "run folder to write (created if missing)")
       ->required()

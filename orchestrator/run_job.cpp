@@ -118,16 +118,20 @@ RunJob PrepareEval(const RunOptions& o) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
   CheckOutFolder(o.out_dir, o.force);
-  const learner::PolicyCheckpoint ckpt = learner::ReadPolicyCheckpoint(o.checkpoint);
+  // A run folder stands for the policy checkpoint it holds.
+  const fs::path checkpoint = fs::is_directory(o.checkpoint)
+                                  ? learner::PolicyCheckpointPath(o.checkpoint)
+                                  : fs::path(o.checkpoint);
+  const learner::PolicyCheckpoint ckpt = learner::ReadPolicyCheckpoint(checkpoint);
   RunOptions overrides = o;
   overrides.policy = ckpt.header.policy;
   ApplyOverrides(overrides, &job.config);
-  learner::CheckCompatible(ckpt.header, job.config, o.checkpoint);
-  learner::AdoptTrainedFilters(ckpt.header, &job.config, o.checkpoint);
+  learner::CheckCompatible(ckpt.header, job.config, checkpoint);
+  learner::AdoptTrainedFilters(ckpt.header, &job.config, checkpoint);
   AdoptTrainedNetwork(ckpt, &job.config);
   if (o.no_shield) job.config.learning.safety_shield.enabled = false;
   job.eval = true;
-  job.checkpoint_file = fs::absolute(o.checkpoint);
+  job.checkpoint_file = fs::absolute(checkpoint);
   job.frozen_models = ckpt.models;
   return job;
 }

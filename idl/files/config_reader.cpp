@@ -5,10 +5,13 @@
 
 #include <charconv>
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
+#include "cli/suggest.hpp"
 #include "core/config/run_schema.hpp"
 #include "idl/files/config_loader.hpp"
 
@@ -188,11 +191,16 @@ class MapReader {
     return s;
   }
 
-  // Rejects keys that the schema did not ask for.
+  // Rejects keys that the schema did not ask for, naming the nearest known key of this mapping
+  // when the unknown one looks like a typo of it (cli/suggest.hpp, as for options).
   void Finish() const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
-      if (!used_.count(key)) values_.Fail(Path(key), "unknown field");
+      if (used_.count(key)) continue;
+      const std::optional<std::string> near =
+          cli::Closest(key, std::vector<std::string>(used_.begin(), used_.end()));
+      values_.Fail(Path(key),
+                   near ? "unknown field; did you mean '" + *near + "'?" : "unknown field");
     }
   }
 

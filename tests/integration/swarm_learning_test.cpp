@@ -207,8 +207,9 @@ TEST(SwarmLearning, ResumeContinuesARunAndEvalRunsTheFrozenPolicy) {
   const ProcessResult dds = Swarm({"eval", kOpposite, "--checkpoint", ckpt, "--out",
                                    dir + "/eval-dds", "--episodes", "3", "--seed", "99"});
   ASSERT_EQ(dds.exit_code, 0) << dds.output;
+  // The run folder stands for its checkpoints/policy.ckpt.
   const ProcessResult inproc =
-      Swarm({"eval", kOpposite, "--checkpoint", ckpt, "--out", dir + "/eval-inproc", "--episodes",
+      Swarm({"eval", kOpposite, "--checkpoint", out, "--out", dir + "/eval-inproc", "--episodes",
              "3", "--seed", "99", "--transport", "inproc"});
   ASSERT_EQ(inproc.exit_code, 0) << inproc.output;
   const nlohmann::json m = ReadJson(dir + "/eval-dds/metrics.json");

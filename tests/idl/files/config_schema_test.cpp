@@ -288,5 +288,15 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   EXPECT_EQ(mappings, 22);
 }
 
+TEST(ConfigSchemaTest, AMisspeltKeyGetsTheNearestKnownOne) {
+  try {
+    ReadRunConfig("scenario: {formations: [{robots: [{}]}], max_stpes: 10}\n", "x.yaml");
+    ADD_FAILURE() << "accepted scenario.max_stpes";
+  } catch (const ConfigError& error) {
+    EXPECT_EQ(error.Field(), "scenario.max_stpes") << error.what();
+    EXPECT_EQ(error.Message(), "unknown field; did you mean 'max_steps'?") << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace swarm::runfiles
