@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/formation/action_set.hpp"
 #include "core/formation/layout.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
@@ -16,8 +17,7 @@ RunShape MakeRunShape(const core::config::RunConfig& config) {
   s.robots = layout.robot_count;
   s.bodies = layout.BodyCount();
   s.episodes = config.run.episodes;
-  s.num_actions = static_cast<int>(config.scenario.actions.speed_deltas_mps.size() *
-                                   config.scenario.actions.heading_deltas_rad.size());
+  s.num_actions = cf::ActionSet(config.scenario.actions).Size();
   s.observation_size = cf::ObservationSize(cf::MakeObservationConfig(config.learning));
   if (core::config::IsLearned(config.run.policy)) {
     const core::config::LearningConfig& l = config.learning;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/formation/action_set.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/observation.hpp"
 #include "core/math/rng.hpp"
@@ -57,8 +58,7 @@ Learner::Learner(const core::config::RunConfig& config)
     : config_(Checked(config)),
       robots_(core::config::RobotCount(config.scenario)),
       obs_dim_(cf::ObservationSize(cf::MakeObservationConfig(config.learning))),
-      actions_(static_cast<int>(config.scenario.actions.speed_deltas_mps.size() *
-                                config.scenario.actions.heading_deltas_rad.size())) {
+      actions_(cf::ActionSet(config.scenario.actions).Size()) {
   const learning::QLearnerConfig lc = cf::MakeQLearnerConfig(config.run.policy, config.learning);
   const int n = cf::NumModels(config.learning, config.scenario);
   for (int m = 0; m < n; ++m) {

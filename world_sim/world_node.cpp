@@ -159,16 +159,14 @@ class Inbox {
   int received_{0};
 };
 
-double SecondsSinceLaunch(std::int64_t launch_unix_ns) {
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  const std::int64_t now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now).count();
-  return static_cast<double>(now_ns - launch_unix_ns) * 1e-9;
-}
-
 std::int64_t UnixNowNs() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
+}
+
+double SecondsSinceLaunch(std::int64_t launch_unix_ns) {
+  return static_cast<double>(UnixNowNs() - launch_unix_ns) * 1e-9;
 }
 
 Clock::duration Seconds(double s) {
