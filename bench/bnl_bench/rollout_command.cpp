@@ -80,8 +80,7 @@ std::string RunContinuous(envs::ContinuousEnv env, const RolloutOptions& o) {
   const std::vector<std::string> column = ReadActionColumn(o.actions);
   std::vector<double> actions;
   for (std::size_t k = 0; k < column.size(); ++k) {
-    actions.push_back(ParseContinuousAction(column[k], envs::ActionLow(env), envs::ActionHigh(env),
-                                            o.actions, static_cast<int>(k)));
+    actions.push_back(ParseContinuousAction(column[k], o.actions, static_cast<int>(k)));
   }
   return Replay(env, state, actions);
 }

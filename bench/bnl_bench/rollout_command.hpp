@@ -8,7 +8,8 @@
 /// continuous_env.hpp). --state gives every state field in the order of envs.md (e.g.
 /// x,x_dot,theta,theta_dot for CartPole-v1); the time limit counts from this state. FILE is a
 /// CSV with the header `index,action` and rows k = 0, 1, ...: an integer in [0, n) for a discrete
-/// env, a finite number inside the action box for a continuous one (rollout_input.hpp).
+/// env, any finite number for a continuous one: outside the action box it is accepted as
+/// Gymnasium accepts it, the env clipping it for the dynamics (rollout_input.hpp).
 ///
 /// Output (stdout, or FILE.csv with --out): CSV `step,action,reward,terminated,truncated,<state
 /// fields>`. Row 0 is the initial state (empty action, reward 0, flags 0); row k >= 1 is the

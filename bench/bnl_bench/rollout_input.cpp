@@ -48,13 +48,6 @@ std::string At(const std::string& path, int row) {
   return "actions file '" + path + "' line " + std::to_string(row + 2) + ": ";
 }
 
-// A shortest round-trip form of a bound, for messages ("-2", not "-2.000000").
-std::string Number(double x) {
-  std::ostringstream s;
-  s << x;
-  return s.str();
-}
-
 }  // namespace
 
 std::vector<double> ParseStateList(std::string_view text, const std::vector<std::string>& fields,
@@ -127,15 +120,10 @@ int ParseDiscreteAction(std::string_view text, int num_actions, const std::strin
   return static_cast<int>(*a);
 }
 
-double ParseContinuousAction(std::string_view text, double low, double high,
-                             const std::string& path, int row) {
+double ParseContinuousAction(std::string_view text, const std::string& path, int row) {
   const std::optional<double> a = ParseWhole<double>(text);
   if (!a || !std::isfinite(*a)) {
     throw UsageError(At(path, row) + "action '" + std::string(text) + "' is not a finite number");
-  }
-  if (*a < low || *a > high) {
-    throw UsageError(At(path, row) + "action '" + std::string(text) + "' is outside [" +
-                     Number(low) + ", " + Number(high) + "]");
   }
   return *a;
 }

@@ -25,9 +25,10 @@ std::vector<std::string> ReadActionColumn(const std::string& path);
 /// file and line.
 int ParseDiscreteAction(std::string_view text, int num_actions, const std::string& path, int row);
 
-/// Action `text` of row `row` as a finite double in [low, high]. Throws UsageError naming the
-/// file and line.
-double ParseContinuousAction(std::string_view text, double low, double high,
-                             const std::string& path, int row);
+/// Action `text` of row `row` as a finite double, inside the env's action box or not: as in
+/// Gymnasium, the env clips it for the dynamics and its reward sees what the env's Step says
+/// (core/envs/*.hpp: MountainCarContinuous charges the raw value, Pendulum the clipped torque).
+/// Throws UsageError naming the file and line.
+double ParseContinuousAction(std::string_view text, const std::string& path, int row);
 
 }  // namespace swarm::bench

@@ -145,6 +145,48 @@ TEST(BnlBenchRollout, MountainCarReplayStopsAtTheLeftWallAndCountsTheTimeLimit) 
   fs::remove_all(dir);
 }
 
+// Gymnasium takes a continuous action outside its box (issue 22): the dynamics clip it, and
+// MountainCarContinuous's reward charges the raw value, so a recorded episode with such actions
+// replays. Same start, forces 1 and 2.5: the states after the step are equal (the force is
+// clamped to 1), the rewards -0.1 a^2 are -0.1 and -0.625 (envs.md; exact in binary up to the
+// last bit of 0.1, hence 1e-15).
+TEST(BnlBenchRollout, ContinuousActionsOutsideTheBoxAreClippedByTheDynamicsNotRefused) {
+  const fs::path dir = MakeTempDir("rollout_outside_box");
+  WriteFile(dir / "inside.csv", "index,action\n0,1\n");
+  WriteFile(dir / "outside.csv", "index,action\n0,2.5\n");
+  const auto replay = [&](const char* file) {
+    const ProcessResult r = Rollout({"--env", "MountainCarContinuous-v0", "--state=-0.5,0",
+                                     "--actions", (dir / file).string()});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return ParseCsv(r.output);
+  };
+  const auto inside = replay("inside.csv");
+  const auto outside = replay("outside.csv");
+  ASSERT_EQ(inside.size(), 3u);
+  ASSERT_EQ(outside.size(), 3u);
+  EXPECT_EQ(outside[2][1], "2.5");
+  EXPECT_EQ(std::vector<std::string>(outside[2].begin() + 5, outside[2].end()),
+            std::vector<std::string>(inside[2].begin() + 5, inside[2].end()));
+  EXPECT_NEAR(std::stod(inside[2][2]), -0.1, 1e-15);
+  EXPECT_NEAR(std::stod(outside[2][2]), -0.625, 1e-15);
+  // Pendulum: a torque of -7 moves the pendulum exactly as -2 does.
+  WriteFile(dir / "torque.csv", "index,action\n0,-7\n");
+  WriteFile(dir / "limit.csv", "index,action\n0,-2\n");
+  const auto pendulum = [&](const char* file) {
+    const ProcessResult r = Rollout(
+        {"--env", "Pendulum-v1", "--state=0.5,0.25", "--actions", (dir / file).string()});
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return ParseCsv(r.output);
+  };
+  const auto torque = pendulum("torque.csv");
+  const auto limit = pendulum("limit.csv");
+  ASSERT_EQ(torque.size(), 3u);
+  ASSERT_EQ(limit.size(), 3u);
+  EXPECT_EQ(std::vector<std::string>(torque[2].begin() + 5, torque[2].end()),
+            std::vector<std::string>(limit[2].begin() + 5, limit[2].end()));
+  fs::remove_all(dir);
+}
+
 TEST(BnlBenchRollout, HelpListsTheOptions) {
   const ProcessResult r = Rollout({"--help"});
   EXPECT_EQ(r.exit_code, 0) << r.output;
@@ -168,9 +210,7 @@ TEST(BnlBenchRollout, BadInputIsOneClearLineWithExitTwoAndNoOutput) {
   WriteFile(dir / "three.csv", "index,action\n0,3\n");
   WriteFile(dir / "negative.csv", "index,action\n0,-1\n");
   WriteFile(dir / "fraction.csv", "index,action\n0,1.5\n");
-  WriteFile(dir / "torque.csv", "index,action\n0,0.5\n1,2.5\n");
   WriteFile(dir / "nan.csv", "index,action\n0,nan\n");
-  WriteFile(dir / "force.csv", "index,action\n0,-1.0001\n");
   WriteFile(dir / "empty.csv", "");
   WriteFile(dir / "header_only.csv", "index,action\n");
   WriteFile(dir / "bad_header.csv", "step,force\n0,1\n");
@@ -193,11 +233,7 @@ TEST(BnlBenchRollout, BadInputIsOneClearLineWithExitTwoAndNoOutput) {
       {"action too large", cp, s4, "three.csv", "line 2: action '3' is not an integer in [0, 2)"},
       {"negative action", cp, s4, "negative.csv", "action '-1' is not an integer in [0, 2)"},
       {"fractional action", cp, s4, "fraction.csv", "action '1.5' is not an integer"},
-      {"torque outside the box", "Pendulum-v1", "0,0", "torque.csv",
-       "line 3: action '2.5' is outside [-2, 2]"},
       {"NaN torque", "SparsePendulum-v1", "0,0", "nan.csv", "action 'nan' is not a finite number"},
-      {"force outside the box", "MountainCarContinuous-v0", "-0.5,0", "force.csv",
-       "action '-1.0001' is outside [-1, 1]"},
       {"missing file", cp, s4, "missing.csv", "cannot be read"},
       {"directory", cp, s4, "folder.csv", "is a directory"},
       {"empty file", cp, s4, "empty.csv", "is empty"},
