@@ -1,11 +1,13 @@
 #include "bench/bnl_bench/orca_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <stdexcept>
@@ -74,6 +76,57 @@ nlohmann::json Settings(const OrcaOptions& o, const cc::OrcaConfig& c) {
   return s;
 }
 
+// Why a run stopped, as summary.json's "stopped" says it.
+enum class Stop { kAllAtGoal, kDeadlock, kStepLimit };
+
+// A deadlock: in the progress window the agents came on average less than the smallest radius
+// closer to their goals (a disc at the preferred 1 m/s covers 250 m in the circle's window;
+// the slowest unjamming ring measured, 16 discs with --perturb 0.01, still came 0.19 m closer
+// per 1000 steps, so it is "deadlock" too until it opens, and then finishes).
+Stop WhyStopped(const cc::OrcaRunResult& r, const cc::OrcaScenario& scenario) {
+  if (r.finished) return Stop::kAllAtGoal;
+  double smallest_radius = std::numeric_limits<double>::infinity();
+  for (const cc::OrcaBody& a : scenario.agents) smallest_radius = std::min(smallest_radius, a.radius_m);
+  return r.recent_progress_m < smallest_radius ? Stop::kDeadlock : Stop::kStepLimit;
+}
+
+const char* StopName(Stop stop) {
+  switch (stop) {
+    case Stop::kAllAtGoal:
+      return "all at goal";
+    case Stop::kDeadlock:
+      return "deadlock";
+    case Stop::kStepLimit:
+      return "step limit";
+  }
+  return "?";
+}
+
+// The lines printed under the result when the agents did not all arrive.
+std::string StopExplanation(Stop stop, const cc::OrcaRunResult& r, int agents,
+                            const OrcaOptions& o, double dt_s) {
+  char line[1024];
+  std::snprintf(line, sizeof line,
+                "orca: not finished after %d steps (--steps %d): %d of %d agents at their goals, "
+                "the agents %.3g m from them on average, %.3g m closer than %d steps before\n",
+                r.steps, o.steps, r.agents_at_goal, agents, r.mean_goal_distance_m,
+                r.recent_progress_m, r.progress_window_steps);
+  std::string text = line;
+  if (stop == Stop::kStepLimit) return text + "orca: they are still moving: pass more --steps\n";
+  // A perturbation of uniform direction and length in [0, P) has a sideways component of
+  // variance P^2 / 6 per step; its random walk over S steps moves a disc about dt P sqrt(S / 6).
+  const double drift_m = dt_s * o.perturb_mps * std::sqrt(r.steps / 6.0);
+  std::snprintf(line, sizeof line,
+                "orca: a symmetric deadlock: ORCA avoids collisions but does not promise progress, "
+                "and discs that meet in a ring all press towards its centre, each held by its "
+                "neighbours' half-planes. The perturbation (--perturb %g m/s, redrawn every step) "
+                "moves a disc sideways only by chance, about dt P sqrt(steps / 6) = %.2g m here, "
+                "short of the diameter it needs to slip past a neighbour. A larger --perturb "
+                "breaks the ring (0.1 finished circles of 8 to 100 agents in under 2700 steps)\n",
+                o.perturb_mps, drift_m);
+  return text + line;
+}
+
 }  // namespace
 
 CLI::App* AddOrcaCommand(CLI::App& app, OrcaOptions* o) {
@@ -138,6 +191,7 @@ int RunOrcaCommand(const OrcaOptions& o) {
   if (!csv) throw std::runtime_error("error while writing " + csv_path.string());
 
   const int n = static_cast<int>(scenario.agents.size());
+  const Stop stop = WhyStopped(r, scenario);
   const double rate =
       r.step_seconds > 0.0 ? static_cast<double>(r.steps) * n / r.step_seconds : 0.0;
   nlohmann::json summary = {{"scenario", o.scenario},
@@ -152,6 +206,11 @@ int RunOrcaCommand(const OrcaOptions& o) {
                             {"step_seconds", r.step_seconds},
                             {"soft_relaxed_programs", r.soft_relaxed},
                             {"all_relaxed_programs", r.all_relaxed},
+                            {"stopped", StopName(stop)},
+                            {"agents_at_goal", r.agents_at_goal},
+                            {"mean_goal_distance_m", r.mean_goal_distance_m},
+                            {"recent_progress_m", r.recent_progress_m},
+                            {"progress_window_steps", r.progress_window_steps},
                             {"config", Settings(o, scenario.config)}};
   // JSON has no infinity: with one agent there is no pair.
   summary["min_pair_distance"] =
@@ -162,6 +221,7 @@ int RunOrcaCommand(const OrcaOptions& o) {
       "agent_steps_per_second=%.3g\n",
       o.scenario.c_str(), o.plain ? "plain" : "safe", n, r.steps, r.finished ? "true" : "false",
       r.min_clearance_m, static_cast<long long>(r.overlap_pair_steps), rate);
+  if (stop != Stop::kAllAtGoal) std::fputs(StopExplanation(stop, r, n, o, dt).c_str(), stdout);
   return 0;
 }
 

@@ -11,7 +11,12 @@
 /// ||p_i - p_j|| - r_i - r_j [m] over pairs and over the states after steps 1..steps; negative
 /// means overlap; null with one agent), overlap_pair_steps (pairs with ||p_i - p_j|| < r_i + r_j,
 /// summed over those states), agent_steps_per_second (agents * steps / time spent in the
-/// simulator's Step, single thread), scenario, agents, variant (plain|safe) and the settings.
+/// simulator's Step, single thread), scenario, agents, variant (plain|safe) and the settings;
+/// and why the run stopped: "stopped" (all at goal | deadlock | step limit), agents_at_goal,
+/// mean_goal_distance_m, recent_progress_m and progress_window_steps (OrcaRunResult). A run that
+/// did not finish says why on stdout, under the result line: a deadlock (progress over the
+/// window below the smallest agent radius) with its mechanism and the --perturb that breaks it,
+/// or agents still moving when --steps ran out.
 
 #include <CLI/CLI.hpp>
 #include <string>

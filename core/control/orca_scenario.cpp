@@ -1,15 +1,28 @@
 #include "core/control/orca_scenario.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "core/control/orca_sim.hpp"
 
 namespace swarm::core::control {
 namespace {
+
+// The scenarios' "done" rule for one agent: within its radius of its goal.
+bool AtGoal(const OrcaBody& agent, const Eigen::Vector2d& goal_m) {
+  return (agent.p_m - goal_m).squaredNorm() <= agent.radius_m * agent.radius_m;
+}
+
+double MeanGoalDistance(std::span<const OrcaBody> agents, std::span<const Eigen::Vector2d> goals_m) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < agents.size(); ++i) sum += (agents[i].p_m - goals_m[i]).norm();
+  return agents.empty() ? 0.0 : sum / static_cast<double>(agents.size());
+}
 
 // U[0, 1) from the top 53 bits: the same numbers with every standard library (as
 // core/formation/scenario.cpp draws them).
@@ -75,9 +88,7 @@ void PreferredVelocities(std::span<const OrcaBody> agents, std::span<const Eigen
 
 bool AllAtGoal(std::span<const OrcaBody> agents, std::span<const Eigen::Vector2d> goals_m) {
   for (std::size_t i = 0; i < agents.size(); ++i) {
-    if ((agents[i].p_m - goals_m[i]).squaredNorm() > agents[i].radius_m * agents[i].radius_m) {
-      return false;
-    }
+    if (!AtGoal(agents[i], goals_m[i])) return false;
   }
   return true;
 }
@@ -117,6 +128,8 @@ OrcaRunResult RunOrcaScenario(
   result.min_clearance_m = std::numeric_limits<double>::infinity();
   if (observer) observer(0, sim.Agents());
   std::chrono::steady_clock::duration in_step{0};
+  // mean_distance[k]: MeanGoalDistance after step k (k = 0: the start).
+  std::vector<double> mean_distance{MeanGoalDistance(sim.Agents(), scenario.goals_m)};
   for (int k = 1; k <= options.max_steps; ++k) {
     PreferredVelocities(sim.Agents(), scenario.goals_m, options.perturb_mps, rng, v_pref);
     const auto start = std::chrono::steady_clock::now();
@@ -129,12 +142,21 @@ OrcaRunResult RunOrcaScenario(
     result.min_clearance_m = std::min(result.min_clearance_m, pairs.min_clearance_m);
     result.overlap_pair_steps += pairs.overlapping_pairs;
     if (observer) observer(k, sim.Agents());
+    mean_distance.push_back(MeanGoalDistance(sim.Agents(), scenario.goals_m));
     if (AllAtGoal(sim.Agents(), scenario.goals_m)) {
       result.finished = true;
       break;
     }
   }
   result.step_seconds = std::chrono::duration<double>(in_step).count();
+  for (std::size_t i = 0; i < scenario.agents.size(); ++i) {
+    if (AtGoal(sim.Agents()[i], scenario.goals_m[i])) ++result.agents_at_goal;
+  }
+  result.mean_goal_distance_m = mean_distance.back();
+  result.progress_window_steps = std::min(kProgressWindowSteps, result.steps / 2);
+  result.recent_progress_m =
+      mean_distance[static_cast<std::size_t>(result.steps - result.progress_window_steps)] -
+      mean_distance.back();
   return result;
 }
 

@@ -74,7 +74,20 @@ struct OrcaRunResult {
   std::int64_t soft_relaxed{0};  ///< velocity programs that fell back to §4.4 (hard kept)
   std::int64_t all_relaxed{0};   ///< ... that relaxed every half-plane
   double step_seconds{0.0};      ///< wall time inside OrcaSimulator::Step only
+  /// Where the agents got to, to say why a run that did not finish stopped short (a symmetric
+  /// deadlock makes no progress; a slow crowd some): after the last step, the agents within
+  /// their radius of their goals and the mean over all agents of ||p_i - goal_i|| [m]; and
+  /// how much that mean fell over the last progress_window_steps steps [m] (the window is
+  /// kProgressWindowSteps, or half the run when it is shorter).
+  int agents_at_goal{0};
+  double mean_goal_distance_m{0.0};
+  double recent_progress_m{0.0};
+  int progress_window_steps{0};
 };
+
+/// Steps over which OrcaRunResult::recent_progress_m is measured: 250 s at the circle's dt of
+/// 0.25 s, in which a free disc at the preferred speed of 1 m/s covers 250 m.
+inline constexpr int kProgressWindowSteps = 1000;
 
 /// Runs the scenario until done or options.max_steps. `observer`, if set, sees the agents after
 /// every step k (k = 0: the start). Deterministic given the seed. Throws std::invalid_argument for

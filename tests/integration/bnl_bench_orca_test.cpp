@@ -86,6 +86,48 @@ TEST(BnlBenchOrca, ShortCircleRunWritesTrajectoriesAndSummary) {
   EXPECT_TRUE(sp.at("finished").get<bool>());
 }
 
+// Issue 22: a circle of 8-50 discs that jams in a ring used to end at --steps with only
+// "finished=false". A perfectly symmetric ring (no perturbation) of 20 discs on a 20 m circle
+// is jammed long before step 600; the run names the deadlock, its mechanism and the remedy, and
+// summary.json says why it stopped. A run cut short while the discs still move says that.
+TEST(BnlBenchOrca, ARunThatDoesNotFinishSaysWhy) {
+  const fs::path dir = MakeTempDir("orca_stop");
+  const ProcessResult jam =
+      Orca({"--scenario", "circle", "--agents", "20", "--circle-radius", "20", "--perturb", "0",
+            "--steps", "600", "--out", (dir / "jam").string()});
+  ASSERT_EQ(jam.exit_code, 0) << jam.output;
+  EXPECT_NE(jam.output.find("orca: not finished after 600 steps (--steps 600): 0 of 20 agents at "
+                            "their goals"),
+            std::string::npos)
+      << jam.output;
+  EXPECT_NE(jam.output.find("a symmetric deadlock"), std::string::npos) << jam.output;
+  EXPECT_NE(jam.output.find("A larger --perturb breaks the ring"), std::string::npos)
+      << jam.output;
+  const nlohmann::json j = nlohmann::json::parse(ReadFile((dir / "jam" / "summary.json").string()));
+  EXPECT_EQ(j.at("stopped"), "deadlock");
+  EXPECT_EQ(j.at("agents_at_goal"), 0);
+  EXPECT_EQ(j.at("progress_window_steps"), 300);
+  // Below the 1.5 m disc radius, the deadlock threshold: a free disc covers 75 m in 300 steps.
+  EXPECT_LT(j.at("recent_progress_m").get<double>(), 1.5);
+
+  const ProcessResult cut = Orca({"--scenario", "circle", "--agents", "20", "--perturb", "0.1",
+                                  "--steps", "100", "--out", (dir / "cut").string()});
+  ASSERT_EQ(cut.exit_code, 0) << cut.output;
+  EXPECT_NE(cut.output.find("they are still moving: pass more --steps"), std::string::npos)
+      << cut.output;
+  EXPECT_EQ(nlohmann::json::parse(ReadFile((dir / "cut" / "summary.json").string())).at("stopped"),
+            "step limit");
+
+  const ProcessResult done = Orca({"--scenario", "circle", "--agents", "6", "--circle-radius",
+                                   "15", "--perturb", "0.1", "--out", (dir / "done").string()});
+  ASSERT_EQ(done.exit_code, 0) << done.output;
+  EXPECT_EQ(done.output.find("not finished"), std::string::npos) << done.output;
+  EXPECT_EQ(
+      nlohmann::json::parse(ReadFile((dir / "done" / "summary.json").string())).at("stopped"),
+      "all at goal");
+  fs::remove_all(dir);
+}
+
 struct BadInput {
   std::string name;
   std::vector<std::string> args;

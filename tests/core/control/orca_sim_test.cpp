@@ -54,6 +54,16 @@ TEST(OrcaSimTest, SymmetricCircleDeadlocksAndAPerturbationFreesIt) {
   const OrcaRunResult perturbed = RunOrcaScenario(circle, options);
   EXPECT_TRUE(perturbed.finished);
   EXPECT_LT(perturbed.steps, 2000);
+  // Where they got to: the jammed ring has nobody at the goal and, over the last
+  // kProgressWindowSteps steps, came closer by less than a hair (the ring settles in the first
+  // hundred steps: 40 m at 1 m/s is 160 steps); the finished run has everybody there.
+  EXPECT_EQ(symmetric.agents_at_goal, 0);
+  EXPECT_EQ(symmetric.progress_window_steps, kProgressWindowSteps);
+  EXPECT_LT(std::abs(symmetric.recent_progress_m), 1e-3);
+  EXPECT_GT(symmetric.mean_goal_distance_m, 10.0);  // the ring lies around the centre, 20 m out
+  EXPECT_EQ(perturbed.agents_at_goal, 8);
+  EXPECT_LT(perturbed.mean_goal_distance_m, 1.5);   // every disc within its radius
+  EXPECT_EQ(perturbed.progress_window_steps, perturbed.steps / 2);
 }
 
 TEST(OrcaSimTest, PerturbedEightAgentCircleHasNoOverlap) {
