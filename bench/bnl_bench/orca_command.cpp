@@ -122,7 +122,9 @@ std::string StopExplanation(Stop stop, const cc::OrcaRunResult& r, int agents,
                 "neighbours' half-planes. The perturbation (--perturb %g m/s, redrawn every step) "
                 "moves a disc sideways only by chance, about dt P sqrt(steps / 6) = %.2g m here, "
                 "short of the diameter it needs to slip past a neighbour. A larger --perturb "
-                "breaks the ring (0.1 finished circles of 8 to 100 agents in under 2700 steps)\n",
+                "often breaks the ring (on the default 200 m circle, seed 1, 0.1 finished 8 to "
+                "100 discs in under 2700 steps; smaller circles jam harder: "
+                "docs/results/orca.md)\n",
                 o.perturb_mps, drift_m);
   return text + line;
 }

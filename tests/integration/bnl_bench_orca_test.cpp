@@ -101,7 +101,7 @@ TEST(BnlBenchOrca, ARunThatDoesNotFinishSaysWhy) {
             std::string::npos)
       << jam.output;
   EXPECT_NE(jam.output.find("a symmetric deadlock"), std::string::npos) << jam.output;
-  EXPECT_NE(jam.output.find("A larger --perturb breaks the ring"), std::string::npos)
+  EXPECT_NE(jam.output.find("A larger --perturb often breaks the ring"), std::string::npos)
       << jam.output;
   const nlohmann::json j = nlohmann::json::parse(ReadFile((dir / "jam" / "summary.json").string()));
   EXPECT_EQ(j.at("stopped"), "deadlock");
