@@ -16,6 +16,7 @@
 #include "bench/bnl_bench/parallel_seeds.hpp"
 #include "bench/bnl_bench/plot.hpp"
 #include "cli/command_line.hpp"
+#include "cli/data_path.hpp"
 #include "core/envs/mushroom.hpp"
 
 namespace swarm::bench {
@@ -24,29 +25,14 @@ namespace {
 namespace fs = std::filesystem;
 namespace learning = core::learning;
 
-// The dataset file: `path` itself, else (a relative path missing from the CWD) the same path
-// in the source tree of this build (<build>/bin/../..) or under the install prefix's
-// share/bnl-swarm/ (cmake/install.cmake installs data/mushroom there). Empty when none exists.
-fs::path FindDataset(const fs::path& path) {
-  std::error_code ec;
-  if (fs::exists(path, ec)) return path;
-  if (path.is_absolute()) return {};
-  const fs::path exe_dir = fs::read_symlink("/proc/self/exe", ec).parent_path();
-  if (ec) return {};
-  for (const fs::path& c : {exe_dir / ".." / ".." / path,
-                            exe_dir / ".." / "share" / "bnl-swarm" / path}) {
-    if (fs::exists(c, ec)) return c;
-  }
-  return {};
-}
-
 std::string ReadDatasetText(const std::string& path) {
-  const fs::path p = FindDataset(path);
+  // cli/data_path.hpp: the installed share/bnl-swarm/ holds data/mushroom (cmake/install.cmake).
+  const fs::path p = cli::ResolveDataPath(path);
   std::error_code ec;
-  if (p.empty()) {
-    throw UsageError("dataset not found: '" + path + "' (relative paths are resolved against " +
-                     "the current directory " + fs::current_path().string() +
-                     ", then the source tree or the installed share/bnl-swarm); pass --dataset PATH");
+  if (!fs::exists(p, ec)) {
+    throw UsageError("dataset not found: '" + path + "' in the current folder " +
+                     fs::current_path().string() + " (" + cli::kDataPathRule +
+                     "); pass --dataset PATH");
   }
   if (fs::is_directory(p, ec)) throw UsageError("dataset '" + path + "' is a directory");
   std::ifstream in(p, std::ios::binary);
@@ -153,8 +139,7 @@ CLI::App* AddBanditCommand(CLI::App& app, BanditOptions* o) {
   cmd->add_option("--seed-offset", o->seed_offset, "first seed (tune on 1000+, report 0..)")
       ->capture_default_str();
   cmd->add_option("--dataset", o->dataset,
-                  "UCI agaricus-lepiota.data (relative: to the CWD, else the source tree or "
-                  "share/bnl-swarm)")
+                  std::string("UCI agaricus-lepiota.data (") + cli::kDataPathRule + ")")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (created)")->required();
   cmd->add_option("--nn-update-interval", o->nn_update_interval, "network retrain every K steps")

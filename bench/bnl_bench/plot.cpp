@@ -8,6 +8,8 @@
 #include <fstream>
 #include <vector>
 
+#include "cli/data_path.hpp"
+
 extern char** environ;
 
 namespace swarm::bench {
@@ -39,15 +41,7 @@ int RunLogged(const std::vector<std::string>& argv, const fs::path& log) {
 
 bool PlotRun(const std::string& script, const fs::path& out_dir) {
   const fs::path python = "/usr/bin/python3";
-  const fs::path exe_dir = fs::read_symlink("/proc/self/exe").parent_path();
-  fs::path found;
-  for (const fs::path& c : {exe_dir / ".." / ".." / "tools" / script,
-                            exe_dir / ".." / "share" / "bnl-swarm" / "tools" / script}) {
-    if (fs::exists(c)) {
-      found = c;
-      break;
-    }
-  }
+  const fs::path found = cli::FindProjectFile(fs::path("tools") / script, cli::ExecutableDir());
   const fs::path log = out_dir / "plot.log";
   if (!fs::exists(python) || found.empty()) {
     std::fprintf(stderr, "bnl-bench: no plot (%s or tools/%s missing)\n", python.c_str(),
