@@ -9,8 +9,10 @@
 #include <string>
 
 #include "cli/command_line.hpp"
+#include "cli/data_path.hpp"
 #include "idl/files/config_loader.hpp"
 #include "orchestrator/replay_page.hpp"
+#include "orchestrator/run_comparison.hpp"
 
 namespace swarm::orchestrator {
 
@@ -43,6 +45,19 @@ CLI::Validator WholeNumber64() {
       },
       "UINT64");
 }
+
+// CONFIG and --checkpoint: a relative path missing from the current folder is the project's own
+// file of that name, in the install prefix or the build's source tree (cli/data_path.hpp).
+CLI::Validator ProjectDataPath() {
+  return CLI::Validator(
+      [](std::string& value) {
+        value = cli::ResolveDataPath(value).string();
+        return std::string();
+      },
+      "PATH");
+}
+
+std::string ConfigHelp() { return std::string("run config (YAML; ") + cli::kDataPathRule + ")"; }
 
 constexpr const char* kForceHelp =
     "overwrite the results in the --out folder: an earlier run's config.yaml, metrics.json, "
@@ -89,7 +104,8 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   RunOptions& o = cmd.options;
 
   CLI::App* run = app.add_subcommand("run", "run a scenario and write the run folder");
-  CLI::Option* config = run->add_option("config", o.config, "run config (YAML)");
+  CLI::Option* config =
+      run->add_option("config", o.config, ConfigHelp())->transform(ProjectDataPath());
   CLI::Option* out =
       run->add_option("--out", o.out_dir, "run folder to write (created if missing)")
           ->check(NamesAFolder());
@@ -106,11 +122,13 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   AddRunOptions(run, &o);
 
   CLI::App* eval = app.add_subcommand("eval", "evaluate a frozen learned policy");
-  eval->add_option("config", o.config, "run config (YAML)")->required();
+  eval->add_option("config", o.config, ConfigHelp())->required()->transform(ProjectDataPath());
   eval->add_option("--checkpoint", o.checkpoint,
                    "policy or training checkpoint (its policy replaces run.policy), or a run "
-                   "folder: its checkpoints/policy.ckpt")
-      ->required();
+                   "folder: its checkpoints/policy.ckpt (" +
+                       std::string(cli::kDataPathRule) + ", e.g. models/bnl_ids_formation.ckpt)")
+      ->required()
+      ->transform(ProjectDataPath());
   eval->add_option("--out", o.out_dir, "run folder to write (created if missing)")
       ->required()
       ->check(NamesAFolder());
@@ -119,20 +137,29 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
                  "evaluate without the safety shield the checkpoint was trained with (to measure "
                  "what the shield does)");
   eval->add_option("--seed", o.seed,
-                   "master seed (default: the config's run.seed; use one the policy never saw)")
+                   "master seed (default: the config's run.seed, or the next one up when the "
+                   "checkpoint was trained with it; the run says which)")
       ->transform(WholeNumber64());
   AddRunOptions(eval, &o);
 
   CLI::App* validate = app.add_subcommand("validate", "check a run config and exit");
-  validate->add_option("config", o.config, "run config (YAML)")->required();
+  validate->add_option("config", o.config, ConfigHelp())
+      ->required()
+      ->transform(ProjectDataPath());
   validate->add_flag("--explain", o.explain,
                      "print the resolved config (every field; '# default' marks those the file "
                      "leaves out) and a one-line summary");
 
-  CLI::App* report =
-      app.add_subcommand("report", "print the end-of-run summary of a finished run folder");
-  report->add_option("run_dir", o.run_dir, "run folder written by swarm run or swarm eval")
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "compare finished run folders in one table (one folder without --format: its end-of-run "
+      "summary)");
+  report->add_option("run_dirs", o.report_dirs, "run folders written by swarm run or swarm eval")
       ->required();
+  cli::Choice(report->add_option("--format", o.report_format,
+                                 "the comparison table as aligned text, a Markdown table, CSV "
+                                 "(rates as fractions, SI units) or a JSON array"),
+              {std::begin(kTableFormatNames), std::end(kTableFormatNames)}, "text");
 
   CLI::App* reference = app.add_subcommand(
       "config-reference", "print the run config reference (docs/config.md) from the schema");

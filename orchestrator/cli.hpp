@@ -6,7 +6,8 @@
 ///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
 ///             [--episodes N] [--seed N] [--no-shield] [--progress ...]
 ///   swarm validate CONFIG [--explain]   (--explain: the resolved config, defaults marked)
-///   swarm report RUN_DIR        (the end-of-run summary of a finished run folder)
+///   swarm report RUN_DIR...  [--format text|md|csv|json]   (one folder without --format: its
+///             end-of-run summary; else one comparison table, orchestrator/run_comparison.hpp)
 ///   swarm config-reference      (prints docs/config.md, generated from the config schema)
 ///   swarm replay RUN_DIR [--episodes N]   (rewrites RUN_DIR/replay.html, orchestrator/replay_page.hpp)
 ///   swarm average RUN_DIR CKPT... --out FILE [--force]   (weight average of a run's policy
@@ -51,7 +52,9 @@ struct RunOptions {
   std::filesystem::path checkpoint;   ///< eval: the frozen policy
   bool no_shield{false};              ///< eval: turn the checkpoint's safety shield off
   bool explain{false};                ///< validate: print the resolved config, defaults marked
-  std::filesystem::path run_dir;      ///< report: the finished run folder; average: the run
+  std::filesystem::path run_dir;      ///< average: the run
+  std::vector<std::filesystem::path> report_dirs;  ///< report: the finished run folders
+  std::optional<std::string> report_format;        ///< report: --format (text, md, csv, json)
   std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
   std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
 };

@@ -4,7 +4,8 @@
 // robot, plus the learner for a learned policy); `swarm run --resume RUN_DIR` continues a
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
 // frozen policy; both end with the summary table of orchestrator/run_summary.hpp, which
-// `swarm report RUN_DIR` prints for a finished run folder. `swarm replay RUN_DIR` rewrites a run
+// `swarm report RUN_DIR` prints for a finished run folder (`swarm report A B ...`: one
+// comparison table of several, orchestrator/run_comparison.hpp). `swarm replay RUN_DIR` rewrites a run
 // folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
 // a run's policy checkpoints. `swarm validate CONFIG --explain` prints the resolved config with its
 // defaults marked. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
@@ -19,10 +20,12 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "cli/data_path.hpp"
 #include "core/config/config_reference.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "idl/files/config_loader.hpp"
@@ -36,6 +39,7 @@
 #include "orchestrator/progress.hpp"
 #include "orchestrator/exploration_report.hpp"
 #include "orchestrator/replay_page.hpp"
+#include "orchestrator/run_comparison.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_folder_lock.hpp"
 #include "orchestrator/run_job.hpp"
@@ -51,7 +55,6 @@ namespace fs = std::filesystem;
 namespace orch = swarm::orchestrator;
 namespace rf = swarm::runfiles;
 
-fs::path ExeDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
 orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals) {
   const auto started = std::chrono::steady_clock::now();
@@ -137,7 +140,7 @@ void WriteReplay(const fs::path& run_dir, int episodes) {
 // checkpoint interval (orchestrator/exploration_report.hpp); reported, not fatal, like the replay.
 void WriteExploration(const fs::path& run_dir, int interval_episodes) {
   try {
-    orch::WriteExplorationReport(ExeDir(), run_dir, interval_episodes);
+    orch::WriteExplorationReport(swarm::cli::ExecutableDir(), run_dir, interval_episodes);
   } catch (const std::exception& e) {
     std::cerr << "swarm: exploration.csv not written: " << e.what() << "\n";
   }
@@ -171,7 +174,12 @@ int FinishRun(const orch::RunJob& job, const std::string& config_yaml, orch::Run
               << " -> " << job.out_dir.string() << "\n";
     return exit_code;
   }
-  orch::PlotTrajectories(ExeDir(), job.out_dir);
+  orch::PlotTrajectories(swarm::cli::ExecutableDir(), job.out_dir);
+  if (swarm::core::config::IsLearned(job.config.run.policy) && !job.eval &&
+      !orch::PlotTrainingCurves(swarm::cli::ExecutableDir(), job.out_dir)) {
+    std::cout << "swarm: plots/training_curves.png not drawn (logs/plot.log says why: "
+                 "/usr/bin/python3 with matplotlib is needed); its data is episodes.csv\n";
+  }
   WriteReplay(job.out_dir, orch::kDefaultReplayEpisodes);
   WriteExploration(job.out_dir, job.config.learning.checkpoint_every_episodes);
   if (report.interrupted) {
@@ -192,6 +200,10 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   fs::create_directories(job.out_dir);
   lock->Take(job.out_dir, /*create=*/true);
   if (job.force) orch::RemoveRunOutputs(job.out_dir);
+  if (job.experiment) orch::WriteExperimentRecord(job.out_dir, *job.experiment);
+  for (const std::string& note : job.notes) {
+    std::cout << "swarm " << (job.eval ? "eval" : "run") << ": " << note << "\n";
+  }
   fs::create_directories(job.out_dir / "logs");
   fs::create_directories(job.out_dir / "plots");
   const std::string config_yaml = rf::DumpRunConfig(job.config);
@@ -213,7 +225,7 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
       exit_code = 1;
     }
   } else {
-    const orch::DdsRunOutcome outcome = orch::RunOverDds(job, ExeDir(), signals);
+    const orch::DdsRunOutcome outcome = orch::RunOverDds(job, swarm::cli::ExecutableDir(), signals);
     report = outcome.report;
     if (outcome.exit_code != 0 && !outcome.report.interrupted) {
       report.transport = "dds";
@@ -256,6 +268,18 @@ int Average(const orch::RunOptions& o) {
   return 0;
 }
 
+// swarm report: one folder's end-of-run summary, or the comparison table of several.
+int Report(const orch::RunOptions& o) {
+  if (o.report_dirs.size() == 1 && !o.report_format) {
+    std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(o.report_dirs.front()));
+    return 0;
+  }
+  const std::optional<orch::TableFormat> format =
+      orch::TableFormatFromName(o.report_format.value_or("text"));
+  std::cout << orch::FormatRunComparison(orch::ReadComparedRuns(o.report_dirs), *format);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -290,10 +314,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd.verb == orch::CliCommand::Verb::kAverage) return Average(cmd.options);
-    if (cmd.verb == orch::CliCommand::Verb::kReport) {
-      std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(cmd.options.run_dir));
-      return 0;
-    }
+    if (cmd.verb == orch::CliCommand::Verb::kReport) return Report(cmd.options);
     // A folder in use is refused before anything in it is read (a lock file exists) or written.
     orch::RunFolderLock lock;
     lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);

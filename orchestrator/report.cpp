@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/data_path.hpp"
 #include "idl/files/file_write.hpp"
 #include "idl/files/run_stats.hpp"
 #include "orchestrator/supervisor.hpp"
@@ -87,17 +88,7 @@ bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::
   const fs::path log = out_dir / "logs" / "plot.log";
   fs::create_directories(out_dir / "plots");
   fs::create_directories(out_dir / "logs");
-  // bin/ sits in build*/ at the top of the source tree, or in an install prefix with share/.
-  const std::vector<fs::path> candidates = {
-      exe_dir / ".." / ".." / "tools" / script_name,
-      exe_dir / ".." / "share" / "bnl-swarm" / "tools" / script_name};
-  fs::path script;
-  for (const fs::path& c : candidates) {
-    if (fs::exists(c)) {
-      script = c;
-      break;
-    }
-  }
+  const fs::path script = cli::FindProjectFile(fs::path("tools") / script_name, exe_dir);
   if (!fs::exists(python) || script.empty()) {
     std::ofstream(log, std::ios::app) << "plot skipped: python3 or " << script_name
                                       << " missing\n";
@@ -114,6 +105,11 @@ bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::
 
 bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir) {
   return RunPlotScript(exe_dir, out_dir, "plot_trajectories.py", {out_dir.string()});
+}
+
+bool PlotTrainingCurves(const std::filesystem::path& exe_dir,
+                        const std::filesystem::path& out_dir) {
+  return RunPlotScript(exe_dir, out_dir, "plot_formation.py", {"--run", out_dir.string()});
 }
 
 }  // namespace swarm::orchestrator

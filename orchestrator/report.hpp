@@ -84,4 +84,11 @@ bool RunPlotScript(const std::filesystem::path& exe_dir, const std::filesystem::
 /// Returns false (and leaves a note in out_dir/logs/plot.log) if it could not.
 bool PlotTrajectories(const std::filesystem::path& exe_dir, const std::filesystem::path& out_dir);
 
+/// Draws out_dir/plots/training_curves.png of a learning run (success rate and mean return per
+/// robot over a trailing window of episodes, against episodes and wall time) from its
+/// episodes.csv and logs/episode_times.csv, with `tools/plot_formation.py --run`, the script
+/// that draws the formation experiment's curves. Returns false as PlotTrajectories does.
+bool PlotTrainingCurves(const std::filesystem::path& exe_dir,
+                        const std::filesystem::path& out_dir);
+
 }  // namespace swarm::orchestrator

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -23,7 +24,7 @@ constexpr const char* kRunOutputs[] = {"config.yaml",      "metrics.json", "epis
                                        "trajectories.csv", "logs",         "plots",
                                        "checkpoints",      "security",
                                        "decisions.csv",    "replay.html",
-                                       "exploration.csv"};
+                                       "exploration.csv",  kExperimentRecordName};
 
 runfiles::ConfigError OutError(const std::string& message) {
   return runfiles::ConfigError("command line", "--out", message);
@@ -74,9 +75,12 @@ RunJob PrepareResume(const RunOptions& o) {
   RunJob job = Common(o);
   job.out_dir = dir;
   job.config = runfiles::LoadRunConfig(dir / "config.yaml");
+  // Without --episodes, the experiment's own length, not the override config.yaml may hold.
+  const std::optional<ExperimentRecord> experiment = ReadExperimentRecord(dir);
   RunOptions overrides;
   overrides.config = dir / "config.yaml";
   overrides.episodes = o.episodes;
+  if (!o.episodes && experiment) overrides.episodes = experiment->episodes;
   overrides.secure = o.secure;
   overrides.transport = o.transport;
   ApplyOverrides(overrides, &job.config);
@@ -125,6 +129,17 @@ RunJob PrepareEval(const RunOptions& o) {
   const learner::PolicyCheckpoint ckpt = learner::ReadPolicyCheckpoint(checkpoint);
   RunOptions overrides = o;
   overrides.policy = ckpt.header.policy;
+  if (!o.seed) {
+    const std::uint64_t config_seed = job.config.run.seed;
+    overrides.seed = UnseenEvaluationSeed(config_seed, ckpt.header.seed);
+    const std::string trained = "the checkpoint was trained with seed " +
+                                std::to_string(ckpt.header.seed) + "; --seed N chooses another)";
+    job.notes.push_back(
+        "seed " + std::to_string(*overrides.seed) +
+        (*overrides.seed == config_seed
+             ? " (the config's run.seed; " + trained
+             : " (not the config's run.seed " + std::to_string(config_seed) + ": " + trained));
+  }
   ApplyOverrides(overrides, &job.config);
   learner::CheckCompatible(ckpt.header, job.config, checkpoint);
   learner::AdoptTrainedFilters(ckpt.header, &job.config, checkpoint);
@@ -149,7 +164,11 @@ RunJob RefuseInprocSecurity(RunJob job) {
 RunJob PrepareRun(const RunOptions& o) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
+  const int own_episodes = job.config.run.episodes;
   ApplyOverrides(o, &job.config);
+  if (core::config::IsLearned(job.config.run.policy)) {
+    job.experiment = ExperimentRecord{o.config.string(), own_episodes};
+  }
   CheckOutFolder(o.out_dir, o.force);
   return job;
 }
@@ -175,6 +194,12 @@ RunJob PrepareJob(const CliCommand& command) {
     return ProbeEveryHost(RefuseInprocSecurity(PrepareResume(o)), config_file);
   }
   return ProbeEveryHost(RefuseInprocSecurity(PrepareRun(o)), config_file);
+}
+
+std::uint64_t UnseenEvaluationSeed(std::uint64_t config_seed, std::uint64_t training_seed) {
+  if (config_seed != training_seed) return config_seed;
+  return training_seed == std::numeric_limits<std::uint64_t>::max() ? training_seed - 1
+                                                                     : training_seed + 1;
 }
 
 const fs::path& TargetFolder(const RunOptions& options) {

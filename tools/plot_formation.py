@@ -8,7 +8,10 @@ EXP_DIR/eval/<pattern>/<policy>/metrics.json, and writes into EXP_DIR:
   episodes_to.csv      per algorithm and seed: first episode whose trailing window reaches a
                        success rate (50 %, 80 %, 90 %)
   evaluation.md        the evaluation table (one row per pattern and policy)
+With --run RUN_DIR instead, the curves of one learning run folder (what `swarm run` draws at its
+end): RUN_DIR/plots/training_curves.png, the same panels for that run alone.
 Usage: /usr/bin/python3 tools/plot_formation.py EXP_DIR [--window N]
+       /usr/bin/python3 tools/plot_formation.py --run RUN_DIR [--window N]
 """
 import argparse
 import csv
@@ -19,7 +22,7 @@ import re
 import statistics
 import sys
 
-from plot_labels import seeds_label
+from plot_labels import seeds_label, spread_label
 
 try:
     import matplotlib
@@ -59,20 +62,16 @@ def mean_std(series):
     return mean, std
 
 
-def plot_training(exp, window):
-    runs = {}
-    for d in sorted(glob.glob(os.path.join(exp, "train", "*_seed*"))):
-        m = re.match(r"(.+)_seed(\d+)$", os.path.basename(d))
-        if m and os.path.isfile(os.path.join(d, "episodes.csv")):
-            curve = read_training(d, window)
-            if curve:
-                runs.setdefault(m.group(1), []).append((int(m.group(2)), curve))
-    if not runs:
-        sys.exit(f"plot_formation.py: no training runs under {exp}/train")
+def draw_training(runs, window, title, out):
+    """The 2 x 2 panels (success rate and return against episodes and against wall time) of
+    runs = {algo: [(seed, curve)]}, one line per algorithm, mean +- std over its seeds, saved to
+    out. Returns the episodes_to.csv rows."""
     fig, axes = plt.subplots(2, 2, figsize=(12, 8))
     rows = []
+    seeds = set()
     for algo in [a for a in ALGOS if a in runs] + [a for a in runs if a not in ALGOS]:
         curves = [c for _, c in runs[algo]]
+        seeds.add(len(curves))
         for col, x_key in enumerate(["episode", "seconds"]):
             for row, y_key in enumerate(["success", "return"]):
                 ax = axes[row][col]
@@ -95,16 +94,72 @@ def plot_training(exp, window):
     for ax in axes.flat:
         ax.grid(alpha=0.3)
     axes[0][0].legend(loc="lower right", fontsize=8)
-    fig.suptitle("Learning the formation correction over DDS (Fig. 7 patterns mixed): "
-                 "mean ± std over training seeds")
+    spread = spread_label(max(seeds)) if len(seeds) == 1 else "mean ± std over each algorithm's seeds"
+    fig.suptitle(f"{title}: {spread}")
     fig.tight_layout()
-    out = os.path.join(exp, "training_curves.png")
     fig.savefig(out, dpi=110)
+    plt.close(fig)
+    return rows
+
+
+def plot_training(exp, window):
+    runs = {}
+    for d in sorted(glob.glob(os.path.join(exp, "train", "*_seed*"))):
+        m = re.match(r"(.+)_seed(\d+)$", os.path.basename(d))
+        if m and os.path.isfile(os.path.join(d, "episodes.csv")):
+            curve = read_training(d, window)
+            if curve:
+                runs.setdefault(m.group(1), []).append((int(m.group(2)), curve))
+    if not runs:
+        sys.exit(f"plot_formation.py: no training runs under {exp}/train")
+    out = os.path.join(exp, "training_curves.png")
+    rows = draw_training(runs, window, "Learning the formation correction over DDS "
+                         "(Fig. 7 patterns mixed)", out)
     with open(os.path.join(exp, "episodes_to.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["algo", "seed"] + [f"first_episode_success_{int(100 * t)}" for t in THRESHOLDS])
         w.writerows(rows)
     print(out)
+
+
+def plot_run(run_dir, window):
+    """RUN_DIR/plots/training_curves.png of one learning run (config.yaml names its policy, seed
+    and scenario). The window shrinks to a fifth of a short run's episodes (at least 1)."""
+    path = os.path.join(run_dir, "episodes.csv")
+    if not os.path.isfile(path):
+        sys.exit(f"plot_formation.py: {run_dir} has no episodes.csv")
+    episodes = sum(1 for _ in open(path)) - 1
+    if episodes < 1:
+        sys.exit(f"plot_formation.py: {path} has no episodes")
+    window = min(window, max(1, episodes // 5))
+    config = run_config(run_dir)
+    algo = config.get("policy", "learned")
+    seed = config.get("seed", 0)
+    out = os.path.join(run_dir, "plots", "training_curves.png")
+    os.makedirs(os.path.dirname(out), exist_ok=True)
+    draw_training({algo: [(seed, read_training(run_dir, window))]}, window,
+                  f"Training {algo} on {config.get('scenario', '?')}, seed {seed}", out)
+    print(out)
+
+
+def run_config(run_dir):
+    """run.policy, run.seed and scenario.name of RUN_DIR/config.yaml, read line by line (the
+    file swarm writes has one key per line; python3-yaml may be missing)."""
+    found, section = {}, None
+    path = os.path.join(run_dir, "config.yaml")
+    for line in open(path) if os.path.isfile(path) else []:
+        if line and not line[0].isspace():
+            section = line.split(":")[0].strip()
+            continue
+        if line.startswith("   "):  # deeper than the section's own keys
+            continue
+        key, _, value = line.strip().partition(":")
+        value = value.split("#")[0].strip().strip("\"'")
+        if section == "run" and key in ("policy", "seed"):
+            found[key] = value
+        elif section == "scenario" and key == "name":
+            found["scenario"] = value
+    return found
 
 
 def fmt(values, scale=1.0, digits=3, unit=""):
@@ -151,10 +206,18 @@ def evaluation_table(exp):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("exp_dir")
+    p.add_argument("exp_dir", nargs="?")
+    p.add_argument("--run", metavar="RUN_DIR", help="plot one learning run folder instead")
     p.add_argument("--window", type=int, default=50)
     a = p.parse_args()
-    if not os.path.isdir(a.exp_dir):
+    if a.run is not None:
+        if a.exp_dir is not None:
+            sys.exit("plot_formation.py: give EXP_DIR or --run RUN_DIR, not both")
+        if not os.path.isdir(a.run):
+            sys.exit(f"plot_formation.py: {a.run} is not a folder")
+        plot_run(a.run, a.window)
+        return
+    if a.exp_dir is None or not os.path.isdir(a.exp_dir):
         sys.exit(f"plot_formation.py: {a.exp_dir} is not a folder")
     if os.path.isdir(os.path.join(a.exp_dir, "train")):
         plot_training(a.exp_dir, a.window)

@@ -6,7 +6,7 @@
 #      scripted and ORCA baselines on the same held-out episodes;
 #   2. trains a BNL-IDS policy briefly from scratch (the three Fig. 7 patterns mixed), then
 #      evaluates it on the same episodes;
-#   3. prints one table of all of them and the paths of the plots.
+#   3. prints one table of all of them (swarm report) and the paths of the plots.
 # About 5 minutes on 2 cores after the build. Every run folder (metrics.json, episodes.csv,
 # trajectories.csv, plots/, logs/, checkpoints/) lands in runs/demo/.
 # Usage: tools/run_demo.sh [--train-episodes N] [--eval-episodes N] [--scenario CONFIG]
@@ -45,25 +45,14 @@ echo "== 2/3: training BNL-IDS from scratch, $train_episodes episodes (world + 4
   --out "$out/train" --transport dds --progress auto
 "$swarm" eval "$scenario" --checkpoint "$out/train/checkpoints/policy.ckpt" \
   --out "$out/trained_bnl-ids" "${common[@]}"
-mkdir -p "$out/formation/train"
-ln -sfn "$out/train" "$out/formation/train/bnl-ids_seed1"
-/usr/bin/python3 "$root/tools/plot_formation.py" "$out/formation" --window 25 > /dev/null
 
 echo "== 3/3: results on $(basename "$scenario" .yaml), seed $eval_seed"
-/usr/bin/python3 - "$out" <<'PY'
-import json, os, sys
-out = sys.argv[1]
-rows = ["consensus", "scripted", "orca", "shipped_bnl-ids", "trained_bnl-ids"]
-print("\n%-16s %9s %9s %9s %13s %14s %12s" % ("policy", "success", "collision", "timeout",
-      "time to goal", "formation err", "min clear."))
-for r in rows:
-    m = json.load(open(os.path.join(out, r, "metrics.json")))
-    ttg = m["mean_time_to_goal_s"]
-    print("%-16s %8.1f%% %8.1f%% %8.1f%% %12s %13.3fm %11.3fm" % (
-        r, 100 * m["success_rate"], 100 * m["collision_rate"], 100 * m["timeout_rate"],
-        "-" if ttg is None else "%.1fs" % ttg, m["mean_formation_error_m"], m["min_separation_m"]))
-print("\nplots:")
-for r in rows:
-    print("  %s/%s/plots/trajectories.png" % (out, r))
-print("  %s/formation/training_curves.png" % out)
-PY
+# The table of `swarm report` (orchestrator/run_comparison.hpp), rows named by their folders.
+rows=(consensus scripted orca shipped_bnl-ids trained_bnl-ids)
+(cd "$out" && "$swarm" report "${rows[@]}")
+echo
+echo "plots:"
+for r in "${rows[@]}"; do
+  echo "  $out/$r/plots/trajectories.png"
+done
+echo "  $out/train/plots/training_curves.png"

@@ -91,5 +91,51 @@ TEST(SwarmReport, AFolderWithoutAFinishedRunIsRefusedWithOneLine) {
   fs::remove_all(dir);
 }
 
+// Issue 22: `swarm report A B ...` prints one table of several run folders (the demo's table),
+// in text, md, csv or json, and names a folder that holds no finished run.
+TEST(SwarmReport, SeveralFoldersMakeOneComparisonTableInEveryFormat) {
+  const std::string dir = MakeTempDir("report-compare");
+  for (const std::string policy : {"consensus", "orca"}) {
+    const ProcessResult r =
+        RunProcess({kSwarm, "run", kSide, "--out", dir + "/" + policy, "--policy", policy,
+                    "--episodes", "2", "--seed", "5", "--transport", "inproc", "--progress", "off"},
+                   seconds(120));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const std::string a = dir + "/consensus";
+  const std::string b = dir + "/orca";
+  const ProcessResult text = RunProcess({kSwarm, "report", a, b}, seconds(20));
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_EQ(std::count(text.output.begin(), text.output.end(), '\n'), 3) << text.output;
+  EXPECT_EQ(text.output.rfind("run ", 0), 0u) << text.output;
+  EXPECT_TRUE(Has(text.output, a + "  consensus")) << text.output;
+  EXPECT_TRUE(Has(text.output, "100.0%")) << text.output;  // consensus collides every episode
+
+  const ProcessResult csv = RunProcess({kSwarm, "report", a, b, "--format", "csv"}, seconds(20));
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_TRUE(Has(csv.output, "\n" + a + ",consensus,2,0.0,1.0,0.0,,")) << csv.output;
+  const nlohmann::json m = ReadJson(b + "/metrics.json");
+  const ProcessResult json = RunProcess({kSwarm, "report", a, b, "--format", "json"}, seconds(20));
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json rows = nlohmann::json::parse(json.output);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1]["run"], b);
+  EXPECT_EQ(rows[1]["policy"], "orca");
+  EXPECT_EQ(rows[1]["success_rate"], m["success_rate"]);
+  EXPECT_EQ(rows[1]["min_separation_m"], m["min_separation_m"]);
+  const ProcessResult md = RunProcess({kSwarm, "report", a, "--format", "md"}, seconds(20));
+  ASSERT_EQ(md.exit_code, 0) << md.output;
+  EXPECT_TRUE(Has(md.output, "| " + a + " | consensus | 2 | 0.0% | 100.0% |")) << md.output;
+
+  const ProcessResult bad = RunProcess({kSwarm, "report", a, dir}, seconds(20));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_TRUE(Has(bad.output, "swarm report: '" + dir + "' is not a finished run folder"))
+      << bad.output;
+  const ProcessResult help = RunProcess({kSwarm, "report", "--help"}, seconds(20));
+  EXPECT_EQ(help.exit_code, 0) << help.output;
+  EXPECT_TRUE(Has(help.output, "--format text | md | csv | json")) << help.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace swarm::integration
