@@ -2,7 +2,7 @@
 # One command per figure of the paper: builds what the figure needs (tools/build.sh), runs its
 # experiment and leaves the plot and a results table in runs/<figure>/ (or --out).
 #
-# Usage: tools/reproduce.sh FIGURE [--quick] [--out DIR]
+# Usage: tools/reproduce.sh FIGURE [--quick] [--out DIR] [--no-build]
 #   fig2   Mushroom bandit (§VII-A): cumulative regret of BNL-IDS, BNL-TS, Boot-TS, BNN-TS,
 #          greedy and uniform. Full: 20 seeds x 4000 steps (a few minutes on 2 cores).
 #          --quick: 3 seeds x 2000 steps.
@@ -26,7 +26,12 @@
 #          --quick: the shipped policy and the baselines on 10 episodes per pattern, plus a
 #          100-episode BNL-IDS training run evaluated the same way (a few minutes).
 #   --out  results folder (default: runs/<figure> in the repository)
-# Environment: BNL_BUILD_DIR (default: build in the repository).
+#   --no-build  use the programs already built in the build folder as they are (no configure, no
+#          build, no Debian packages); refused when a program the figure needs is missing there
+# Environment: BNL_BUILD_DIR (default: build in the repository). Without --no-build, an existing
+# build folder (BNL_BUILD_DIR or build/, with its CMakeCache.txt) is brought up to date with
+# `cmake --build` of the figure's targets only, keeping its own configuration; a missing one is
+# configured and built by tools/build.sh (which installs the Debian packages first).
 # Exit status: 0 done, 1 the build or the experiment failed, 2 bad arguments.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -41,10 +46,12 @@ bad() {
 figure=""
 quick=0
 out=""
+no_build=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
     --quick) quick=1; shift ;;
+    --no-build) no_build=1; shift ;;
     --out)
       [[ $# -ge 2 && -n "$2" ]] || bad "--out needs a folder"
       out="$2"; shift 2 ;;
@@ -57,6 +64,21 @@ done
 [[ -n "$figure" ]] || bad "which figure?"
 [[ " $figures " == *" $figure "* ]] || bad "unknown figure '$figure'"
 
+build="$(realpath -m "${BNL_BUILD_DIR:-$root/build}")"
+case "$figure" in
+  fig2|fig3|fig4|fig5|fig6) targets="bnl-bench" ;;
+  fig7) targets="swarm swarm-world swarm-agent swarm-learner" ;;
+esac
+if [[ $no_build -eq 1 ]]; then
+  for t in $targets; do
+    if [[ ! -x "$build/bin/$t" ]]; then
+      echo "reproduce.sh: --no-build: no $build/bin/$t (build it, or set BNL_BUILD_DIR to the" \
+        "build folder that has it)" >&2
+      exit 2
+    fi
+  done
+fi
+
 out="$(realpath -m "${out:-$root/runs/$figure}")"
 # The folder is emptied first (so that no earlier run's results mix into the table), but only
 # when it is new, empty or made by this script.
@@ -68,14 +90,18 @@ rm -rf "$out"
 mkdir -p "$out"
 echo "$figure" >"$marker"
 
-build="${BNL_BUILD_DIR:-$root/build}"
-case "$figure" in
-  fig2|fig3|fig4|fig5|fig6) targets="bnl-bench" ;;
-  fig7) targets="swarm swarm-world swarm-agent swarm-learner" ;;
-esac
-echo "== building $targets (tools/build.sh into $build; log: $out/build.log)"
-BNL_BUILD_DIR="$build" BNL_TARGETS="$targets" bash "$root/tools/build.sh" >"$out/build.log" 2>&1 ||
-  { tail -n 30 "$out/build.log" >&2; echo "reproduce.sh: the build failed" >&2; exit 1; }
+if [[ $no_build -eq 1 ]]; then
+  echo "== using the programs in $build/bin as they are (--no-build)"
+elif [[ -f "$build/CMakeCache.txt" ]]; then
+  echo "== updating $targets in the existing build $build (log: $out/build.log)"
+  # shellcheck disable=SC2086
+  cmake --build "$build" --target $targets >"$out/build.log" 2>&1 ||
+    { tail -n 30 "$out/build.log" >&2; echo "reproduce.sh: the build failed" >&2; exit 1; }
+else
+  echo "== building $targets (tools/build.sh into $build; log: $out/build.log)"
+  BNL_BUILD_DIR="$build" BNL_TARGETS="$targets" bash "$root/tools/build.sh" >"$out/build.log" 2>&1 ||
+    { tail -n 30 "$out/build.log" >&2; echo "reproduce.sh: the build failed" >&2; exit 1; }
+fi
 
 started=$(date +%s)
 case "$figure" in
