@@ -5,8 +5,8 @@
 // learning run from its checkpoint; `swarm eval CONFIG --checkpoint FILE --out DIR` evaluates a
 // frozen policy; both end with the summary table of orchestrator/run_summary.hpp, which
 // `swarm report RUN_DIR` prints for a finished run folder (`swarm report A B ...`: one
-// comparison table of several, orchestrator/run_comparison.hpp). `swarm replay RUN_DIR` rewrites a run
-// folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
+// comparison table of several, orchestrator/run_comparison.hpp). `swarm replay RUN_DIR` rewrites a
+// run folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
 // a run's policy checkpoints. `swarm validate CONFIG --explain` prints the resolved config with its
 // defaults marked. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
 // before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,

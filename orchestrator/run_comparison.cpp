@@ -134,8 +134,8 @@ std::string Markdown(const Cells& cells) {
 }  // namespace
 
 std::optional<TableFormat> TableFormatFromName(std::string_view name) {
-  constexpr TableFormat kFormats[] = {TableFormat::kText, TableFormat::kMarkdown,
-                                      TableFormat::kCsv, TableFormat::kJson};
+  constexpr TableFormat kFormats[] = {TableFormat::kText, TableFormat::kMarkdown, TableFormat::kCsv,
+                                      TableFormat::kJson};
   for (std::size_t i = 0; i < std::size(kFormats); ++i) {
     if (name == kTableFormatNames[i]) return kFormats[i];
   }

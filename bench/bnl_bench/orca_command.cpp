@@ -86,7 +86,9 @@ enum class Stop { kAllAtGoal, kDeadlock, kStepLimit };
 Stop WhyStopped(const cc::OrcaRunResult& r, const cc::OrcaScenario& scenario) {
   if (r.finished) return Stop::kAllAtGoal;
   double smallest_radius = std::numeric_limits<double>::infinity();
-  for (const cc::OrcaBody& a : scenario.agents) smallest_radius = std::min(smallest_radius, a.radius_m);
+  for (const cc::OrcaBody& a : scenario.agents) {
+    smallest_radius = std::min(smallest_radius, a.radius_m);
+  }
   return r.recent_progress_m < smallest_radius ? Stop::kDeadlock : Stop::kStepLimit;
 }
 
@@ -103,8 +105,8 @@ const char* StopName(Stop stop) {
 }
 
 // The lines printed under the result when the agents did not all arrive.
-std::string StopExplanation(Stop stop, const cc::OrcaRunResult& r, int agents,
-                            const OrcaOptions& o, double dt_s) {
+std::string StopExplanation(Stop stop, const cc::OrcaRunResult& r, int agents, const OrcaOptions& o,
+                            double dt_s) {
   char line[1024];
   std::snprintf(line, sizeof line,
                 "orca: not finished after %d steps (--steps %d): %d of %d agents at their goals, "

@@ -18,7 +18,8 @@ bool AtGoal(const OrcaBody& agent, const Eigen::Vector2d& goal_m) {
   return (agent.p_m - goal_m).squaredNorm() <= agent.radius_m * agent.radius_m;
 }
 
-double MeanGoalDistance(std::span<const OrcaBody> agents, std::span<const Eigen::Vector2d> goals_m) {
+double MeanGoalDistance(std::span<const OrcaBody> agents,
+                        std::span<const Eigen::Vector2d> goals_m) {
   double sum = 0.0;
   for (std::size_t i = 0; i < agents.size(); ++i) sum += (agents[i].p_m - goals_m[i]).norm();
   return agents.empty() ? 0.0 : sum / static_cast<double>(agents.size());

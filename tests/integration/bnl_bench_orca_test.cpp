@@ -118,13 +118,12 @@ TEST(BnlBenchOrca, ARunThatDoesNotFinishSaysWhy) {
   EXPECT_EQ(nlohmann::json::parse(ReadFile((dir / "cut" / "summary.json").string())).at("stopped"),
             "step limit");
 
-  const ProcessResult done = Orca({"--scenario", "circle", "--agents", "6", "--circle-radius",
-                                   "15", "--perturb", "0.1", "--out", (dir / "done").string()});
+  const ProcessResult done = Orca({"--scenario", "circle", "--agents", "6", "--circle-radius", "15",
+                                   "--perturb", "0.1", "--out", (dir / "done").string()});
   ASSERT_EQ(done.exit_code, 0) << done.output;
   EXPECT_EQ(done.output.find("not finished"), std::string::npos) << done.output;
-  EXPECT_EQ(
-      nlohmann::json::parse(ReadFile((dir / "done" / "summary.json").string())).at("stopped"),
-      "all at goal");
+  EXPECT_EQ(nlohmann::json::parse(ReadFile((dir / "done" / "summary.json").string())).at("stopped"),
+            "all at goal");
   fs::remove_all(dir);
 }
 

@@ -43,8 +43,9 @@ std::string LearningConfig(const std::string& dir) {
   const std::size_t at = text.find(from);
   EXPECT_NE(at, std::string::npos);
   text.replace(at, from.size(), "policy: bnl-ids");
-  text += "learning:\n  hidden_sizes: [32, 32]\n  batch_size: 32\n  learning_starts: 50\n"
-          "  replay_capacity: 5000\n  refit_samples: 2000\n  checkpoint_every_episodes: 1\n";
+  text +=
+      "learning:\n  hidden_sizes: [32, 32]\n  batch_size: 32\n  learning_starts: 50\n"
+      "  replay_capacity: 5000\n  refit_samples: 2000\n  checkpoint_every_episodes: 1\n";
   const std::string path = dir + "/learn.yaml";
   std::ofstream(path) << text;
   return path;
@@ -58,8 +59,9 @@ TEST(SwarmDefaults, EvalWithoutSeedAvoidsTheTrainingSeedAndSaysWhich) {
                   "--episodes", "1", "--transport", "inproc", "--progress", "off"},
                  seconds(120));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_TRUE(Has(r.output, "swarm eval: seed 2 (not the config's run.seed 1: the checkpoint was "
-                            "trained with seed 1; --seed N chooses another)"))
+  EXPECT_TRUE(Has(r.output,
+                  "swarm eval: seed 2 (not the config's run.seed 1: the checkpoint was "
+                  "trained with seed 1; --seed N chooses another)"))
       << r.output;
   EXPECT_EQ(ReadJson(dir + "/eval/metrics.json")["provenance"]["seed"], 2u);
   // An explicit --seed is taken as it is, with no note.
@@ -77,10 +79,9 @@ TEST(SwarmDefaults, ResumeWithoutEpisodesPlaysToTheExperimentsOwnCountAndTheRunD
   const std::string dir = MakeTempDir("defaults-resume");
   const std::string config = LearningConfig(dir);
   const std::string out = dir + "/run";
-  const ProcessResult first =
-      RunProcess({kSwarm, "run", config, "--out", out, "--episodes", "2", "--transport",
-                  "inproc", "--progress", "off"},
-                 seconds(180));
+  const ProcessResult first = RunProcess({kSwarm, "run", config, "--out", out, "--episodes", "2",
+                                          "--transport", "inproc", "--progress", "off"},
+                                         seconds(180));
   ASSERT_EQ(first.exit_code, 0) << first.output;
   EXPECT_EQ(DataRows(out + "/episodes.csv"), 2);
   const nlohmann::json record = ReadJson(out + "/experiment.json");
@@ -95,15 +96,13 @@ TEST(SwarmDefaults, ResumeWithoutEpisodesPlaysToTheExperimentsOwnCountAndTheRunD
 
   // config.yaml holds the override (2), the resume plays on to the experiment's 5.
   const ProcessResult resumed = RunProcess(
-      {kSwarm, "run", "--resume", out, "--transport", "inproc", "--progress", "off"},
-      seconds(180));
+      {kSwarm, "run", "--resume", out, "--transport", "inproc", "--progress", "off"}, seconds(180));
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(DataRows(out + "/episodes.csv"), 5);
   EXPECT_EQ(ReadJson(out + "/metrics.json")["provenance"]["episodes"], 5);
   // Nothing left to play: refused, naming the count.
   const ProcessResult again = RunProcess(
-      {kSwarm, "run", "--resume", out, "--transport", "inproc", "--progress", "off"},
-      seconds(60));
+      {kSwarm, "run", "--resume", out, "--transport", "inproc", "--progress", "off"}, seconds(60));
   EXPECT_EQ(again.exit_code, 2) << again.output;
   EXPECT_TRUE(Has(again.output, "at episode 5 of 5")) << again.output;
   fs::remove_all(dir);

@@ -49,7 +49,8 @@ TEST_F(ExperimentRecordTest, RoundTripsAndIsAbsentFromOlderFolders) {
 
 TEST_F(ExperimentRecordTest, AMalformedRecordIsAConfigErrorNamingTheFile) {
   const fs::path file = dir_ / kExperimentRecordName;
-  for (const char* text : {"{", "{\"config\": \"x.yaml\"}", "{\"config\": \"x\", \"episodes\": 0}"}) {
+  for (const char* text :
+       {"{", "{\"config\": \"x.yaml\"}", "{\"config\": \"x\", \"episodes\": 0}"}) {
     std::ofstream(file) << text;
     try {
       ReadExperimentRecord(dir_);
