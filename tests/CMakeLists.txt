@@ -37,6 +37,9 @@ add_subdirectory(package)
 # The bench scripts (bench/swarm/scale_sweep.py).
 add_subdirectory(bench)
 
+# The plot scripts of tools/ (their arithmetic).
+add_subdirectory(tools)
+
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)

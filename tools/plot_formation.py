@@ -37,12 +37,26 @@ PATTERNS = ["opposite", "side", "spread"]
 THRESHOLDS = [0.5, 0.8, 0.9]
 
 
+def training_seconds(times):
+    """{episode: training wall time at its end [s]}. episode_times.csv counts from the start of the
+    command that played the episode, and a --resume starts again from 0, so each later command's
+    times are added after the last time of the one before."""
+    out, offset, previous = {}, 0.0, 0.0
+    for episode in sorted(times):
+        if times[episode] < previous:
+            offset += previous
+        previous = times[episode]
+        out[episode] = offset + previous
+    return out
+
+
 def read_training(run_dir, window):
     rows = list(csv.DictReader(open(os.path.join(run_dir, "episodes.csv"))))
     if not rows:
         return None
     times_path = os.path.join(run_dir, "logs", "episode_times.csv")
-    times = {int(r["episode"]): float(r["wall_seconds"]) for r in csv.DictReader(open(times_path))} \
+    times = training_seconds(
+        {int(r["episode"]): float(r["wall_seconds"]) for r in csv.DictReader(open(times_path))}) \
         if os.path.isfile(times_path) else {}
     success = [1.0 if r["end"] == "success" else 0.0 for r in rows]
     ret = [float(r["mean_return"]) for r in rows]

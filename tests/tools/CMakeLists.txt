@@ -1,0 +1,7 @@
+# The python scripts of tools/: their arithmetic, tested without drawing (Debian's python3; the
+# scripts import matplotlib when loaded, python3-matplotlib of tools/install_deps.sh).
+add_test(NAME tools.plot_formation
+  COMMAND /usr/bin/python3 -m unittest plot_formation_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools.plot_formation PROPERTIES LABELS tools TIMEOUT 60
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
