@@ -6,7 +6,10 @@
 #   P/lib/cmake/bnl_swarm/      the CMake package: find_package(bnl_swarm CONFIG) -> bnl_swarm::core
 #   P/share/bnl-swarm/          what the binaries read at run time, found relative to bin/:
 #                               configs/ (scenarios, experiments), models/, tools/*.py (plots),
-#                               data/mushroom/ (bnl-bench bandit's default dataset)
+#                               data/mushroom/ (bnl-bench bandit's default dataset), idl/swarm.idl
+#                               (the run's wire types: generate them for a participant of your own
+#                               in any language Cyclone DDS supports)
+#   P/share/doc/bnl-swarm/      README.md and docs/ (architecture, config, run folder, benchmarks)
 # Components: `development` (headers, libraries, CMake package) and `runtime` (the rest), so that
 # `cmake --install build --component development` installs the library alone.
 include(GNUInstallDirs)
@@ -69,5 +72,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/mushroom DESTINATION ${BNL_INSTALL_
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tools/ DESTINATION ${BNL_INSTALL_DATADIR}/tools
   COMPONENT runtime FILES_MATCHING PATTERN "*.py"
   PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+install(FILES ${PROJECT_SOURCE_DIR}/idl/swarm.idl DESTINATION ${BNL_INSTALL_DATADIR}/idl
+  COMPONENT runtime)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/bnl-swarm
+  COMPONENT runtime)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/doc/bnl-swarm/docs
   COMPONENT runtime)

@@ -78,6 +78,40 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
   cmd->add_flag("--secure", o->secure,
                 "DDS Security: a per-run CA, one identity per process, signed permissions, "
                 "encrypted traffic (as security.enabled: true; --transport dds only)");
+  CLI::Option* watch = cmd->add_flag("--watch", o->watch,
+                "serve the run's live view at http://127.0.0.1:PORT/ while it runs (robots, "
+                "graph, episode and tick, rates so far, training curve); loopback only");
+  cmd->add_option("--port", o->port,
+                  "the live view's port (default 8765; 0: a free one, named on stderr and in "
+                  "RUN_DIR/observe.json)")
+      ->check(CLI::Range(0, 65535))
+      ->needs(watch);
+}
+
+// swarm topics / swarm echo (orchestrator/topic_echo.hpp).
+void AddObserverCommands(CLI::App* app, RunOptions* o, CLI::App** topics, CLI::App** echo) {
+  *topics = app->add_subcommand(
+      "topics", "list the DDS topics of a running run (joins its namespace and domain "
+                "read-only, as ros2 topic list)");
+  (*topics)->add_option("run_dir", o->run_dir, "the folder of a running `swarm run` (dds)")
+      ->required();
+  *echo = app->add_subcommand(
+      "echo", "print a running run's samples of TOPIC as JSON lines (read-only, as ros2 topic "
+              "echo); Ctrl-C stops");
+  (*echo)->add_option("run_dir", o->run_dir, "the folder of a running `swarm run` (dds)")
+      ->required();
+  (*echo)->add_option("topic", o->topic, "a topic of `swarm topics`, e.g. swarm/world_state")
+      ->required();
+  (*echo)->add_option("--count", o->count, "stop after N samples")->check(CLI::PositiveNumber);
+  (*echo)->add_option("--robot", o->robot,
+                      "only robot I's samples (agent_state, command: its partition; "
+                      "world_state: its body and outcome)")
+      ->check(CLI::NonNegativeNumber);
+  for (CLI::App* c : {*topics, *echo}) {
+    c->add_flag("--secure", o->secure,
+                "for a --secure run: use the read-only observer identity the run issued "
+                "(RUN_DIR/security/observer); without it a secure run's traffic cannot be read");
+  }
 }
 
 }  // namespace
@@ -157,6 +191,10 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   average->add_option("--out", o.average_out, "the policy checkpoint to write")->required();
   average->add_flag("--force", o.force, "replace --out if it exists");
 
+  CLI::App* topics = nullptr;
+  CLI::App* echo = nullptr;
+  AddObserverCommands(&app, &o, &topics, &echo);
+
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
   if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
   if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
@@ -170,6 +208,8 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
              : eval->parsed()      ? CliCommand::Verb::kEval
              : replay->parsed()    ? CliCommand::Verb::kReplay
              : average->parsed()   ? CliCommand::Verb::kAverage
+             : topics->parsed()    ? CliCommand::Verb::kTopics
+             : echo->parsed()      ? CliCommand::Verb::kEcho
                                    : CliCommand::Verb::kRun;
   return cmd;
 }

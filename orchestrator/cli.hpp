@@ -1,10 +1,12 @@
 #pragma once
 /// The `swarm` command line (DESIGN.md section 5):
 ///   swarm run CONFIG --out DIR [--force] [--transport dds|inproc] [--policy NAME] [--episodes N]
-///             [--seed N] [--progress auto|on|off]
+///             [--seed N] [--progress auto|on|off] [--watch [--port P]]
 ///   swarm run --resume RUN_DIR [--transport dds|inproc] [--episodes N] [--progress ...]
 ///   swarm eval CONFIG --checkpoint FILE --out DIR [--force] [--transport dds|inproc]
-///             [--episodes N] [--seed N] [--no-shield] [--progress ...]
+///             [--episodes N] [--seed N] [--no-shield] [--progress ...] [--watch [--port P]]
+///   swarm topics RUN_DIR [--secure]   (the topics of a running DDS run, orchestrator/topic_echo.hpp)
+///   swarm echo RUN_DIR TOPIC [--count N] [--robot I] [--secure]   (its samples as JSON lines)
 ///   swarm validate CONFIG [--explain]   (--explain: the resolved config, defaults marked)
 ///   swarm report RUN_DIR        (the end-of-run summary of a finished run folder)
 ///   swarm config-reference      (prints docs/config.md, generated from the config schema)
@@ -54,10 +56,17 @@ struct RunOptions {
   std::filesystem::path run_dir;      ///< report: the finished run folder; average: the run
   std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
   std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
+  bool watch{false};  ///< run/eval: serve the live view (orchestrator/live_view.hpp)
+  int port{8765};     ///< run/eval: its port on 127.0.0.1 (0: a free one, in observe.json)
+  std::string topic;                ///< echo: the topic
+  std::optional<int> count;         ///< echo: stop after this many samples
+  std::optional<int> robot;         ///< echo: only this robot's samples
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReport, kReplay, kAverage };
+  enum class Verb {
+    kRun, kValidate, kEval, kConfigReference, kReport, kReplay, kAverage, kTopics, kEcho
+  };
   Verb verb{Verb::kRun};
   RunOptions options;
 };

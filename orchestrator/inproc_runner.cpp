@@ -102,6 +102,7 @@ InprocResult RunInproc(const core::config::RunConfig& config,
     }
     world.ResetEpisode(episode);
     recorder.Record(world.Snapshot());
+    if (options.on_snapshot) options.on_snapshot(world.Snapshot());
     while (!world.EpisodeDone()) {
       if (options.should_stop && options.should_stop()) {
         interrupted = true;
@@ -119,6 +120,7 @@ InprocResult RunInproc(const core::config::RunConfig& config,
       recorder.RecordCommands(commands);
       world.Step(commands);
       recorder.Record(world.Snapshot());
+      if (options.on_snapshot) options.on_snapshot(world.Snapshot());
     }
     // An interrupted episode is not recorded: only finished episodes reach the files.
     if (interrupted) break;

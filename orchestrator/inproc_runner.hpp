@@ -36,6 +36,9 @@ struct InprocOptions {
   std::function<void(const learner::Learner&)> at_end;
   /// Called after each episode with its result (progress display).
   std::function<void(const core::formation::EpisodeResult&)> on_episode;
+  /// Called with every snapshot the run records (tick 0 of each episode and after every step),
+  /// on the tick path: the live view's tap (orchestrator/live_view_feed.hpp). Must be cheap.
+  std::function<void(const core::formation::WorldSnapshot&)> on_snapshot;
   /// Polled before every tick; true ends the run at once (SIGINT/SIGTERM). The episode in
   /// progress is dropped: the files hold the finished episodes only.
   std::function<bool()> should_stop;

@@ -19,6 +19,8 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -33,6 +35,8 @@
 #include "orchestrator/cli.hpp"
 #include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
+#include "orchestrator/live_view.hpp"
+#include "orchestrator/observer_file.hpp"
 #include "orchestrator/progress.hpp"
 #include "orchestrator/exploration_report.hpp"
 #include "orchestrator/replay_page.hpp"
@@ -42,6 +46,7 @@
 #include "orchestrator/run_node.hpp"
 #include "orchestrator/run_summary.hpp"
 #include "orchestrator/supervisor.hpp"
+#include "orchestrator/topic_echo_node.hpp"
 #include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 
@@ -53,9 +58,17 @@ namespace rf = swarm::runfiles;
 
 fs::path ExeDir() { return fs::read_symlink("/proc/self/exe").parent_path(); }
 
-orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals) {
+orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals,
+                             orch::LiveView* live) {
   const auto started = std::chrono::steady_clock::now();
   orch::InprocOptions options;
+  std::optional<orch::ObserverFile> observe;
+  if (live) {
+    options.on_snapshot = [live](const swarm::core::formation::WorldSnapshot& s) {
+      live->Feed().Offer(s);
+    };
+    observe.emplace(job.out_dir, orch::ObserverInfo{getpid(), "inproc", live->Url(), {}});
+  }
   options.frozen_models = job.frozen_models;
   options.first_episode = job.first_episode;
   options.append = job.resume;
@@ -99,6 +112,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
     return signal_received != 0;
   };
   const orch::InprocResult result = orch::RunInproc(job.config, job.out_dir, options);
+  if (live) live->MarkEnded();
   progress.Finish();
   orch::RunReport r;
   r.metrics = result.metrics;
@@ -201,11 +215,20 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
 
   // A run that fails (a process that cannot write its results, one down for good) still gets
   // the report of its finished episodes, marked with the failure, and its exit status.
+  // --watch: bound now, before a DDS run moves into its own network namespace, so that it serves
+  // the host's loopback (orchestrator/live_view.hpp).
+  std::optional<orch::LiveView> live;
+  if (job.watch_port) {
+    live.emplace(job.config, job.out_dir,
+                 job.transport == orch::Transport::kInproc ? "inproc" : "dds", *job.watch_port);
+    std::cerr << "swarm: live view at " << live->Url() << "\n";
+  }
+  orch::LiveView* view = live ? &*live : nullptr;
   orch::RunReport report;
   int exit_code = 0;
   if (job.transport == orch::Transport::kInproc) {
     try {
-      report = RunInprocess(job, signals);
+      report = RunInprocess(job, signals, view);
     } catch (const rf::WriteError& e) {
       std::cerr << "swarm: " << e.what() << "\n";
       report.transport = "inproc";
@@ -213,7 +236,7 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
       exit_code = 1;
     }
   } else {
-    const orch::DdsRunOutcome outcome = orch::RunOverDds(job, ExeDir(), signals);
+    const orch::DdsRunOutcome outcome = orch::RunOverDds(job, ExeDir(), signals, view);
     report = outcome.report;
     if (outcome.exit_code != 0 && !outcome.report.interrupted) {
       report.transport = "dds";
@@ -290,6 +313,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd.verb == orch::CliCommand::Verb::kAverage) return Average(cmd.options);
+    if (cmd.verb == orch::CliCommand::Verb::kTopics || cmd.verb == orch::CliCommand::Verb::kEcho) {
+      try {
+        return cmd.verb == orch::CliCommand::Verb::kTopics
+                   ? orch::ListTopics(cmd.options.run_dir, cmd.options.secure, std::cout)
+                   : orch::EchoTopic(cmd.options.run_dir, cmd.options.topic,
+                                     {cmd.options.count, cmd.options.robot, cmd.options.secure},
+                                     signals, std::cout);
+      } catch (const std::invalid_argument& e) {  // an option that does not fit the run
+        std::cerr << "swarm: " << e.what() << "\n";
+        return 2;
+      }
+    }
     if (cmd.verb == orch::CliCommand::Verb::kReport) {
       std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(cmd.options.run_dir));
       return 0;
@@ -300,6 +335,9 @@ int main(int argc, char** argv) {
     return Run(orch::PrepareJob(cmd), &lock, signals);
   } catch (const orch::ReplayInputError& e) {
     std::cerr << "swarm replay: " << e.what() << "\n";
+    return 2;
+  } catch (const orch::ObserverFileError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   } catch (const orch::NotAFinishedRun& e) {
     std::cerr << "swarm report: " << e.what() << "\n";

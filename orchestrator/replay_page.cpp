@@ -28,6 +28,8 @@ namespace {
 
 // The placeholder of orchestrator/replay_page.html that the data replaces.
 constexpr std::string_view kDataPlaceholder = "__REPLAY_DATA__";
+// Its Content-Security-Policy connect-src: 'none' for replay.html, 'self' for the live view.
+constexpr std::string_view kConnectPlaceholder = "__REPLAY_CONNECT_SRC__";
 
 // One episode's arrays, as JSON number text: frames[(tick * bodies + id) * 3 + {0, 1, 2}] = x,
 // y, heading; decisions[(tick * robots + id)] for ticks 0..ticks-1 ("null" when none).
@@ -187,16 +189,8 @@ std::string EpisodeJson(const EpisodeData& e, bool with_decisions) {
 
 // Everything about the run but the episodes: scenario geometry, graph, action set, provenance.
 nlohmann::json RunJson(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
-                       const fs::path& run_dir, bool with_decisions, int shown, int total) {
+                       const std::string& transport, bool with_decisions, int shown, int total) {
   const core::config::ScenarioConfig& s = config.scenario;
-  std::string transport = "unknown";
-  std::ifstream metrics(run_dir / "metrics.json");
-  if (metrics) {
-    const nlohmann::json m = nlohmann::json::parse(metrics, nullptr, /*allow_exceptions=*/false);
-    if (m.is_object() && m.contains("transport") && m["transport"].is_string()) {
-      transport = m["transport"].get<std::string>();
-    }
-  }
   nlohmann::json j;
   j["scenario"] = s.name;
   j["policy"] = std::string(core::config::PolicyKindName(config.run.policy));
@@ -227,6 +221,7 @@ nlohmann::json RunJson(const core::config::RunConfig& config, const cf::Scenario
     for (const cf::InNeighbour& n : r.in_neighbours) j["edges"].push_back({n.robot_id, r.id});
   }
   j["decisions"] = with_decisions;
+  j["learned"] = core::config::IsLearned(config.run.policy);
   j["actions"] = nlohmann::json::array();
   if (with_decisions) {
     const cf::ActionSet actions(s.actions);
@@ -235,6 +230,17 @@ nlohmann::json RunJson(const core::config::RunConfig& config, const cf::Scenario
     }
   }
   return j;
+}
+
+// The transport metrics.json names ("unknown" without one).
+std::string TransportOf(const fs::path& run_dir) {
+  std::ifstream metrics(run_dir / "metrics.json");
+  if (!metrics) return "unknown";
+  const nlohmann::json m = nlohmann::json::parse(metrics, nullptr, /*allow_exceptions=*/false);
+  if (m.is_object() && m.contains("transport") && m["transport"].is_string()) {
+    return m["transport"].get<std::string>();
+  }
+  return "unknown";
 }
 
 // JSON inside <script>: no '<' may appear, or "</script>" in a scenario name would end the block.
@@ -251,7 +257,30 @@ std::string ScriptSafe(const std::string& json) {
   return out;
 }
 
+// The template with its two slots filled: the data, and what the page may fetch (nothing, or its
+// own origin for the live view's polling).
+std::string FillTemplate(const std::string& data, bool may_fetch_own_origin) {
+  std::string page(ReplayPageTemplate());
+  const std::size_t connect = page.find(kConnectPlaceholder);
+  if (connect == std::string::npos) {
+    throw std::runtime_error("replay page template has no connect-src slot");
+  }
+  page.replace(connect, kConnectPlaceholder.size(), may_fetch_own_origin ? "'self'" : "'none'");
+  const std::size_t at = page.find(kDataPlaceholder);
+  if (at == std::string::npos) throw std::runtime_error("replay page template has no data slot");
+  page.replace(at, kDataPlaceholder.size(), data);
+  return page;
+}
+
 }  // namespace
+
+std::string LiveReplayPage(const core::config::RunConfig& config, const std::string& transport) {
+  const cf::ScenarioLayout layout = cf::BuildLayout(config.scenario);
+  const std::string data =
+      "{\"run\":" + ScriptSafe(RunJson(config, layout, transport, false, 0, 0).dump()) +
+      ",\"episodes\":[],\"live\":true}";
+  return FillTemplate(data, /*may_fetch_own_origin=*/true);
+}
 
 ReplayPageSummary WriteReplayPage(const fs::path& run_dir, int max_episodes) {
   if (max_episodes < 1) throw ReplayInputError("--episodes must be >= 1");
@@ -303,21 +332,17 @@ ReplayPageSummary WriteReplayPage(const fs::path& run_dir, int max_episodes) {
 
   std::string data =
       "{\"run\":" +
-      ScriptSafe(RunJson(config, layout, run_dir, with_decisions, count, total).dump()) +
+      ScriptSafe(
+          RunJson(config, layout, TransportOf(run_dir), with_decisions, count, total).dump()) +
       ",\"episodes\":[";
   for (std::size_t k = 0; k < order.size(); ++k) {
     if (k > 0) data += ',';
     data += EpisodeJson(shown.at(order[k]), with_decisions);
   }
-  data += "]}";
-
-  std::string page(ReplayPageTemplate());
-  const std::size_t at = page.find(kDataPlaceholder);
-  if (at == std::string::npos) throw std::runtime_error("replay page template has no data slot");
-  page.replace(at, kDataPlaceholder.size(), data);
+  data += "],\"live\":false}";
 
   const fs::path path = run_dir / "replay.html";
-  runfiles::WriteFileAtomically(path, page);
+  runfiles::WriteFileAtomically(path, FillTemplate(data, /*may_fetch_own_origin=*/false));
   return {count, total, path};
 }
 

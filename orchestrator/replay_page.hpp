@@ -15,13 +15,23 @@
 /// trajectories.csv holds (the shortest round-trip form), so the page draws exactly those
 /// doubles.
 ///
+/// The live view of a running run (orchestrator/live_view.hpp) serves the same page in live mode
+/// (LiveReplayPage): no embedded episodes; it polls its own origin's /live.json and draws the
+/// newest tick, the rates so far, the training curve and the policy version.
+///
+/// URL parameters: replay.html?episode=E&tick=T opens at that frame (a frame not on the page is
+/// named in the status line; the page then opens at its first frame).
+///
 /// Page API (for tests and scripting, documented in the template): window.replay.seek(episode,
 /// tick) draws that frame; window.replay.drawnPositions() returns what the last draw put on the
-/// canvas, one {id, kind, x, y, heading, px, py} per body (world metres and canvas pixels).
+/// canvas, one {id, kind, x, y, heading, px, py} per body (world metres and canvas pixels);
+/// window.replay.drawnFrame() the {episode, tick} of that draw.
 
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+
+#include "core/config/run_config.hpp"
 
 namespace swarm::orchestrator {
 
@@ -47,5 +57,9 @@ struct ReplayPageSummary {
 /// Throws ReplayInputError for a missing or malformed input (or max_episodes < 1),
 /// runfiles::WriteError naming the file and the reason if the page cannot be written.
 ReplayPageSummary WriteReplayPage(const std::filesystem::path& run_dir, int max_episodes);
+
+/// The page in live mode for a run of `config` over `transport` ("inproc", "dds"): the scenario
+/// embedded, the episodes streamed from /live.json (orchestrator/live_view_status.hpp).
+std::string LiveReplayPage(const core::config::RunConfig& config, const std::string& transport);
 
 }  // namespace swarm::orchestrator

@@ -63,6 +63,7 @@ RunJob Common(const RunOptions& o) {
   job.force = o.force;
   job.transport = o.transport;
   job.progress = o.progress;
+  if (o.watch) job.watch_port = o.port;
   return job;
 }
 

@@ -21,6 +21,8 @@ struct RunJob {
   bool force{false};
   Transport transport{Transport::kDds};
   std::string progress{"auto"};
+  /// --watch: the live view's port on 127.0.0.1 (orchestrator/live_view.hpp; 0: a free one).
+  std::optional<int> watch_port;
   /// First episode played: 0, or where a resumed run's checkpoint left off.
   int first_episode{0};
   /// A resumed run: results go after the episodes already on disk, the learner starts from the

@@ -15,11 +15,15 @@
 #include "idl/cyclone_config.hpp"
 #include "idl/domain_claim.hpp"
 #include "idl/entities.hpp"
+#include "idl/formation_convert.hpp"
+#include "idl/run_shape.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "learner/learner_report.hpp"
 #include "orchestrator/launch_plan.hpp"
+#include "orchestrator/live_view.hpp"
 #include "orchestrator/network_isolation.hpp"
+#include "orchestrator/observer_file.hpp"
 #include "orchestrator/progress.hpp"
 #include "orchestrator/run_end_check.hpp"
 #include "orchestrator/run_security.hpp"
@@ -84,9 +88,17 @@ struct ProgressState {
   std::vector<std::optional<Clock::time_point>> held_since;
 };
 
-void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s) {
+// The live view's tap (orchestrator/live_view_feed.hpp): the newest monitor sample, offered after
+// the same checks every world_state reader makes (a malformed one is left out of the view; the
+// world itself counts what it sends).
+void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s,
+                    const wire::RunShape& shape, LiveView* live) {
   ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
     if (m.run_id != run_id) return;
+    if (live) {
+      const wire::Checked<core::formation::WorldSnapshot> snapshot = wire::FromWire(m, shape);
+      if (snapshot.ok()) live->Feed().Offer(snapshot.value());
+    }
     if (s->held_since.size() < m.robots._length) s->held_since.resize(m.robots._length);
     for (std::uint32_t i = 0; i < m.robots._length; ++i) {
       if (!m.robots._buffer[i].held) {
@@ -234,7 +246,10 @@ class RunNetwork {
       // A resumed run gets new identities: the old ones belong to the run id that ended.
       std::filesystem::remove_all(job.out_dir / "security");
       std::filesystem::create_directories(job.out_dir / "logs");
-      credentials_.emplace(job.out_dir / "security", claim_.DomainId(), grants_,
+      // The run's processes, and a read-only observer for `swarm echo --secure`.
+      std::vector<wire::ProcessGrant> identities = grants_;
+      identities.push_back(ObserverGrant());
+      credentials_.emplace(job.out_dir / "security", claim_.DomainId(), identities,
                            job.out_dir / "logs" / "openssl.log");
       security_setup_s_ = std::chrono::duration<double>(Clock::now() - security_started).count();
     }
@@ -253,6 +268,19 @@ class RunNetwork {
   const IsolationOutcome& Isolation() const { return isolation_; }
   const std::optional<RunCredentials>& Credentials() const { return credentials_; }
   double SecuritySetupSeconds() const { return security_setup_s_; }
+
+  /// The Cyclone XML of an observer (`swarm echo`, orchestrator/topic_echo.hpp): the
+  /// orchestrator's network settings, and with security the observer's read-only identity.
+  std::string ObserverXml() const {
+    wire::CycloneConfigParams p = cyclone_;
+    if (multi_host_) {
+      p.interface_address = config_.hosts.machines
+                                .at(static_cast<std::size_t>(ProcessHost(config_, "orchestrator")))
+                                .address;
+    }
+    if (credentials_) p.security = credentials_->For(kObserverRole);
+    return wire::MakeCycloneConfig(p);
+  }
 
   /// The Cyclone XML of the process of `role`.
   std::string XmlFor(const std::string& role) const {
@@ -308,7 +336,8 @@ struct WatchOutcome {
 // process the run cannot lose: restarts, the progress line and the hung-agent watch.
 WatchOutcome WatchRun(const core::config::RunConfig& config, const OrchestratorEndpoints& ep,
                       std::uint64_t run_id, const SignalWatch& signals, Supervisor& supervisor,
-                      ProgressLine& progress) {
+                      ProgressLine& progress, LiveView* live) {
+  const wire::RunShape shape = wire::MakeRunShape(config);
   WatchOutcome outcome;
   ProgressState state;
   StopWatch stops;
@@ -335,7 +364,7 @@ WatchOutcome WatchRun(const core::config::RunConfig& config, const OrchestratorE
       outcome.lost = true;
       return outcome;
     }
-    UpdateProgress(ep, run_id, &state);
+    UpdateProgress(ep, run_id, &state, shape, live);
     outcome.hung_killed += KillHungAgents(config, supervisor, &state, &stops);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
     std::this_thread::sleep_for(kWatchPeriod);
@@ -423,7 +452,7 @@ RunReport CollectReport(const RunJob& job, const RunNetwork& network,
 }  // namespace
 
 DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
-                         const SignalWatch& signals) {
+                         const SignalWatch& signals, LiveView* live) {
   const auto started = Clock::now();
   const std::int64_t launch_ns = UnixNowNs();
   const std::uint64_t run_id = MakeRunId(launch_ns);
@@ -434,12 +463,23 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
                         ep.run_control.get());
   // START is transient-local: processes that match later still receive it.
   SendControl(ep, run_id, swarm_wire_kControlStart, job.config);
+  const ObserverFile observe(
+      job.out_dir,
+      ObserverInfo{getpid(), "dds", live ? live->Url() : "",
+                   ObservedDds{network.DomainId(),
+                               network.Isolation().isolated
+                                   ? "/proc/" + std::to_string(getpid()) + "/ns/net"
+                                   : "",
+                               run_id, core::config::RobotCount(job.config.scenario),
+                               network.Credentials().has_value(), network.ObserverXml()}});
   Supervisor supervisor;
   LaunchProcesses(job, bin_dir, network, run_id, launch_ns, &supervisor);
 
   DdsRunOutcome outcome;
   ProgressLine progress(job.progress, job.config.run.episodes);
-  const WatchOutcome watch = WatchRun(job.config, ep, run_id, signals, supervisor, progress);
+  const WatchOutcome watch =
+      WatchRun(job.config, ep, run_id, signals, supervisor, progress, live);
+  if (live) live->MarkEnded();
   if (watch.lost) {
     outcome.exit_code = 1;
     outcome.failure = watch.failure;

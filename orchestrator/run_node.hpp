@@ -6,13 +6,14 @@
 ///
 /// The orchestrator is itself a participant with two endpoints: a run_control writer
 /// (transient-local, so a restarted agent still sees it) and a best-effort world_state reader
-/// for the progress line (it never slows the world down).
+/// for the progress line and the live view (it never slows the world down).
 
 #include <filesystem>
 #include <string>
 
 #include "core/config/run_config.hpp"
 #include "orchestrator/cli.hpp"
+#include "orchestrator/live_view.hpp"
 #include "orchestrator/report.hpp"
 #include "orchestrator/run_job.hpp"
 #include "orchestrator/supervisor.hpp"
@@ -27,8 +28,10 @@ struct DdsRunOutcome {
   std::string failure;  ///< exit codes 1 and 3: the first failure, in words (printed already)
 };
 
-/// Runs the job (its config already written to out_dir/config.yaml) over DDS.
+/// Runs the job (its config already written to out_dir/config.yaml) over DDS. `live` (may be
+/// null: no --watch) is offered every world_state sample the monitor reader takes. While it
+/// runs, out_dir/observe.json says how to observe it (orchestrator/observer_file.hpp).
 DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
-                         const SignalWatch& signals);
+                         const SignalWatch& signals, LiveView* live);
 
 }  // namespace swarm::orchestrator

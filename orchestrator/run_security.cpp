@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "idl/files/file_write.hpp"
+#include "idl/topic_names.hpp"
 #include "orchestrator/launch_plan.hpp"
 
 extern char** environ;
@@ -109,6 +110,17 @@ std::vector<wire::ProcessGrant> RunProcessGrants(const core::config::RunConfig& 
     }
   }
   return out;
+}
+
+wire::ProcessGrant ObserverGrant() {
+  wire::ProcessGrant g;
+  g.role = kObserverRole;
+  g.subject = wire::SubjectInPermissions(kObserverRole);
+  g.subscribe = {{{wire::kWorldStateTopic, wire::kRunControlTopic, wire::kExperienceTopic,
+                   wire::kPolicyTopic},
+                  {}},
+                 {{wire::kAgentStateTopic, wire::kCommandTopic}, {wire::kAnyRobotPartition}}};
+  return g;
 }
 
 RunCredentials::RunCredentials(const fs::path& dir, int domain_id,

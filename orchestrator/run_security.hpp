@@ -10,6 +10,8 @@
 ///                                   idl/files/security_documents.hpp)
 ///   governance.xml/.p7s             what is protected, and its S/MIME signature by the CA
 ///   permissions.xml/.p7s            who may write and read what (one grant per role), signed
+///   observer/cert.pem, key.pem      the read-only observer identity (ObserverGrant) that
+///                                   `swarm echo --secure` joins with
 /// The CA's private key is deleted once everything is signed: nobody, the run included, can mint
 /// another identity or permission for the run afterwards. A restarted process reuses its role's
 /// identity.
@@ -29,6 +31,14 @@ namespace swarm::orchestrator {
 /// and agent_state in the partitions of its own robots, and no other. With one robot per
 /// process these are wire::RunGrants' grants.
 std::vector<wire::ProcessGrant> RunProcessGrants(const core::config::RunConfig& config);
+
+/// The role of the read-only observer identity a secure run issues for `swarm topics` and
+/// `swarm echo --secure` (orchestrator/topic_echo.hpp); its files are under security/observer/.
+inline constexpr const char* kObserverRole = "observer";
+
+/// The observer's grant: it reads every topic of the run, in every robot's partition and the
+/// default one, and writes none.
+wire::ProcessGrant ObserverGrant();
 
 class RunCredentials {
  public:

@@ -3,6 +3,7 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(test_integration ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/process_runner.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/run_equality.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cdp_client.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/headless_chromium.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/swarm_command.cpp)
 target_link_libraries(test_integration PRIVATE bnl_wire bnl_orchestrator nlohmann_json::nlohmann_json
   GTest::gtest_main bnl_warnings)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "cdp_client.hpp"
+#include "headless_chromium.hpp"
 #include "process_runner.hpp"
 
 namespace swarm::integration {
@@ -62,85 +63,6 @@ std::map<Frame, std::vector<std::vector<std::string>>> ByFrame(const std::string
   return out;
 }
 
-std::string ChromiumBinary() {
-  for (const char* p : {"/usr/lib/chromium/chromium", "/usr/bin/chromium"}) {
-    if (fs::exists(p)) return p;
-  }
-  return "";
-}
-
-// Headless chromium on a free loopback port, with its own throw-away profile. The test closes it
-// over CDP; the Process destructor kills it by its pid if it is still running.
-class HeadlessChromium {
- public:
-  explicit HeadlessChromium(const std::string& profile) : profile_(profile) {
-    std::vector<std::string> argv = {ChromiumBinary(),
-                                     "--headless",
-                                     "--user-data-dir=" + profile,
-                                     "--remote-debugging-port=0",
-                                     "--disable-gpu",
-                                     "--disable-dev-shm-usage",
-                                     "--no-first-run",
-                                     "--no-default-browser-check",
-                                     "--disable-background-networking",
-                                     "--disable-component-update",
-                                     "--disable-sync",
-                                     "--disable-extensions",
-                                     "about:blank"};
-    if (geteuid() == 0) argv.insert(argv.begin() + 1, "--no-sandbox");  // chromium refuses root
-    process_ = std::make_unique<Process>(argv);
-    // DevToolsActivePort: the port on line 1, the browser's WebSocket path on line 2.
-    const auto deadline = std::chrono::steady_clock::now() + seconds(20);
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::istringstream in(ReadFile(profile + "/DevToolsActivePort"));
-      std::string port_line;
-      if (std::getline(in, port_line) && std::getline(in, path_) && !path_.empty()) {
-        port_ = std::stoi(port_line);
-        return;
-      }
-      std::this_thread::sleep_for(milliseconds(50));
-    }
-  }
-  ~HeadlessChromium() { fs::remove_all(profile_); }
-
-  int Port() const { return port_; }
-  const std::string& Path() const { return path_; }
-  /// Waits for the browser to exit (it is killed by pid after `timeout`); its exit code.
-  int Wait(milliseconds timeout) { return process_->Wait(timeout).exit_code; }
-
- private:
-  std::string profile_;
-  std::unique_ptr<Process> process_;
-  int port_{-1};
-  std::string path_;
-};
-
-// The console problems among the events: exceptions, console.error/assert, error log entries.
-std::vector<std::string> ConsoleErrors(const std::vector<json>& events) {
-  std::vector<std::string> out;
-  for (const json& e : events) {
-    const std::string method = e.value("method", "");
-    const json params = e.value("params", json::object());
-    if (method == "Runtime.exceptionThrown") {
-      out.push_back("exception: " + params["exceptionDetails"].dump());
-    } else if (method == "Runtime.consoleAPICalled" &&
-               (params.value("type", "") == "error" || params.value("type", "") == "assert")) {
-      out.push_back("console." + params.value("type", "") + ": " + params["args"].dump());
-    } else if (method == "Log.entryAdded" && params["entry"].value("level", "") == "error") {
-      out.push_back("log: " + params["entry"].dump());
-    }
-  }
-  return out;
-}
-
-// Runs `expression` in the page; its value (returnByValue). A thrown exception fails the test.
-json Evaluate(CdpClient& cdp, const std::string& session, const std::string& expression) {
-  const json r =
-      cdp.Call("Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}}, session);
-  EXPECT_FALSE(r.contains("exceptionDetails")) << expression << ": " << r.dump();
-  return r["result"].value("value", json());
-}
-
 TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
   ASSERT_FALSE(ChromiumBinary().empty())
       << "chromium is not installed (tools/install_deps.sh installs Debian's chromium)";
@@ -170,13 +92,7 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
   ASSERT_GT(browser.Port(), 0) << "chromium wrote no DevToolsActivePort";
   {
     CdpClient cdp(browser.Port(), browser.Path());
-    const std::string target =
-        cdp.Call("Target.createTarget", {{"url", "about:blank"}})["targetId"];
-    const std::string session =
-        cdp.Call("Target.attachToTarget", {{"targetId", target}, {"flatten", true}})["sessionId"];
-    for (const char* domain : {"Runtime.enable", "Log.enable", "Page.enable"}) {
-      cdp.Call(domain, json::object(), session);
-    }
+    const std::string session = OpenPage(cdp);
     cdp.Call("Page.navigate", {{"url", "file://" + fs::canonical(run + "/replay.html").string()}},
              session);
     cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
@@ -236,6 +152,29 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
         }
       }
     }
+    // replay.html?episode=E&tick=T opens at that frame; a frame not on the page is named in the
+    // status line, and the page opens at its first frame without an error.
+    const std::string page = "file://" + fs::canonical(run + "/replay.html").string();
+    const int tick = ticks1 / 3;
+    cdp.Call("Page.navigate",
+             {{"url", page + "?episode=" + std::to_string(e1) + "&tick=" + std::to_string(tick)}},
+             session);
+    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+    const json opened = json::parse(
+        Evaluate(cdp, session, "JSON.stringify(window.replay.drawnFrame())").get<std::string>());
+    EXPECT_EQ(opened["episode"], e1);
+    EXPECT_EQ(opened["tick"], tick);
+    cdp.Call("Page.navigate", {{"url", page + "?episode=999&tick=1"}}, session);
+    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+    const std::string status =
+        Evaluate(cdp, session, "document.getElementById('status').textContent");
+    EXPECT_NE(status.find("episode 999 is not on this page"), std::string::npos) << status;
+    // The legend names the obstacles and the near-miss ring apart, and one entry per formation.
+    const std::string legend =
+        Evaluate(cdp, session, "document.getElementById('legend').textContent");
+    EXPECT_NE(legend.find("dynamic obstacle"), std::string::npos) << legend;
+    EXPECT_NE(legend.find("near miss"), std::string::npos) << legend;
+
     cdp.Drain(milliseconds(300));
     const std::vector<std::string> errors = ConsoleErrors(cdp.Events());
     EXPECT_TRUE(errors.empty()) << errors.size() << " console errors, first: " << errors.front();
@@ -251,11 +190,7 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
       for (const std::string& p : probes) seen = seen || p.find(probe) != std::string::npos;
       EXPECT_TRUE(seen) << probe << " was not reported";
     }
-    try {
-      cdp.Call("Browser.close", json::object(), "", seconds(5));
-    } catch (const std::runtime_error&) {
-      // The browser may close the connection before it replies.
-    }
+    CloseBrowser(cdp);
   }
   EXPECT_EQ(browser.Wait(seconds(10)), 0);
   fs::remove_all(dir);

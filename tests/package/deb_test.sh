@@ -23,11 +23,20 @@ for f in ./usr/bin/swarm ./usr/bin/swarm-world ./usr/bin/swarm-agent ./usr/bin/s
          ./usr/bin/bnl-bench \
          $share/configs/scenarios/formation_opposite.yaml $share/configs/experiments/formation_learn.yaml \
          $share/models/bnl_ids_formation.ckpt $share/tools/plot_trajectories.py \
-         $share/data/mushroom/agaricus-lepiota.data \
+         $share/data/mushroom/agaricus-lepiota.data $share/idl/swarm.idl \
+         ./usr/share/doc/bnl-swarm/docs/run_folder.md ./usr/share/doc/bnl-swarm/docs/architecture.md \
          ./usr/include/bnl_swarm/core/math/bayes_linreg.hpp ./usr/lib/libbnl_core_learning.a \
          ./usr/lib/cmake/bnl_swarm/bnl_swarmConfig.cmake; do
   grep -qxF "$f" "$tmp/files.txt" || fail "the package lacks $f"
 done
+
+# The installed IDL is what a participant of one's own is generated from: idlc must accept it.
+if command -v idlc >/dev/null; then
+  dpkg-deb -x "$deb" "$tmp/idl-root"
+  (cd "$tmp" && idlc "$tmp/idl-root/usr/share/bnl-swarm/idl/swarm.idl") ||
+    fail "idlc rejects the installed swarm.idl"
+  [[ -f "$tmp/swarm.h" && -f "$tmp/swarm.c" ]] || fail "idlc made no swarm.h/swarm.c"
+fi
 
 depends=$(dpkg-deb -f "$deb" Depends)
 recommends=$(dpkg-deb -f "$deb" Recommends)
