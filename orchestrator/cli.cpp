@@ -82,8 +82,8 @@ void AddRunOptions(CLI::App* cmd, RunOptions* o) {
                 "serve the run's live view at http://127.0.0.1:PORT/ while it runs (robots, "
                 "graph, episode and tick, rates so far, training curve); loopback only");
   cmd->add_option("--port", o->port,
-                  "the live view's port (default 8765; 0: a free one, named on stderr and in "
-                  "RUN_DIR/observe.json)")
+                  "the live view's port (default " + std::to_string(kDefaultWatchPort) +
+                      "; 0: a free one, named on stderr and in RUN_DIR/observe.json)")
       ->check(CLI::Range(0, 65535))
       ->needs(watch);
 }

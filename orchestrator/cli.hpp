@@ -39,6 +39,9 @@ namespace swarm::orchestrator {
 
 enum class Transport { kDds, kInproc };
 
+/// The port `--watch` serves the live view on without --port (orchestrator/live_view.hpp).
+inline constexpr int kDefaultWatchPort = 8765;
+
 struct RunOptions {
   std::filesystem::path config;
   std::filesystem::path out_dir;  ///< run/eval: --out; replay: RUN_DIR
@@ -57,7 +60,7 @@ struct RunOptions {
   std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
   std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
   bool watch{false};  ///< run/eval: serve the live view (orchestrator/live_view.hpp)
-  int port{8765};     ///< run/eval: its port on 127.0.0.1 (0: a free one, in observe.json)
+  int port{kDefaultWatchPort};  ///< run/eval: its port on 127.0.0.1 (0: a free one)
   std::string topic;                ///< echo: the topic
   std::optional<int> count;         ///< echo: stop after this many samples
   std::optional<int> robot;         ///< echo: only this robot's samples

@@ -37,12 +37,15 @@ std::string LiveView::Url() const {
 }
 
 void LiveView::RefreshEpisodes() {
+  const auto now = std::chrono::steady_clock::now();
+  if (now - episodes_read_at_ < kEpisodesRereadPeriod) return;
   std::error_code error;
   const std::uintmax_t bytes = fs::file_size(episodes_csv_, error);
   if (error || bytes == episodes_bytes_) return;  // not written yet, or unchanged
   try {
     finished_ = world_sim::ReadEpisodesCsv(episodes_csv_);
     episodes_bytes_ = bytes;
+    episodes_read_at_ = now;
   } catch (const std::runtime_error&) {
     // A row being appended right now reads as malformed: keep the rows read last time and read
     // the file again at the next poll (episodes_bytes_ unchanged).

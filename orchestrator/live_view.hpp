@@ -6,12 +6,14 @@
 /// The frame comes from the LiveFeed the run offers its snapshots to (live_view_feed.hpp); the
 /// finished episodes (rates, training curve, policy version) from the run folder's
 /// episodes.csv, which both transports append to episode by episode and which the view re-reads
-/// when it has grown. So the run's own threads do nothing for the view but LiveFeed::Offer.
+/// when it has grown, at most once per kEpisodesRereadPeriod (so a long run's file is not parsed
+/// ten times a second). The run's own threads do nothing for the view but LiveFeed::Offer.
 ///
 /// Construct it before the orchestrator isolates its network (network_isolation.hpp): the port
 /// is then bound in the host's namespace, on 127.0.0.1 only (loopback_http_server.hpp).
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -24,8 +26,9 @@
 
 namespace swarm::orchestrator {
 
-/// The port `--watch` serves on without --port.
-inline constexpr int kDefaultWatchPort = 8765;
+/// How often, at most, the view re-reads episodes.csv: the rates and the curve lag the run by
+/// up to this much.
+inline constexpr std::chrono::milliseconds kEpisodesRereadPeriod{1000};
 
 class LiveView {
  public:
@@ -42,7 +45,8 @@ class LiveView {
 
  private:
   HttpResponse Handle(const std::string& target);
-  // episodes.csv again when its size changed since the last read (server thread only).
+  // episodes.csv again when its size changed since the last read and kEpisodesRereadPeriod has
+  // passed (server thread only).
   void RefreshEpisodes();
 
   LiveFeed feed_;
@@ -51,6 +55,7 @@ class LiveView {
   const std::filesystem::path episodes_csv_;
   // Server thread only:
   std::uintmax_t episodes_bytes_{0};
+  std::chrono::steady_clock::time_point episodes_read_at_{};
   std::vector<core::formation::EpisodeResult> finished_;
   // Last: it starts serving (calling Handle) as soon as it is constructed.
   LoopbackHttpServer server_;

@@ -7,7 +7,9 @@
 // `swarm report RUN_DIR` prints for a finished run folder. `swarm replay RUN_DIR` rewrites a run
 // folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
 // a run's policy checkpoints. `swarm validate CONFIG --explain` prints the resolved config with its
-// defaults marked. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
+// defaults marked. `--watch` serves a run's live view on 127.0.0.1 (orchestrator/live_view.hpp);
+// `swarm topics RUN_DIR` and `swarm echo RUN_DIR TOPIC` observe a running DDS run read-only
+// (orchestrator/topic_echo_node.hpp). A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
 // before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
 // 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force; not a
 // finished run for report or replay), 3 discovery timeout, 130 interrupted.

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # What `--watch` costs a run (docs/benchmarks.md, "Live view"): the run's ticks/s
 # (metrics.json ticks_per_second) without and with --watch, interleaved pair by pair, medians.
-# With --watch a poller fetches /live.json every 100 ms for the whole run, as the live page does.
+# With --watch a poller (poll.py) fetches /live.json every 100 ms for the whole run, as the live
+# page does (the browser's own drawing is the viewer's cost, not the run's).
 # Usage: bench/live_view/overhead.sh BUILD_DIR [PAIRS] [TRANSPORT] [EPISODES]
 #   defaults: 7 pairs, inproc, 200 episodes of configs/scenarios/formation_opposite.yaml
 set -euo pipefail
@@ -25,20 +26,13 @@ run_plain() {
 
 run_watched() {
   rm -f "$tmp/watched/observe.json"
+  # The poller starts first and waits for observe.json, so its own start-up is not in the run.
+  /usr/bin/python3 "$src/bench/live_view/poll.py" "$tmp/watched" &
+  local poller=$!
+  sleep 0.5
   "$swarm" run "$scenario" --out "$tmp/watched" --force --transport "$transport" \
-    --episodes "$episodes" --progress off --watch --port 0 >/dev/null 2>"$tmp/watch.err" &
-  local pid=$!
-  # Poll as the page does, from when the view is up until the run has gone.
-  while kill -0 "$pid" 2>/dev/null; do
-    local url
-    url=$(/usr/bin/python3 -c 'import json,sys; print(json.load(open(sys.argv[1]))["live_view"])' \
-          "$tmp/watched/observe.json" 2>/dev/null || true)
-    if [[ -n "$url" ]]; then
-      curl -s -o /dev/null "${url}live.json" || true
-    fi
-    sleep 0.1
-  done
-  wait "$pid"
+    --episodes "$episodes" --progress off --watch --port 0 >/dev/null 2>"$tmp/watch.err"
+  wait "$poller"
   tps "$tmp/watched/metrics.json"
 }
 

@@ -155,23 +155,26 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
     // replay.html?episode=E&tick=T opens at that frame; a frame not on the page is named in the
     // status line, and the page opens at its first frame without an error.
     const std::string page = "file://" + fs::canonical(run + "/replay.html").string();
+    // (Each in a page of its own: a session's first load event is then that page's.)
     const int tick = ticks1 / 3;
+    const std::string at_frame = OpenPage(cdp);
     cdp.Call("Page.navigate",
              {{"url", page + "?episode=" + std::to_string(e1) + "&tick=" + std::to_string(tick)}},
-             session);
-    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+             at_frame);
+    cdp.WaitEvent("Page.loadEventFired", at_frame, seconds(20));
     const json opened = json::parse(
-        Evaluate(cdp, session, "JSON.stringify(window.replay.drawnFrame())").get<std::string>());
+        Evaluate(cdp, at_frame, "JSON.stringify(window.replay.drawnFrame())").get<std::string>());
     EXPECT_EQ(opened["episode"], e1);
     EXPECT_EQ(opened["tick"], tick);
-    cdp.Call("Page.navigate", {{"url", page + "?episode=999&tick=1"}}, session);
-    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+    const std::string off_page = OpenPage(cdp);
+    cdp.Call("Page.navigate", {{"url", page + "?episode=999&tick=1"}}, off_page);
+    cdp.WaitEvent("Page.loadEventFired", off_page, seconds(20));
     const std::string status =
-        Evaluate(cdp, session, "document.getElementById('status').textContent");
+        Evaluate(cdp, off_page, "document.getElementById('status').textContent");
     EXPECT_NE(status.find("episode 999 is not on this page"), std::string::npos) << status;
-    // The legend names the obstacles and the near-miss ring apart, and one entry per formation.
+    // The legend names the obstacles and the near-miss ring apart.
     const std::string legend =
-        Evaluate(cdp, session, "document.getElementById('legend').textContent");
+        Evaluate(cdp, off_page, "document.getElementById('legend').textContent");
     EXPECT_NE(legend.find("dynamic obstacle"), std::string::npos) << legend;
     EXPECT_NE(legend.find("near miss"), std::string::npos) << legend;
 

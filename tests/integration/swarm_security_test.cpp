@@ -76,7 +76,7 @@ TEST(SwarmSecurity, SecureRunPlaysThePlainRunByteForByteAndKeepsItsKeysPrivate) 
     EXPECT_EQ(Mode(e.path()), e.is_directory() ? 0700 : 0600) << e.path();
     if (e.path().filename() == "key.pem") ++keys;
   }
-  EXPECT_EQ(keys, kRobots + 2);  // orchestrator, world, 4 agents
+  EXPECT_EQ(keys, kRobots + 3);  // orchestrator, world, 4 agents, the read-only observer
   EXPECT_FALSE(fs::exists(sec / "ca_key.pem"));
   if (!HasFailure()) fs::remove_all(dir);
 }
