@@ -3,10 +3,13 @@
 // the DevTools protocol, loads it and steps to three frames. The positions the page drew there
 // equal trajectories.csv exactly, the decisions it shows equal decisions.csv, and the console
 // shows no error; a deliberate exception and console.error at the end prove the console is
-// really watched.
+// really watched. replay.html?episode=E&tick=T opens at that frame (issue 22). A scenario with
+// four formations and a static box gets a legend entry for the box and one per formation, in
+// hues far apart, with grey obstacles apart from the near-miss ring.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +19,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -38,6 +42,28 @@ const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 const std::string kShipped = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";
+const std::string kScale16 = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/scale_16.yaml";
+
+// Hue [deg] and saturation [0, 1] of a CSS "rgb(r, g, b)" colour.
+std::pair<double, double> HueSaturation(const std::string& css) {
+  double r = 0, g = 0, b = 0;
+  std::sscanf(css.c_str(), "rgb(%lf, %lf, %lf)", &r, &g, &b);
+  r /= 255; g /= 255; b /= 255;
+  const double hi = std::max({r, g, b}), lo = std::min({r, g, b}), c = hi - lo;
+  const double light = (hi + lo) / 2;
+  const double saturation = c == 0 ? 0 : c / (1 - std::abs(2 * light - 1));
+  double hue = 0;
+  if (c > 0) {
+    hue = hi == r ? std::fmod((g - b) / c, 6.0) : hi == g ? (b - r) / c + 2 : (r - g) / c + 4;
+  }
+  hue *= 60;
+  return {hue < 0 ? hue + 360 : hue, saturation};
+}
+
+double HueDistance(double a, double b) {
+  const double d = std::abs(a - b);
+  return std::min(d, 360 - d);
+}
 
 std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
   std::istringstream in(ReadFile(path));
@@ -196,6 +222,74 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
     CloseBrowser(cdp);
   }
   EXPECT_EQ(browser.Wait(seconds(10)), 0);
+  fs::remove_all(dir);
+}
+
+// Four formations and a static box (scale_16 with one box added): the legend has an entry for the
+// box and one per formation, the formations' hues are far apart, and neither the obstacles (grey)
+// nor any formation is near the orange of the near-miss ring or the red of the collision ring.
+TEST(SwarmReplayBrowser, LegendNamesBoxesAndFormationsInColoursApart) {
+  ASSERT_FALSE(ChromiumBinary().empty()) << "chromium is not installed";
+  const std::string dir = MakeTempDir("replay-colours");
+  std::string yaml = ReadFile(kScale16);
+  const std::string scenario = "scenario:\n";
+  yaml.insert(yaml.find(scenario) + scenario.size(),
+              "  static_boxes: [{center_m: [0.0, 10.0], size_m: [2.0, 1.0]}]\n");
+  std::ofstream(dir + "/boxed.yaml") << yaml;
+  const ProcessResult r = RunProcess({kSwarm, "run", dir + "/boxed.yaml", "--out", dir + "/run",
+                                      "--transport", "inproc", "--episodes", "1", "--progress",
+                                      "off"},
+                                     seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  HeadlessChromium browser(dir + "/profile");
+  ASSERT_GT(browser.Port(), 0) << "chromium wrote no DevToolsActivePort";
+  json legend;
+  {
+    CdpClient cdp(browser.Port(), browser.Path());
+    const std::string session = OpenPage(cdp);
+    cdp.Call("Page.navigate",
+             {{"url", "file://" + fs::canonical(dir + "/run/replay.html").string()}}, session);
+    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+    legend = json::parse(
+        Evaluate(cdp, session,
+                 "JSON.stringify([...document.querySelectorAll('#legend div')].map((d) => ({text: "
+                 "d.textContent, colour: d.querySelector('.swatch') ? "
+                 "getComputedStyle(d.querySelector('.swatch')).backgroundColor : null})))")
+            .get<std::string>());
+    cdp.Drain(milliseconds(300));
+    const std::vector<std::string> errors = ConsoleErrors(cdp.Events());
+    EXPECT_TRUE(errors.empty()) << errors.size() << " console errors, first: " << errors.front();
+    CloseBrowser(cdp);
+  }
+  EXPECT_EQ(browser.Wait(seconds(10)), 0);
+  std::vector<double> formation_hues;
+  std::optional<std::pair<double, double>> obstacle, box, near_miss, collision;
+  for (const json& entry : legend) {
+    const std::string text = entry["text"];
+    if (entry["colour"].is_null()) continue;
+    const std::pair<double, double> hs = HueSaturation(entry["colour"]);
+    if (text.rfind("formation ", 0) == 0 && text.find(" robot") != std::string::npos) {
+      formation_hues.push_back(hs.first);
+    }
+    if (text == "dynamic obstacle") obstacle = hs;
+    if (text == "static box") box = hs;
+    if (text.find("near miss") != std::string::npos) near_miss = hs;
+    if (text.find("collision") != std::string::npos) collision = hs;
+  }
+  ASSERT_EQ(formation_hues.size(), 4u) << legend.dump();
+  ASSERT_TRUE(obstacle && box && near_miss && collision) << legend.dump();
+  // 30 degrees: two hues that far apart are told apart at a glance (the palette's are >= 55).
+  for (std::size_t i = 0; i < formation_hues.size(); ++i) {
+    for (std::size_t j = i + 1; j < formation_hues.size(); ++j) {
+      EXPECT_GE(HueDistance(formation_hues[i], formation_hues[j]), 30.0) << legend.dump();
+    }
+    EXPECT_GE(HueDistance(formation_hues[i], near_miss->first), 30.0) << legend.dump();
+    EXPECT_GE(HueDistance(formation_hues[i], collision->first), 30.0) << legend.dump();
+  }
+  // Obstacles and boxes are greys (saturation below 0.1), the rings strongly coloured.
+  EXPECT_LT(obstacle->second, 0.1) << legend.dump();
+  EXPECT_LT(box->second, 0.1) << legend.dump();
+  EXPECT_GT(near_miss->second, 0.8) << legend.dump();
   fs::remove_all(dir);
 }
 
