@@ -202,7 +202,9 @@ int FinishRun(const orch::RunJob& job, const std::string& config_yaml, orch::Run
   return 0;
 }
 
-int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
+// `view`: the --watch live view, or null.
+int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals,
+        orch::LiveView* view) {
   // Nothing has started yet; from here on the run folder exists, and the lock comes before
   // anything else is written into it.
   fs::create_directories(job.out_dir);
@@ -217,15 +219,6 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
 
   // A run that fails (a process that cannot write its results, one down for good) still gets
   // the report of its finished episodes, marked with the failure, and its exit status.
-  // --watch: bound now, before a DDS run moves into its own network namespace, so that it serves
-  // the host's loopback (orchestrator/live_view.hpp).
-  std::optional<orch::LiveView> live;
-  if (job.watch_port) {
-    live.emplace(job.config, job.out_dir,
-                 job.transport == orch::Transport::kInproc ? "inproc" : "dds", *job.watch_port);
-    std::cerr << "swarm: live view at " << live->Url() << "\n";
-  }
-  orch::LiveView* view = live ? &*live : nullptr;
   orch::RunReport report;
   int exit_code = 0;
   if (job.transport == orch::Transport::kInproc) {
@@ -334,7 +327,23 @@ int main(int argc, char** argv) {
     // A folder in use is refused before anything in it is read (a lock file exists) or written.
     orch::RunFolderLock lock;
     lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);
-    return Run(orch::PrepareJob(cmd), &lock, signals);
+    const orch::RunJob job = orch::PrepareJob(cmd);
+    // --watch: bound before anything is created (a port in use is bad input) and before a DDS
+    // run moves into its own network namespace, so that it serves the host's loopback
+    // (orchestrator/live_view.hpp).
+    std::optional<orch::LiveView> live;
+    if (job.watch_port) {
+      try {
+        live.emplace(job.config, job.out_dir,
+                     job.transport == orch::Transport::kInproc ? "inproc" : "dds",
+                     *job.watch_port);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "swarm: --port: " << e.what() << "\n";
+        return 2;
+      }
+      std::cerr << "swarm: live view at " << live->Url() << "\n";
+    }
+    return Run(job, &lock, signals, live ? &*live : nullptr);
   } catch (const orch::ReplayInputError& e) {
     std::cerr << "swarm replay: " << e.what() << "\n";
     return 2;

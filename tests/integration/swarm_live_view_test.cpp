@@ -351,15 +351,43 @@ TEST(SwarmLiveView, EchoOfASecureRunUsesTheObserverIdentity) {
   fs::remove_all(dir);
 }
 
+// A port in use is refused before anything is created (exit 2, the port named).
+TEST(SwarmLiveView, APortInUseIsRefusedBeforeTheRunStarts) {
+  const std::string dir = MakeTempDir("live-port");
+  const int holder = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  ASSERT_EQ(bind(holder, reinterpret_cast<const sockaddr*>(&at), sizeof at), 0);
+  ASSERT_EQ(listen(holder, 1), 0);
+  socklen_t length = sizeof at;
+  getsockname(holder, reinterpret_cast<sockaddr*>(&at), &length);
+  const std::string port = std::to_string(ntohs(at.sin_port));
+  const ProcessResult r =
+      RunProcess({kSwarm, "run", kOpposite, "--out", dir + "/run", "--transport", "inproc",
+                  "--episodes", "1", "--progress", "off", "--watch", "--port", port},
+                 seconds(60));
+  close(holder);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("127.0.0.1:" + port), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir + "/run/config.yaml")) << "the run started";
+  const ProcessResult no_watch = RunProcess(
+      {kSwarm, "run", kOpposite, "--out", dir + "/run2", "--port", "9000"}, seconds(30));
+  EXPECT_EQ(no_watch.exit_code, 2) << no_watch.output;  // --port needs --watch
+  fs::remove_all(dir);
+}
+
 TEST(SwarmLiveView, HelpOfTopicsAndEcho) {
   for (const char* command : {"topics", "echo"}) {
     const ProcessResult r = RunProcess({kSwarm, command, "--help"}, seconds(30));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("--secure"), std::string::npos) << r.output;
   }
-  const ProcessResult run = RunProcess({kSwarm, "run", "--help"}, seconds(30));
-  EXPECT_NE(run.output.find("--watch"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find("--port"), std::string::npos) << run.output;
+  for (const char* command : {"run", "eval"}) {
+    const ProcessResult r = RunProcess({kSwarm, command, "--help"}, seconds(30));
+    EXPECT_NE(r.output.find("--watch"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--port"), std::string::npos) << r.output;
+  }
 }
 
 }  // namespace
