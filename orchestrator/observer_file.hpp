@@ -1,6 +1,6 @@
 #pragma once
-/// RUN_DIR/observe.json: what a tool needs to look into a running run (docs/run_folder.md). The
-/// orchestrator writes it when the run starts (atomically) and removes it when the run ends, so
+/// RUN_DIR/observe.json: what a tool needs to look into a running run (docs/run_folder.md), for
+/// a DDS run and an in-process run with --watch. The orchestrator writes it when the run starts (atomically) and removes it when the run ends, so
 /// it exists exactly while the run does (a run killed with SIGKILL leaves it behind: a reader
 /// checks that `pid` is alive and still the run's).
 ///   {"pid": the orchestrator's pid,

@@ -88,9 +88,9 @@ struct ProgressState {
   std::vector<std::optional<Clock::time_point>> held_since;
 };
 
-// The live view's tap (orchestrator/live_view_feed.hpp): the newest monitor sample, offered after
-// the same checks every world_state reader makes (a malformed one is left out of the view; the
-// world itself counts what it sends).
+// The progress state from the monitor samples, and with --watch the live view's tap
+// (orchestrator/live_view_feed.hpp): each sample is offered after the checks every world_state
+// reader makes (a malformed one is left out of the view; the world counts what it sends).
 void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s,
                     const wire::RunShape& shape, LiveView* live) {
   ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
