@@ -8,7 +8,9 @@
 // comparison table of several, orchestrator/run_comparison.hpp). `swarm replay RUN_DIR` rewrites a
 // run folder's replay.html. `swarm average RUN_DIR CKPT... --out FILE` writes the weight average of
 // a run's policy checkpoints. `swarm validate CONFIG --explain` prints the resolved config with its
-// defaults marked. A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
+// defaults marked. `--watch` serves a run's live view on 127.0.0.1 (orchestrator/live_view.hpp);
+// `swarm topics RUN_DIR` and `swarm echo RUN_DIR TOPIC` observe a running DDS run read-only
+// (orchestrator/topic_echo_node.hpp). A run holds the lock of its folder (orchestrator/run_folder_lock.hpp) from
 // before it reads or writes anything there until it exits. Exit codes: 0 ok, 1 runtime failure,
 // 2 bad config, checkpoint, usage or run folder (in use, or not empty without --force; not a
 // finished run for report or replay), 3 discovery timeout, 130 interrupted.
@@ -21,6 +23,7 @@
 #include <iostream>
 #include <iterator>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <variant>
 #include <vector>
@@ -36,6 +39,8 @@
 #include "orchestrator/cli.hpp"
 #include "orchestrator/config_explain.hpp"
 #include "orchestrator/inproc_runner.hpp"
+#include "orchestrator/live_view.hpp"
+#include "orchestrator/observer_file.hpp"
 #include "orchestrator/progress.hpp"
 #include "orchestrator/exploration_report.hpp"
 #include "orchestrator/replay_page.hpp"
@@ -46,6 +51,7 @@
 #include "orchestrator/run_node.hpp"
 #include "orchestrator/run_summary.hpp"
 #include "orchestrator/supervisor.hpp"
+#include "orchestrator/topic_echo_node.hpp"
 #include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 
@@ -56,9 +62,17 @@ namespace orch = swarm::orchestrator;
 namespace rf = swarm::runfiles;
 
 
-orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals) {
+orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& signals,
+                             orch::LiveView* live) {
   const auto started = std::chrono::steady_clock::now();
   orch::InprocOptions options;
+  std::optional<orch::ObserverFile> observe;
+  if (live) {
+    options.on_snapshot = [live](const swarm::core::formation::WorldSnapshot& s) {
+      live->Feed().Offer(s);
+    };
+    observe.emplace(job.out_dir, orch::ObserverInfo{getpid(), "inproc", live->Url(), {}});
+  }
   options.frozen_models = job.frozen_models;
   options.first_episode = job.first_episode;
   options.append = job.resume;
@@ -102,6 +116,7 @@ orch::RunReport RunInprocess(const orch::RunJob& job, const orch::SignalWatch& s
     return signal_received != 0;
   };
   const orch::InprocResult result = orch::RunInproc(job.config, job.out_dir, options);
+  if (live) live->MarkEnded();
   progress.Finish();
   orch::RunReport r;
   r.metrics = result.metrics;
@@ -194,7 +209,9 @@ int FinishRun(const orch::RunJob& job, const std::string& config_yaml, orch::Run
   return 0;
 }
 
-int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals) {
+// `view`: the --watch live view, or null.
+int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWatch& signals,
+        orch::LiveView* view) {
   // Nothing has started yet; from here on the run folder exists, and the lock comes before
   // anything else is written into it.
   fs::create_directories(job.out_dir);
@@ -217,7 +234,7 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
   int exit_code = 0;
   if (job.transport == orch::Transport::kInproc) {
     try {
-      report = RunInprocess(job, signals);
+      report = RunInprocess(job, signals, view);
     } catch (const rf::WriteError& e) {
       std::cerr << "swarm: " << e.what() << "\n";
       report.transport = "inproc";
@@ -225,7 +242,8 @@ int Run(const orch::RunJob& job, orch::RunFolderLock* lock, const orch::SignalWa
       exit_code = 1;
     }
   } else {
-    const orch::DdsRunOutcome outcome = orch::RunOverDds(job, swarm::cli::ExecutableDir(), signals);
+    const orch::DdsRunOutcome outcome =
+        orch::RunOverDds(job, swarm::cli::ExecutableDir(), signals, view);
     report = outcome.report;
     if (outcome.exit_code != 0 && !outcome.report.interrupted) {
       report.transport = "dds";
@@ -314,13 +332,44 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd.verb == orch::CliCommand::Verb::kAverage) return Average(cmd.options);
+    if (cmd.verb == orch::CliCommand::Verb::kTopics || cmd.verb == orch::CliCommand::Verb::kEcho) {
+      try {
+        return cmd.verb == orch::CliCommand::Verb::kTopics
+                   ? orch::ListTopics(cmd.options.run_dir, cmd.options.secure, std::cout)
+                   : orch::EchoTopic(cmd.options.run_dir, cmd.options.topic,
+                                     {cmd.options.count, cmd.options.robot, cmd.options.secure},
+                                     signals, std::cout);
+      } catch (const std::invalid_argument& e) {  // an option that does not fit the run
+        std::cerr << "swarm: " << e.what() << "\n";
+        return 2;
+      }
+    }
     if (cmd.verb == orch::CliCommand::Verb::kReport) return Report(cmd.options);
     // A folder in use is refused before anything in it is read (a lock file exists) or written.
     orch::RunFolderLock lock;
     lock.Take(orch::TargetFolder(cmd.options), /*create=*/false);
-    return Run(orch::PrepareJob(cmd), &lock, signals);
+    const orch::RunJob job = orch::PrepareJob(cmd);
+    // --watch: bound before anything is created (a port in use is bad input) and before a DDS
+    // run moves into its own network namespace, so that it serves the host's loopback
+    // (orchestrator/live_view.hpp).
+    std::optional<orch::LiveView> live;
+    if (job.watch_port) {
+      try {
+        live.emplace(job.config, job.out_dir,
+                     job.transport == orch::Transport::kInproc ? "inproc" : "dds",
+                     *job.watch_port);
+      } catch (const std::runtime_error& e) {
+        std::cerr << "swarm: --port: " << e.what() << "\n";
+        return 2;
+      }
+      std::cerr << "swarm: live view at " << live->Url() << "\n";
+    }
+    return Run(job, &lock, signals, live ? &*live : nullptr);
   } catch (const orch::ReplayInputError& e) {
     std::cerr << "swarm replay: " << e.what() << "\n";
+    return 2;
+  } catch (const orch::ObserverFileError& e) {
+    std::cerr << "swarm: " << e.what() << "\n";
     return 2;
   } catch (const orch::NotAFinishedRun& e) {
     std::cerr << "swarm report: " << e.what() << "\n";

@@ -3,10 +3,13 @@
 // the DevTools protocol, loads it and steps to three frames. The positions the page drew there
 // equal trajectories.csv exactly, the decisions it shows equal decisions.csv, and the console
 // shows no error; a deliberate exception and console.error at the end prove the console is
-// really watched.
+// really watched. replay.html?episode=E&tick=T opens at that frame (issue 22). A scenario with
+// four formations and a static box gets a legend entry for the box and one per formation, in
+// hues far apart, with grey obstacles apart from the near-miss ring.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +19,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <cstdio>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -23,6 +27,7 @@
 #include <vector>
 
 #include "cdp_client.hpp"
+#include "headless_chromium.hpp"
 #include "process_runner.hpp"
 
 namespace swarm::integration {
@@ -37,6 +42,28 @@ const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 const std::string kShipped = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";
+const std::string kScale16 = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/scale_16.yaml";
+
+// Hue [deg] and saturation [0, 1] of a CSS "rgb(r, g, b)" colour.
+std::pair<double, double> HueSaturation(const std::string& css) {
+  double r = 0, g = 0, b = 0;
+  std::sscanf(css.c_str(), "rgb(%lf, %lf, %lf)", &r, &g, &b);
+  r /= 255; g /= 255; b /= 255;
+  const double hi = std::max({r, g, b}), lo = std::min({r, g, b}), c = hi - lo;
+  const double light = (hi + lo) / 2;
+  const double saturation = c == 0 ? 0 : c / (1 - std::abs(2 * light - 1));
+  double hue = 0;
+  if (c > 0) {
+    hue = hi == r ? std::fmod((g - b) / c, 6.0) : hi == g ? (b - r) / c + 2 : (r - g) / c + 4;
+  }
+  hue *= 60;
+  return {hue < 0 ? hue + 360 : hue, saturation};
+}
+
+double HueDistance(double a, double b) {
+  const double d = std::abs(a - b);
+  return std::min(d, 360 - d);
+}
 
 std::vector<std::vector<std::string>> CsvRows(const std::string& path) {
   std::istringstream in(ReadFile(path));
@@ -60,85 +87,6 @@ std::map<Frame, std::vector<std::vector<std::string>>> ByFrame(const std::string
   std::map<Frame, std::vector<std::vector<std::string>>> out;
   for (auto& row : CsvRows(path)) out[{std::stoi(row[0]), std::stoi(row[1])}].push_back(row);
   return out;
-}
-
-std::string ChromiumBinary() {
-  for (const char* p : {"/usr/lib/chromium/chromium", "/usr/bin/chromium"}) {
-    if (fs::exists(p)) return p;
-  }
-  return "";
-}
-
-// Headless chromium on a free loopback port, with its own throw-away profile. The test closes it
-// over CDP; the Process destructor kills it by its pid if it is still running.
-class HeadlessChromium {
- public:
-  explicit HeadlessChromium(const std::string& profile) : profile_(profile) {
-    std::vector<std::string> argv = {ChromiumBinary(),
-                                     "--headless",
-                                     "--user-data-dir=" + profile,
-                                     "--remote-debugging-port=0",
-                                     "--disable-gpu",
-                                     "--disable-dev-shm-usage",
-                                     "--no-first-run",
-                                     "--no-default-browser-check",
-                                     "--disable-background-networking",
-                                     "--disable-component-update",
-                                     "--disable-sync",
-                                     "--disable-extensions",
-                                     "about:blank"};
-    if (geteuid() == 0) argv.insert(argv.begin() + 1, "--no-sandbox");  // chromium refuses root
-    process_ = std::make_unique<Process>(argv);
-    // DevToolsActivePort: the port on line 1, the browser's WebSocket path on line 2.
-    const auto deadline = std::chrono::steady_clock::now() + seconds(20);
-    while (std::chrono::steady_clock::now() < deadline) {
-      std::istringstream in(ReadFile(profile + "/DevToolsActivePort"));
-      std::string port_line;
-      if (std::getline(in, port_line) && std::getline(in, path_) && !path_.empty()) {
-        port_ = std::stoi(port_line);
-        return;
-      }
-      std::this_thread::sleep_for(milliseconds(50));
-    }
-  }
-  ~HeadlessChromium() { fs::remove_all(profile_); }
-
-  int Port() const { return port_; }
-  const std::string& Path() const { return path_; }
-  /// Waits for the browser to exit (it is killed by pid after `timeout`); its exit code.
-  int Wait(milliseconds timeout) { return process_->Wait(timeout).exit_code; }
-
- private:
-  std::string profile_;
-  std::unique_ptr<Process> process_;
-  int port_{-1};
-  std::string path_;
-};
-
-// The console problems among the events: exceptions, console.error/assert, error log entries.
-std::vector<std::string> ConsoleErrors(const std::vector<json>& events) {
-  std::vector<std::string> out;
-  for (const json& e : events) {
-    const std::string method = e.value("method", "");
-    const json params = e.value("params", json::object());
-    if (method == "Runtime.exceptionThrown") {
-      out.push_back("exception: " + params["exceptionDetails"].dump());
-    } else if (method == "Runtime.consoleAPICalled" &&
-               (params.value("type", "") == "error" || params.value("type", "") == "assert")) {
-      out.push_back("console." + params.value("type", "") + ": " + params["args"].dump());
-    } else if (method == "Log.entryAdded" && params["entry"].value("level", "") == "error") {
-      out.push_back("log: " + params["entry"].dump());
-    }
-  }
-  return out;
-}
-
-// Runs `expression` in the page; its value (returnByValue). A thrown exception fails the test.
-json Evaluate(CdpClient& cdp, const std::string& session, const std::string& expression) {
-  const json r =
-      cdp.Call("Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}}, session);
-  EXPECT_FALSE(r.contains("exceptionDetails")) << expression << ": " << r.dump();
-  return r["result"].value("value", json());
 }
 
 TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
@@ -170,13 +118,7 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
   ASSERT_GT(browser.Port(), 0) << "chromium wrote no DevToolsActivePort";
   {
     CdpClient cdp(browser.Port(), browser.Path());
-    const std::string target =
-        cdp.Call("Target.createTarget", {{"url", "about:blank"}})["targetId"];
-    const std::string session =
-        cdp.Call("Target.attachToTarget", {{"targetId", target}, {"flatten", true}})["sessionId"];
-    for (const char* domain : {"Runtime.enable", "Log.enable", "Page.enable"}) {
-      cdp.Call(domain, json::object(), session);
-    }
+    const std::string session = OpenPage(cdp);
     cdp.Call("Page.navigate", {{"url", "file://" + fs::canonical(run + "/replay.html").string()}},
              session);
     cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
@@ -236,6 +178,32 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
         }
       }
     }
+    // replay.html?episode=E&tick=T opens at that frame; a frame not on the page is named in the
+    // status line, and the page opens at its first frame without an error.
+    const std::string page = "file://" + fs::canonical(run + "/replay.html").string();
+    // (Each in a page of its own: a session's first load event is then that page's.)
+    const int tick = ticks1 / 3;
+    const std::string at_frame = OpenPage(cdp);
+    cdp.Call("Page.navigate",
+             {{"url", page + "?episode=" + std::to_string(e1) + "&tick=" + std::to_string(tick)}},
+             at_frame);
+    cdp.WaitEvent("Page.loadEventFired", at_frame, seconds(20));
+    const json opened = json::parse(
+        Evaluate(cdp, at_frame, "JSON.stringify(window.replay.drawnFrame())").get<std::string>());
+    EXPECT_EQ(opened["episode"], e1);
+    EXPECT_EQ(opened["tick"], tick);
+    const std::string off_page = OpenPage(cdp);
+    cdp.Call("Page.navigate", {{"url", page + "?episode=999&tick=1"}}, off_page);
+    cdp.WaitEvent("Page.loadEventFired", off_page, seconds(20));
+    const std::string status =
+        Evaluate(cdp, off_page, "document.getElementById('status').textContent");
+    EXPECT_NE(status.find("episode 999 is not on this page"), std::string::npos) << status;
+    // The legend names the obstacles and the near-miss ring apart.
+    const std::string legend =
+        Evaluate(cdp, off_page, "document.getElementById('legend').textContent");
+    EXPECT_NE(legend.find("dynamic obstacle"), std::string::npos) << legend;
+    EXPECT_NE(legend.find("near miss"), std::string::npos) << legend;
+
     cdp.Drain(milliseconds(300));
     const std::vector<std::string> errors = ConsoleErrors(cdp.Events());
     EXPECT_TRUE(errors.empty()) << errors.size() << " console errors, first: " << errors.front();
@@ -251,13 +219,77 @@ TEST(SwarmReplayBrowser, DrawnPositionsMatchTrajectoriesWithoutConsoleErrors) {
       for (const std::string& p : probes) seen = seen || p.find(probe) != std::string::npos;
       EXPECT_TRUE(seen) << probe << " was not reported";
     }
-    try {
-      cdp.Call("Browser.close", json::object(), "", seconds(5));
-    } catch (const std::runtime_error&) {
-      // The browser may close the connection before it replies.
-    }
+    CloseBrowser(cdp);
   }
   EXPECT_EQ(browser.Wait(seconds(10)), 0);
+  fs::remove_all(dir);
+}
+
+// Four formations and a static box (scale_16 with one box added): the legend has an entry for the
+// box and one per formation, the formations' hues are far apart, and neither the obstacles (grey)
+// nor any formation is near the orange of the near-miss ring or the red of the collision ring.
+TEST(SwarmReplayBrowser, LegendNamesBoxesAndFormationsInColoursApart) {
+  ASSERT_FALSE(ChromiumBinary().empty()) << "chromium is not installed";
+  const std::string dir = MakeTempDir("replay-colours");
+  std::string yaml = ReadFile(kScale16);
+  const std::string scenario = "scenario:\n";
+  yaml.insert(yaml.find(scenario) + scenario.size(),
+              "  static_boxes: [{center_m: [0.0, 10.0], size_m: [2.0, 1.0]}]\n");
+  std::ofstream(dir + "/boxed.yaml") << yaml;
+  const ProcessResult r = RunProcess({kSwarm, "run", dir + "/boxed.yaml", "--out", dir + "/run",
+                                      "--transport", "inproc", "--episodes", "1", "--progress",
+                                      "off"},
+                                     seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  HeadlessChromium browser(dir + "/profile");
+  ASSERT_GT(browser.Port(), 0) << "chromium wrote no DevToolsActivePort";
+  json legend;
+  {
+    CdpClient cdp(browser.Port(), browser.Path());
+    const std::string session = OpenPage(cdp);
+    cdp.Call("Page.navigate",
+             {{"url", "file://" + fs::canonical(dir + "/run/replay.html").string()}}, session);
+    cdp.WaitEvent("Page.loadEventFired", session, seconds(20));
+    legend = json::parse(
+        Evaluate(cdp, session,
+                 "JSON.stringify([...document.querySelectorAll('#legend div')].map((d) => ({text: "
+                 "d.textContent, colour: d.querySelector('.swatch') ? "
+                 "getComputedStyle(d.querySelector('.swatch')).backgroundColor : null})))")
+            .get<std::string>());
+    cdp.Drain(milliseconds(300));
+    const std::vector<std::string> errors = ConsoleErrors(cdp.Events());
+    EXPECT_TRUE(errors.empty()) << errors.size() << " console errors, first: " << errors.front();
+    CloseBrowser(cdp);
+  }
+  EXPECT_EQ(browser.Wait(seconds(10)), 0);
+  std::vector<double> formation_hues;
+  std::optional<std::pair<double, double>> obstacle, box, near_miss, collision;
+  for (const json& entry : legend) {
+    const std::string text = entry["text"];
+    if (entry["colour"].is_null()) continue;
+    const std::pair<double, double> hs = HueSaturation(entry["colour"]);
+    if (text.rfind("formation ", 0) == 0 && text.find(" robot") != std::string::npos) {
+      formation_hues.push_back(hs.first);
+    }
+    if (text == "dynamic obstacle") obstacle = hs;
+    if (text == "static box") box = hs;
+    if (text.find("near miss") != std::string::npos) near_miss = hs;
+    if (text.find("collision") != std::string::npos) collision = hs;
+  }
+  ASSERT_EQ(formation_hues.size(), 4u) << legend.dump();
+  ASSERT_TRUE(obstacle && box && near_miss && collision) << legend.dump();
+  // 30 degrees: two hues that far apart are told apart at a glance (the palette's are >= 55).
+  for (std::size_t i = 0; i < formation_hues.size(); ++i) {
+    for (std::size_t j = i + 1; j < formation_hues.size(); ++j) {
+      EXPECT_GE(HueDistance(formation_hues[i], formation_hues[j]), 30.0) << legend.dump();
+    }
+    EXPECT_GE(HueDistance(formation_hues[i], near_miss->first), 30.0) << legend.dump();
+    EXPECT_GE(HueDistance(formation_hues[i], collision->first), 30.0) << legend.dump();
+  }
+  // Obstacles and boxes are greys (saturation below 0.1), the rings strongly coloured.
+  EXPECT_LT(obstacle->second, 0.1) << legend.dump();
+  EXPECT_LT(box->second, 0.1) << legend.dump();
+  EXPECT_GT(near_miss->second, 0.8) << legend.dump();
   fs::remove_all(dir);
 }
 
