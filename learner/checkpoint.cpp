@@ -228,6 +228,26 @@ void AdoptTrainedFilters(const CheckpointHeader& h, core::config::RunConfig* c,
   Adopt(h.safety_shield, &c->learning.safety_shield, "learning.safety_shield", file);
 }
 
+// The served models' network is part of the policy, like its filters: every agent checks each
+// model it receives against the run's shape (idl/run_shape.hpp), so an evaluation takes the
+// checkpoint's hidden sizes and C51 support, whatever the config's learning section says.
+void AdoptTrainedNetwork(const PolicyCheckpoint& ckpt, core::config::RunConfig* config) {
+  if (ckpt.models.empty()) return;
+  const learning::QPolicySnapshot& model = ckpt.models.front();
+  const std::vector<int>& sizes = model.network.layer_sizes;
+  if (sizes.size() >= 3) config->learning.hidden_sizes.assign(sizes.begin() + 1, sizes.end() - 1);
+  config->learning.atoms = model.support.atoms;
+  config->learning.v_min = model.support.v_min;
+  config->learning.v_max = model.support.v_max;
+}
+
+void AdoptEvalCheckpoint(const PolicyCheckpoint& ckpt, const fs::path& file,
+                         core::config::RunConfig* config) {
+  CheckCompatible(ckpt.header, *config, file);
+  AdoptTrainedFilters(ckpt.header, config, file);
+  AdoptTrainedNetwork(ckpt, config);
+}
+
 void WritePolicyCheckpoint(const fs::path& path, const PolicyCheckpoint& c) {
   WriteCheckpoint(path, CheckpointKind::kPolicy, c);
 }

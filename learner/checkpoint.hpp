@@ -70,6 +70,14 @@ struct TrainingCheckpoint {
   std::vector<ActorUpdates> actors;  ///< per robot; empty when read from format 4 and older
 };
 
+/// What an evaluation takes from the checkpoint it evaluates, once config->run.policy is the
+/// checkpoint's policy: checks that the models fit (CheckCompatible), adopts the trained filters
+/// (AdoptTrainedFilters) and the network's hidden sizes and C51 support (AdoptTrainedNetwork).
+/// Shared by `swarm eval` (orchestrator/run_job.cpp) and the Python package's FormationEnv.
+/// Throws CheckpointError naming `file`.
+void AdoptTrainedNetwork(const PolicyCheckpoint& ckpt, core::config::RunConfig* config);
+void AdoptEvalCheckpoint(const PolicyCheckpoint& ckpt, const std::filesystem::path& file,
+                         core::config::RunConfig* config);
 /// Atomic writes in format kCheckpointFormat. Throw runfiles::WriteError naming the file and the reason
 /// (strerror); the checkpoint that was at `path` is then left as it was.
 void WritePolicyCheckpoint(const std::filesystem::path& path, const PolicyCheckpoint& checkpoint);

@@ -101,19 +101,6 @@ RunJob PrepareResume(const RunOptions& o) {
   return job;
 }
 
-// The served models' network is part of the policy, like its filters: every agent checks each
-// model it receives against the run's shape (idl/run_shape.hpp), so an evaluation takes the
-// checkpoint's hidden sizes and C51 support, whatever the config's learning section says.
-void AdoptTrainedNetwork(const learner::PolicyCheckpoint& ckpt, core::config::RunConfig* config) {
-  if (ckpt.models.empty()) return;
-  const core::learning::QPolicySnapshot& model = ckpt.models.front();
-  const std::vector<int>& sizes = model.network.layer_sizes;
-  if (sizes.size() >= 3) config->learning.hidden_sizes.assign(sizes.begin() + 1, sizes.end() - 1);
-  config->learning.atoms = model.support.atoms;
-  config->learning.v_min = model.support.v_min;
-  config->learning.v_max = model.support.v_max;
-}
-
 RunJob PrepareEval(const RunOptions& o) {
   RunJob job = Common(o);
   job.config = runfiles::LoadRunConfig(o.config);
@@ -126,9 +113,7 @@ RunJob PrepareEval(const RunOptions& o) {
   RunOptions overrides = o;
   overrides.policy = ckpt.header.policy;
   ApplyOverrides(overrides, &job.config);
-  learner::CheckCompatible(ckpt.header, job.config, checkpoint);
-  learner::AdoptTrainedFilters(ckpt.header, &job.config, checkpoint);
-  AdoptTrainedNetwork(ckpt, &job.config);
+  learner::AdoptEvalCheckpoint(ckpt, checkpoint, &job.config);
   if (o.no_shield) job.config.learning.safety_shield.enabled = false;
   job.eval = true;
   job.checkpoint_file = fs::absolute(checkpoint);

@@ -70,6 +70,28 @@ RobotAgent::ConsensusOutput RobotAgent::Consensus(const cf::WorldSnapshot& snaps
 
 cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
                             std::span<const cf::AgentState> neighbours) {
+  return Execute(snapshot, neighbours,
+                 [&](const PolicyInput& input) { return Decide(policy_, input, rng_); });
+}
+
+cf::Command RobotAgent::ActWithDecision(const cf::WorldSnapshot& snapshot,
+                                        std::span<const cf::AgentState> neighbours,
+                                        const PolicyDecision& decision) {
+  return Execute(snapshot, neighbours, [&](const PolicyInput&) { return decision; });
+}
+
+cc::UnicycleCommand RobotAgent::ConsensusCommand(const cf::WorldSnapshot& snapshot,
+                                                 std::span<const cf::AgentState> neighbours) {
+  if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
+    throw std::invalid_argument(
+        "RobotAgent::ConsensusCommand: snapshot does not match the scenario");
+  }
+  return Consensus(snapshot, neighbours, /*count_missing=*/false).u;
+}
+
+template <typename Choose>
+cf::Command RobotAgent::Execute(const cf::WorldSnapshot& snapshot,
+                                std::span<const cf::AgentState> neighbours, Choose&& choose) {
   if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
     throw std::invalid_argument("RobotAgent::Act: snapshot does not match the scenario");
   }
@@ -78,7 +100,7 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   const std::uint64_t missing_before = missing_neighbours_;
   const ConsensusOutput c = Consensus(snapshot, neighbours, /*count_missing=*/true);
   const PolicyInput input{snapshot, layout_, scenario_, robot_id_, c.v_des_mps, c.u};
-  const PolicyDecision decision = Decide(policy_, input, rng_);
+  const PolicyDecision decision = choose(input);
   const cc::UnicycleCommand executed =
       cc::CombineCommands(scenario_.unicycle, c.u, decision.correction);  // Eq. 14
 

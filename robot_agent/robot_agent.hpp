@@ -45,6 +45,18 @@ class RobotAgent {
   /// counted (MissingNeighbours()). Throws std::invalid_argument if the snapshot lacks this robot.
   core::formation::Command Act(const core::formation::WorldSnapshot& snapshot,
                                std::span<const core::formation::AgentState> neighbours);
+  /// As Act, but the correction is `decision`, chosen by the caller (the Python package's
+  /// FormationEnv) instead of by the policy: the same consensus command, Eq. 14 combination and
+  /// clamping. The policy is not consulted.
+  core::formation::Command ActWithDecision(const core::formation::WorldSnapshot& snapshot,
+                                           std::span<const core::formation::AgentState> neighbours,
+                                           const PolicyDecision& decision);
+  /// The consensus command u = [v, dpsi] (Eq. 13) this agent would correct at `snapshot`, from
+  /// the in-neighbours' states (missing ones left out, not counted): what its observation
+  /// (core/formation/observation.hpp) holds.
+  core::control::UnicycleCommand ConsensusCommand(
+      const core::formation::WorldSnapshot& snapshot,
+      std::span<const core::formation::AgentState> neighbours);
 
   /// The final snapshot of an episode (end != kNone; no command is due): lets the policy close
   /// its last transition. The consensus command it sees is computed from the snapshot's own body
@@ -69,6 +81,11 @@ class RobotAgent {
   ConsensusOutput Consensus(const core::formation::WorldSnapshot& snapshot,
                             std::span<const core::formation::AgentState> neighbours,
                             bool count_missing);
+  // Act's body: `choose` (PolicyInput -> PolicyDecision) picks the correction.
+  template <typename Choose>
+  core::formation::Command Execute(const core::formation::WorldSnapshot& snapshot,
+                                   std::span<const core::formation::AgentState> neighbours,
+                                   Choose&& choose);
 
   core::config::ScenarioConfig scenario_;
   core::formation::ScenarioLayout layout_;

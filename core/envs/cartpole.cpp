@@ -24,19 +24,23 @@ constexpr double kXThreshold = 2.4;
 
 }  // namespace
 
+CartPoleState DrawCartPoleStart(math::Rng& rng) {
+  CartPoleState s;
+  s.x = math::SampleUniform(-0.05, 0.05, rng);
+  s.x_dot = math::SampleUniform(-0.05, 0.05, rng);
+  s.theta = math::SampleUniform(-0.05, 0.05, rng);
+  s.theta_dot = math::SampleUniform(-0.05, 0.05, rng);
+  return s;
+}
+
 Eigen::VectorXf CartPole::Reset(math::Rng& rng) {
-  state_.x = math::SampleUniform(-0.05, 0.05, rng);
-  state_.x_dot = math::SampleUniform(-0.05, 0.05, rng);
-  state_.theta = math::SampleUniform(-0.05, 0.05, rng);
-  state_.theta_dot = math::SampleUniform(-0.05, 0.05, rng);
+  state_ = DrawCartPoleStart(rng);
   steps_ = 0;
   terminated_ = false;
   return Observation();
 }
 
-EnvStep CartPole::Step(int action) {
-  if (action != 0 && action != 1) throw std::invalid_argument("CartPole: action must be 0 or 1");
-  CartPoleState& s = state_;
+CartPoleState CartPoleDynamics(const CartPoleState& s, int action) {
   const double force = action == 1 ? kForceMag : -kForceMag;
   const double costheta = std::cos(s.theta);
   const double sintheta = std::sin(s.theta);
@@ -47,16 +51,23 @@ EnvStep CartPole::Step(int action) {
                           (kLength * (4.0 / 3.0 - kMassPole * (costheta * costheta) / kTotalMass));
   const double xacc = temp - kPoleMassLength * thetaacc * costheta / kTotalMass;
   // Explicit Euler: positions move with the old velocities.
-  s.x = s.x + kTau * s.x_dot;
-  s.x_dot = s.x_dot + kTau * xacc;
-  s.theta = s.theta + kTau * s.theta_dot;
-  s.theta_dot = s.theta_dot + kTau * thetaacc;
+  return {s.x + kTau * s.x_dot, s.x_dot + kTau * xacc, s.theta + kTau * s.theta_dot,
+          s.theta_dot + kTau * thetaacc};
+}
+
+bool CartPoleOutOfBounds(const CartPoleState& s) {
+  return s.x < -kXThreshold || s.x > kXThreshold || s.theta < -kThetaThreshold ||
+         s.theta > kThetaThreshold;
+}
+
+EnvStep CartPole::Step(int action) {
+  if (action != 0 && action != 1) throw std::invalid_argument("CartPole: action must be 0 or 1");
+  state_ = CartPoleDynamics(state_, action);
   ++steps_;
 
   EnvStep out;
   const bool was_terminated = terminated_;
-  terminated_ = s.x < -kXThreshold || s.x > kXThreshold || s.theta < -kThetaThreshold ||
-                s.theta > kThetaThreshold;
+  terminated_ = CartPoleOutOfBounds(state_);
   out.reward = was_terminated ? 0.0 : 1.0;
   out.terminated = terminated_;
   out.truncated = steps_ >= kMaxSteps;

@@ -24,6 +24,16 @@ struct CartPoleState {
   double theta_dot{0.0};
 };
 
+/// One explicit Euler step of tau = 0.02 s from s under push `action` (1: +10 N, any other value:
+/// -10 N; callers check the range): the one definition of CartPole's dynamics, shared by
+/// CartPole::Step and the batched stepping of the Python package (python/vector_env.cpp).
+CartPoleState CartPoleDynamics(const CartPoleState& s, int action);
+/// The start of an episode: every entry ~ U[-0.05, 0.05), drawn from rng in field order (the one
+/// definition of the reset distribution, shared as CartPoleDynamics is).
+CartPoleState DrawCartPoleStart(math::Rng& rng);
+/// True when s is past a termination threshold (|x| > 2.4 m or |theta| > 12 degrees).
+bool CartPoleOutOfBounds(const CartPoleState& s);
+
 class CartPole {
  public:
   static constexpr int kObsDim = 4;
