@@ -4,6 +4,7 @@
 #   P/include/bnl_swarm/core/   the public headers of core/ (included as "core/math/...hpp")
 #   P/lib/                      the core static libraries
 #   P/lib/cmake/bnl_swarm/      the CMake package: find_package(bnl_swarm CONFIG) -> bnl_swarm::core
+#   P/lib/python3/dist-packages/bnl_swarm/  the Python package (python/CMakeLists.txt)
 #   P/share/bnl-swarm/          what the binaries read at run time, found relative to bin/:
 #                               configs/ (scenarios, experiments), models/, tools/*.py (plots),
 #                               data/mushroom/ (bnl-bench bandit's default dataset)

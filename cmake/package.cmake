@@ -21,9 +21,10 @@ set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# The plots (python3 + matplotlib) and --secure (openssl) are optional at run time; building
-# against the CMake package needs Eigen's headers and CMake.
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, openssl")
+# The plots (python3 + matplotlib), --secure (openssl) and the Python package bnl_swarm (in
+# /usr/lib/python3/dist-packages: python3 and numpy) are optional at run time; building against
+# the CMake package needs Eigen's headers and CMake.
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "python3-matplotlib, openssl, python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev (>= 3.4), cmake (>= 3.25), g++ (>= 12)")
 if(BNL_NATIVE)
   message(STATUS "bnl-swarm: BNL_NATIVE=ON, a .deb made from this build runs only on CPUs like "

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-matplotlib
   python3-yaml chromium
+  pybind11-dev python3-pybind11 python3-dev python3-numpy  # the Python package bnl_swarm (python/)
   iproute2  # ip netns: the three-host test (tests/integration/swarm_multihost_test.cpp)
 )
 
