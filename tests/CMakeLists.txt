@@ -37,6 +37,11 @@ add_subdirectory(package)
 # The bench scripts (bench/swarm/scale_sweep.py).
 add_subdirectory(bench)
 
+# The Python package (python/, tests/python/).
+if(BNL_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
