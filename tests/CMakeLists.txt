@@ -39,6 +39,10 @@ add_subdirectory(bench)
 
 # The plot scripts of tools/ (their arithmetic).
 add_subdirectory(tools)
+# The Python package (python/, tests/python/).
+if(BNL_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Integration tests over loopback DDS: they start the real executables.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
