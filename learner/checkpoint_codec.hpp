@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/config/field_info.hpp"
+#include "core/math/state_checks.hpp"
 #include "learner/checkpoint_error.hpp"
 
 namespace swarm::learner {
@@ -103,7 +104,9 @@ class ByteWriter {
 
 /// Reads what ByteWriter wrote. Every read is bounds-checked, so a truncated or corrupt payload
 /// is a CheckpointError naming the file and the field being read ("models[0].posteriors[3].phi_y:
-/// ends early"), never a crash or a huge allocation.
+/// ends early"), never a crash or a huge allocation. A field that fails its declared value check
+/// (core/math/state_checks.hpp, the wire reader's too) is one as well ("models[0].discount: must
+/// be in [0, 1]").
 class ByteReader {
  public:
   /// `bytes` must outlive the reader; `file` names it in errors.
@@ -115,6 +118,11 @@ class ByteReader {
   void Field(T& x, const F& f) {
     const Scope scope(this, f.key);
     Get(x);
+    if constexpr (std::is_same_v<F, core::math::StateField>) {
+      if (core::math::CheckValue(x, f.check) != core::math::Violation::kNone) {
+        Fail(core::math::Requirement(f.check));
+      }
+    }
   }
   template <typename T>
   void Field(T& x, const core::config::FieldInfo& f) {

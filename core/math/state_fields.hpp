@@ -21,6 +21,7 @@
 /// (config structs also call v.Enum(x, f, spec); no state declaration uses it.)
 
 #include <concepts>
+#include <cstdint>
 #include <type_traits>
 
 namespace swarm::core::math {
@@ -29,10 +30,26 @@ namespace swarm::core::math {
 template <typename T, typename U>
 concept StateOf = std::same_as<std::remove_const_t<T>, U>;
 
+/// What a value read from outside the process (a checkpoint file, a wire sample) must satisfy
+/// before anything is built from it. Every reader applies it (core/math/state_checks.hpp): the
+/// checkpoint reader (learner/checkpoint_codec.hpp) and the wire reader
+/// (idl/policy_wire_codec.hpp). Sizes are not a value check: each reader compares them with what it
+/// knows (the file's header, the run's shape).
+enum class ValueCheck : std::uint8_t {
+  kNone,            ///< any value
+  kFinite,          ///< every element finite
+  kNonNegative,     ///< every element finite (if floating) and >= 0: counts, sums of squares
+  kUnitInterval,    ///< finite and in [0, 1]: a discount
+  kPositive,        ///< finite and > 0: a prior's parameters
+  kCholeskyFactor,  ///< a square factor L of a precision L L^T: every entry finite, diagonal > 0
+};
+
 /// What is declared once for one member of a state struct: its key (the member's name), which
-/// names the member in messages ("models[0].posteriors[3].phi_y: ends early").
+/// names the member in messages ("models[0].posteriors[3].phi_y: ends early"), and the check
+/// every reader applies to it.
 struct StateField {
   const char* key;
+  ValueCheck check{ValueCheck::kNone};
 };
 
 }  // namespace swarm::core::math

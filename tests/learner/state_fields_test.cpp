@@ -58,12 +58,20 @@ int DeclaredFields() {
 }
 
 // Gives every leaf of a declared struct a value of its own (from one counter), lists two entries
-// and optionals a value, so that no field keeps its default and no two fields are alike.
+// and optionals a value, so that no field keeps its default and no two fields are alike. Every
+// value is positive and finite; `readable` also puts a unit interval's in (0, 1), so that the
+// values pass every declared check the reader applies (core/math/state_checks.hpp). Without it
+// the values are those the pinned layout below was computed with.
 class Filler {
  public:
+  explicit Filler(bool readable) : readable_(readable) {}
+
   template <typename T, typename F>
-  void Field(T& x, const F&) {
+  void Field(T& x, const F& f) {
     Fill(x);
+    if constexpr (std::is_same_v<F, math::StateField> && std::is_floating_point_v<T>) {
+      if (readable_ && f.check == math::ValueCheck::kUnitInterval) x = T{1} / (x + T{1});
+    }
   }
   template <typename T>
   void Field(T& x, const core::config::FieldInfo& f) {
@@ -105,13 +113,16 @@ class Filler {
       for (auto& e : x) Fill(e);
     }
   }
+  bool readable_;
   int n_{0};
 };
 
+constexpr bool kReadable = true;
+
 template <typename S>
-S Filled() {
+S Filled(bool readable = false) {
   S value{};
-  Filler filler;
+  Filler filler(readable);
   VisitFields(value, filler);
   return value;
 }
@@ -202,13 +213,13 @@ TEST(StateFields, EveryMemberIsDeclared) {
 }
 
 TEST(StateFields, EveryDeclaredFieldSurvivesTheCheckpointEncoding) {
-  ExpectRoundTrip(Filled<learning::QPolicySnapshot>());
-  ExpectRoundTrip(Filled<learning::QLearnerState>());
-  ExpectRoundTrip(Filled<LearnerProgress>());
-  ExpectRoundTrip(Filled<ActorUpdates>());
-  ExpectRoundTrip(Filled<CheckpointHeader>());
+  ExpectRoundTrip(Filled<learning::QPolicySnapshot>(kReadable));
+  ExpectRoundTrip(Filled<learning::QLearnerState>(kReadable));
+  ExpectRoundTrip(Filled<LearnerProgress>(kReadable));
+  ExpectRoundTrip(Filled<ActorUpdates>(kReadable));
+  ExpectRoundTrip(Filled<CheckpointHeader>(kReadable));
   // Spot checks by name: the decoded value is the filled one, not merely the same bytes.
-  const learning::QPolicySnapshot s = Filled<learning::QPolicySnapshot>();
+  const learning::QPolicySnapshot s = Filled<learning::QPolicySnapshot>(kReadable);
   const std::string bytes = EncodeFields(s);
   ByteReader r(bytes, "spot");
   learning::QPolicySnapshot back;
@@ -231,7 +242,7 @@ TEST(StateFields, StatisticsEncodeAsTheOldRawCopy) {
 }
 
 TEST(StateFields, AReaderNamesTheFieldWhereTheBytesEnd) {
-  const std::string bytes = EncodeFields(Filled<learning::QPolicySnapshot>());
+  const std::string bytes = EncodeFields(Filled<learning::QPolicySnapshot>(kReadable));
   const std::string cut = bytes.substr(0, bytes.size() - 3);
   ByteReader r(cut, "model.bin");
   learning::QPolicySnapshot back;
