@@ -5,6 +5,7 @@
 
 #include "learner/checkpoint.hpp"
 #include "orchestrator/host_launch.hpp"
+#include "orchestrator/hung_agent_watch.hpp"
 
 namespace swarm::orchestrator {
 
@@ -97,6 +98,11 @@ std::vector<ProcessSpec> MakeLaunchPlan(const core::config::RunConfig& config,
       agent.argv.insert(agent.argv.end(), {"--robots", std::to_string(host.robot_count)});
     }
     if (frozen) agent.argv.push_back("--frozen");
+    // For the hung-agent watch, which reads it on this host only (hung_agent_watch.hpp).
+    if (config.hosts.machines.empty()) {
+      agent.argv.insert(agent.argv.end(),
+                        {"--progress", ProgressFile(p.out_dir, host.name).string()});
+    }
     if (p.resume && LearnerIndex(config) >= 0) {
       agent.argv.insert(agent.argv.end(),
                         {"--resume-from", learner::TrainingCheckpointPath(p.out_dir).string()});

@@ -1,6 +1,5 @@
 #include "orchestrator/run_node.hpp"
 
-#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +17,7 @@
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "learner/learner_report.hpp"
+#include "orchestrator/hung_agent_watch.hpp"
 #include "orchestrator/launch_plan.hpp"
 #include "orchestrator/network_isolation.hpp"
 #include "orchestrator/progress.hpp"
@@ -74,27 +74,33 @@ void SendControl(const OrchestratorEndpoints& ep, std::uint64_t run_id, std::uin
 }
 
 // Progress from the monitor view of world_state: ticks counted per (episode, tick) seen; and
-// since when each robot has been flagged held without a break (the hung-agent watch).
+// for the hung-agent watch (orchestrator/hung_agent_watch.hpp) since when each robot has been
+// flagged held without a break and the tick the world waits for.
 struct ProgressState {
   int episode{0};
   int last_tick{0};
   std::int64_t ticks_before_episode{0};
   int collisions{0};
   int last_counted_end_episode{-1};
-  std::vector<std::optional<Clock::time_point>> held_since;
+  HungAgentWatch watch;
 };
 
 void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s) {
   ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
     if (m.run_id != run_id) return;
-    if (s->held_since.size() < m.robots._length) s->held_since.resize(m.robots._length);
+    std::vector<std::optional<Clock::time_point>>& held_since = s->watch.held_since;
+    if (held_since.size() < m.robots._length) held_since.resize(m.robots._length);
     for (std::uint32_t i = 0; i < m.robots._length; ++i) {
       if (!m.robots._buffer[i].held) {
-        s->held_since[i].reset();
-      } else if (!s->held_since[i]) {
-        s->held_since[i] = Clock::now();
+        held_since[i].reset();
+      } else if (!held_since[i]) {
+        held_since[i] = Clock::now();
       }
     }
+    const bool answered = m.phase == swarm_wire_kPhaseTick &&
+                          m.end == static_cast<std::uint8_t>(core::formation::EpisodeEnd::kNone);
+    s->watch.awaited = answered ? std::optional(runfiles::TickPosition{m.episode, m.tick})
+                                : std::nullopt;
     if (m.episode != s->episode) {
       s->ticks_before_episode += s->last_tick;
       s->episode = m.episode;
@@ -108,82 +114,8 @@ void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, Progr
   });
 }
 
-// The hung-agent watch (docs/architecture.md §6, "Faults"). An agent process is hung, and is
-// killed so that the supervisor restarts it, when
-//  - the kernel holds it stopped (SIGSTOP: state T in /proc/<pid>/stat) for kStoppedAgentAfter.
-//    A stopped process cannot answer whatever the load, so this needs no margin for a slow
-//    machine; the replacement usually answers within the world's command wait of the tick the
-//    stop stalled (docs/benchmarks_faults.md). A debugger's trace stop (state t) is left alone;
-//  - or it runs but the world has flagged one of its robots held for kHungAgentAfter (a
-//    deadlock, a loop that never answers): long enough for a restart's discovery, as the world
-//    flags a replaced agent's robots until it has rejoined.
-constexpr auto kStoppedAgentAfter = std::chrono::milliseconds(100);
-constexpr auto kHungAgentAfter = std::chrono::milliseconds(1500);
-
 // How often the orchestrator polls its children, the monitor view and the signals.
 constexpr auto kWatchPeriod = std::chrono::milliseconds(20);
-
-// Whether the kernel holds `pid` stopped by a signal (state T; not t, a debugger's stop).
-bool IsStopped(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat;
-  std::getline(in, stat);
-  // "pid (comm) state ...": comm may hold spaces and parentheses; the state follows the last ')'.
-  const std::size_t paren = stat.rfind(')');
-  return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'T';
-}
-
-// Since when each agent process (by supervisor index) has been seen stopped.
-struct StopWatch {
-  std::vector<std::optional<Clock::time_point>> stopped_since;
-};
-
-void KillAgent(Supervisor& supervisor, int index, const std::string& why) {
-  std::cerr << "swarm: " << supervisor.Name(index) << " (pid " << supervisor.Pid(index) << ") "
-            << why << "; killing it so that it is restarted\n";
-  kill(supervisor.Pid(index), SIGKILL);
-}
-
-// Kills the hung agent processes (see above) while they run (a dead one is the supervisor's
-// business); a process goes with all its robots, as they come back together. Returns how many
-// it killed.
-int KillHungAgents(const core::config::RunConfig& config, Supervisor& supervisor,
-                   ProgressState* s, StopWatch* stops) {
-  int killed = 0;
-  const auto forget_held = [&](int index) {
-    for (std::size_t other = 0; other < s->held_since.size(); ++other) {
-      if (AgentIndex(config, static_cast<int>(other)) == index) s->held_since[other].reset();
-    }
-  };
-  stops->stopped_since.resize(static_cast<std::size_t>(supervisor.NumChildren()));
-  const int robots = core::config::RobotCount(config.scenario);
-  for (int index = AgentIndex(config, 0); index <= AgentIndex(config, robots - 1); ++index) {
-    std::optional<Clock::time_point>& since = stops->stopped_since[static_cast<std::size_t>(index)];
-    if (supervisor.State(index) != ChildState::kRunning || !IsStopped(supervisor.Pid(index))) {
-      since.reset();
-      continue;
-    }
-    if (!since) since = Clock::now();
-    if (Clock::now() - *since < kStoppedAgentAfter) continue;
-    KillAgent(supervisor, index,
-              "has been stopped (SIGSTOP) for " + std::to_string(kStoppedAgentAfter.count()) +
-                  " ms");
-    since.reset();
-    forget_held(index);
-    ++killed;
-  }
-  for (std::size_t robot = 0; robot < s->held_since.size(); ++robot) {
-    const int index = AgentIndex(config, static_cast<int>(robot));
-    if (!s->held_since[robot] || index >= supervisor.NumChildren()) continue;
-    if (Clock::now() - *s->held_since[robot] < kHungAgentAfter) continue;
-    if (supervisor.State(index) != ChildState::kRunning) continue;
-    KillAgent(supervisor, index,
-              "has not answered for " + std::to_string(kHungAgentAfter.count()) + " ms");
-    forget_held(index);
-    ++killed;
-  }
-  return killed;
-}
 
 // Authentication failures the security plugins of the run's processes logged (a peer with a
 // certificate of another CA, an expired or tampered one); Cyclone keeps no counter of its own.
@@ -306,12 +238,11 @@ struct WatchOutcome {
 
 // Phase: until the world is down for good (a pending restart is not an end), a signal, or a
 // process the run cannot lose: restarts, the progress line and the hung-agent watch.
-WatchOutcome WatchRun(const core::config::RunConfig& config, const OrchestratorEndpoints& ep,
-                      std::uint64_t run_id, const SignalWatch& signals, Supervisor& supervisor,
+WatchOutcome WatchRun(const core::config::RunConfig& config, const std::filesystem::path& out_dir,
+                      const OrchestratorEndpoints& ep, std::uint64_t run_id, const SignalWatch& signals, Supervisor& supervisor,
                       ProgressLine& progress) {
   WatchOutcome outcome;
   ProgressState state;
-  StopWatch stops;
   for (;;) {
     if (const int sig = signals.Pending(); sig != 0) {
       // STOP first: the world ends the episode loop, writes its files and exits; only then, or
@@ -336,7 +267,7 @@ WatchOutcome WatchRun(const core::config::RunConfig& config, const OrchestratorE
       return outcome;
     }
     UpdateProgress(ep, run_id, &state);
-    outcome.hung_killed += KillHungAgents(config, supervisor, &state, &stops);
+    outcome.hung_killed += KillHungAgents(config, out_dir, supervisor, &state.watch);
     progress.Update(state.episode, state.ticks_before_episode + state.last_tick, state.collisions);
     std::this_thread::sleep_for(kWatchPeriod);
   }
@@ -439,7 +370,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
 
   DdsRunOutcome outcome;
   ProgressLine progress(job.progress, job.config.run.episodes);
-  const WatchOutcome watch = WatchRun(job.config, ep, run_id, signals, supervisor, progress);
+  const WatchOutcome watch = WatchRun(job.config, job.out_dir, ep, run_id, signals, supervisor, progress);
   if (watch.lost) {
     outcome.exit_code = 1;
     outcome.failure = watch.failure;

@@ -19,6 +19,7 @@
 #include "idl/run_shape.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/readiness.hpp"
+#include "idl/files/agent_progress.hpp"
 #include "idl/tick_barrier.hpp"
 #include "idl/world_state_filter.hpp"
 #include "robot_agent/learning_link_node.hpp"
@@ -117,6 +118,13 @@ class AgentHost {
     // there let a model that reached two robots 200 ms apart drop a neighbour from Eq. 13).
     first_tick_timeout_ = sync_model_wait ? Seconds(config.learning.sync_timeout_s)
                                           : Clock::duration(neighbour_timeout_);
+    if (!options.progress.empty()) {
+      progress_.emplace(options.progress);
+      if (!progress_->Error().empty()) {
+        spdlog::warn("agents {}: {}; the hung-agent watch falls back to its slow rule", Name(),
+                     progress_->Error());
+      }
+    }
   }
 
   // The loop of agent_host_node.hpp, in phases: readiness; then per world_state: close the
@@ -147,6 +155,7 @@ class AgentHost {
       if (models_ && snapshot.episode != last_episode_) AwaitModels(snapshot.episode);
       NoteTick(snapshot);
       AnswerTick(snapshot);
+      if (progress_) progress_->Answered({snapshot.episode, snapshot.tick});
     }
     Drain();
     if (models_) models_->Report();
@@ -421,6 +430,8 @@ class AgentHost {
   int last_episode_{-1};
   int last_tick_{-1};
   Clock::time_point last_tick_at_;
+  // For the orchestrator's hung-agent watch: the newest tick answered.
+  std::optional<runfiles::ProgressBeacon> progress_;
 };
 
 }  // namespace

@@ -52,6 +52,8 @@ struct AgentHostOptions {
   /// the robots absorb (robot_agent/learning_link_node.hpp, ResumeLocalUpdates); ignored with
   /// rejoin.
   std::filesystem::path resume_from;
+  /// Where to record the newest tick answered (idl/files/agent_progress.hpp); empty: nowhere.
+  std::filesystem::path progress;
 };
 
 /// Builds every robot (in robot order) and runs the loop until the world announces the end of

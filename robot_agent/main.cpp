@@ -33,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("--identities", options.identities,
                  "folder of the writer identities to trust (idl/provenance.hpp)")
       ->required();
+  app.add_option("--progress", options.progress,
+                 "file of the newest tick answered, for the hung-agent watch "
+                 "(idl/files/agent_progress.hpp); none by default");
   app.add_flag("--rejoin", options.rejoin, "join a run that is already ticking (after a restart)");
   app.add_option("--resume-from", options.resume_from,
                  "a resumed run's training checkpoint: the robots' rank-one updates to absorb");
