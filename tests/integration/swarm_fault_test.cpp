@@ -1,12 +1,15 @@
-// Faults a real swarm meets, over loopback DDS (issue 8): a hung agent is detected, killed and
-// restarted while its robot is held safely; a killed world is restarted and the run still holds
-// every episode exactly once, byte for byte the undisturbed run; SIGINT leaves metrics.json of
+// Faults a real swarm meets, over loopback DDS (issue 8): a hung agent (stopped, or running but
+// deadlocked) is detected, killed and restarted while its robot is held safely; a killed world
+// is restarted and the run still holds every episode exactly once, byte for byte the
+// undisturbed run; SIGINT leaves metrics.json of
 // the finished episodes, marked interrupted, and their replay.html and plot, over DDS and in
 // process; under 1 % packet loss a run is its in-process twin, and at 5 % any divergence from it
 // is counted.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -63,8 +66,8 @@ bool HasNthLine(const std::string& path, const std::string& text, int n) {
 }
 
 // A hung agent (SIGSTOP, never continued) is killed once it has been stopped for 100 ms
-// (orchestrator/run_node.cpp) and restarted; the replacement rejoins and answers, often within
-// the world's command wait of the very tick the stop stalled (then nothing is held at all),
+// (orchestrator/hung_agent_watch.hpp) and restarted; the replacement rejoins and answers, often
+// within the world's command wait of the very tick the stop stalled (then nothing is held at all),
 // else the world holds its robot until then. safe_hold_robots lists the robots still held when
 // the run ends, so the run must outlast the replacement: 200 episodes last 4-20 s here, the
 // replacement takes 0.25-0.3 s (docs/benchmarks_faults.md).
@@ -115,6 +118,87 @@ TEST(SwarmFaults, HungAgentIsKilledAndRestartedWhileItsRobotIsHeld) {
                       m["dds"]["missed_neighbour_states"].get<int>();
   EXPECT_TRUE(same || counted > 0) << "the run parted from its twin and no counter says so: "
                                    << m["dds"].dump();
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+// A process frozen by the cgroup v1 freezer (every thread stops; its state is D, not T: the
+// SIGSTOP rule does not see it, as it would not see a deadlock), thawed once a SIGKILL is pending
+// so that it dies as a deadlocked process would (a frozen v1 task keeps the SIGKILL pending).
+class Frozen {
+ public:
+  static bool Available() { return access("/sys/fs/cgroup/freezer", W_OK) == 0; }
+  explicit Frozen(pid_t pid)
+      : pid_(pid), dir_("/sys/fs/cgroup/freezer/bnl-test-" + std::to_string(getpid())) {
+    fs::create_directory(dir_);
+    std::ofstream(dir_ / "cgroup.procs") << pid;
+    std::ofstream(dir_ / "freezer.state") << "FROZEN";
+    thaw_ = std::thread([this] {
+      while (!done_ && !KillPending()) std::this_thread::sleep_for(milliseconds(2));
+      std::ofstream(dir_ / "freezer.state") << "THAWED";
+    });
+  }
+  ~Frozen() {
+    done_ = true;
+    thaw_.join();
+    std::error_code ec;
+    for (int i = 0; i < 500 && !fs::remove(dir_, ec); ++i) {
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+  }
+  Frozen(const Frozen&) = delete;
+  Frozen& operator=(const Frozen&) = delete;
+
+ private:
+  bool KillPending() const {
+    std::istringstream in(ReadFile("/proc/" + std::to_string(pid_) + "/status"));
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("SigPnd:", 0) == 0 || line.rfind("ShdPnd:", 0) == 0) {
+        if (std::stoull(line.substr(7), nullptr, 16) & (1ull << (SIGKILL - 1))) return true;
+      }
+    }
+    return !fs::exists("/proc/" + std::to_string(pid_));
+  }
+  pid_t pid_;
+  fs::path dir_;
+  std::atomic<bool> done_{false};
+  std::thread thaw_;
+};
+
+// An agent that runs but no longer answers is replaced by the no-progress rule of
+// orchestrator/hung_agent_watch.hpp: 350 ms without an answer while the world waits for it and
+// it is not short of CPU.
+TEST(SwarmFaults, DeadlockedAgentIsReplacedWithoutWaitingForTheHeldRule) {
+  if (!Frozen::Available()) GTEST_SKIP() << "needs the cgroup v1 freezer (root)";
+  const std::string dir = MakeTempDir("deadlock");
+  const std::string out = dir + "/dds";
+  Process swarm({kSwarm, "run", kSmall, "--out", out, "--progress", "off", "--episodes", "200"});
+  WaitForText(out + "/logs/world.log", "matched and ready", seconds(60));
+  const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 2 "});
+  ASSERT_EQ(victims.size(), 1u);
+  double replaced_s = 0.0;
+  {
+    const Frozen frozen(victims[0]);
+    const auto hung = std::chrono::steady_clock::now();
+    const auto give_up = hung + seconds(60);
+    while (!HasNthLine(out + "/logs/agent_2.log", "agent 2: ready", 2) &&
+           std::chrono::steady_clock::now() < give_up) {
+      std::this_thread::sleep_for(milliseconds(10));
+    }
+    replaced_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - hung).count();
+  }
+  const ProcessResult r = swarm.Wait(seconds(120));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Tolerated: 2 s from the freeze to the replacement's readiness. It takes about 0.6 s on a
+  // loaded machine (docs/benchmarks_faults.md: up to 20 ms until the watch sees the agent behind,
+  // 350 ms, the 100 ms restart backoff, start and rediscovery); only the held rule would need at
+  // least 2.5 s (2 missed ticks of 500 ms, then 1.5 s held), so it fails here. A starved machine
+  // can push the kill to the held rule (the CPU condition): then this fails, naming the rule.
+  EXPECT_LT(replaced_s, 2.0) << r.output;
+  EXPECT_NE(r.output.find("deadlocked or livelocked"), std::string::npos) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  EXPECT_EQ(m["episodes"], 200);
+  EXPECT_GE(m["dds"]["hung_agents_killed"].get<int>(), 1);
+  EXPECT_EQ(m["dds"]["safe_hold_robots"], nlohmann::json::array());
   if (!HasFailure()) fs::remove_all(dir);
 }
 

@@ -9,6 +9,9 @@
 // The run exits 0 with no process restarted, plays exactly its undisturbed twin (sync learning
 // over DDS equals the in-process run byte for byte, tests/integration/swarm_learning_test.cpp),
 // and metrics.json counts every drop under its reason.
+// With --secure, an insider holding agent 1's real identity and permissions (a compromised agent
+// process) writes what those permit: a NaN agent_state in robot 1's partition and an experience
+// batch with action 999; both are dropped and counted as without security.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -197,6 +200,82 @@ class Insider {
   std::pair<int, int> tick_{-1, -1};
 };
 
+// A participant with agent 1's identity in a --secure run: it may write agent_state in robot 1's
+// partition and experience, and read world_state (idl/files/security_documents.cpp, RunGrants).
+class ImpostorOfAgent1 {
+ public:
+  ImpostorOfAgent1(int domain, std::uint64_t run_id, const fs::path& run_dir, int observation_size)
+      : run_id_(run_id),
+        observation_size_(observation_size),
+        participant_(domain, wire::MakeCycloneConfig(Params(run_dir))),
+        experience_topic_(wire::ExperienceTopic(participant_)),
+        agent_state_topic_(wire::AgentStateTopic(participant_)),
+        world_state_topic_(wire::WorldStateTopic(participant_)),
+        publisher_(participant_, {}),
+        robot1_publisher_(participant_, {wire::RobotPartition(1)}),
+        subscriber_(participant_, {}),
+        experience_(publisher_, experience_topic_, wire::ExperienceQos()),
+        robot1_state_(robot1_publisher_, agent_state_topic_, wire::AgentStateQos()),
+        watch_(subscriber_, world_state_topic_, wire::WorldStateMonitorQos()) {}
+
+  // The learner reads experience; robots 0, 2 and 3 read robot 1's agent_state.
+  bool Matched() const { return experience_.Matched() >= 1 && robot1_state_.Matched() >= 3; }
+
+  std::pair<int, int> Tick() {
+    watch_.TakeAll([&](const swarm_wire_WorldState& m) {
+      if (m.run_id == run_id_ && m.phase == swarm_wire_kPhaseTick) tick_ = {m.episode, m.tick};
+    });
+    return tick_;
+  }
+
+  void WriteMalformed(int episode, int tick) {
+    robot1_state_.Write(swarm_wire_AgentState{1, run_id_, episode, tick,
+                                              std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0,
+                                              0.0});
+    cf::ExperienceBatch b;
+    b.robot_id = 1;
+    b.episode = episode;
+    b.last_of_episode = true;
+    core::learning::Transition t;
+    t.obs = Eigen::VectorXf::Constant(observation_size_, 0.5f);
+    t.next_obs = t.obs;
+    t.action = 999;
+    b.transitions = {t};
+    wire::ExperienceMessage message;
+    message.Fill(b, run_id_);
+    experience_.Write(message.msg());
+    experience_.WaitForAcks(seconds(5));
+  }
+
+ private:
+  static wire::CycloneConfigParams Params(const fs::path& run_dir) {
+    const fs::path sec = run_dir / "security";
+    wire::SecurityFiles agent1;
+    agent1.identity_ca = agent1.permissions_ca = sec / "ca_cert.pem";
+    agent1.identity_certificate = sec / "agent_1" / "cert.pem";
+    agent1.private_key = sec / "agent_1" / "key.pem";
+    agent1.governance = sec / "governance.p7s";
+    agent1.permissions = sec / "permissions.p7s";
+    wire::CycloneConfigParams params{.participants = 10};
+    params.security = agent1;
+    return params;
+  }
+
+  std::uint64_t run_id_;
+  int observation_size_;
+  wire::Participant participant_;
+  wire::Topic<swarm_wire_Experience> experience_topic_;
+  wire::Topic<swarm_wire_AgentState> agent_state_topic_;
+  wire::Topic<swarm_wire_WorldState> world_state_topic_;
+  wire::Publisher publisher_;
+  wire::Publisher robot1_publisher_;
+  wire::Subscriber subscriber_;
+  wire::Writer<swarm_wire_Experience> experience_;
+  wire::Writer<swarm_wire_AgentState> robot1_state_;
+  wire::Reader<swarm_wire_WorldState> watch_;
+  std::pair<int, int> tick_{-1, -1};
+};
+
 std::uint64_t Count(const nlohmann::json& m, const char* part, const char* reason) {
   return m[part]["dropped_by_reason"][reason].get<std::uint64_t>();
 }
@@ -274,6 +353,56 @@ TEST(SwarmMalformedSamples, EachKindIsDroppedAndCountedAndTheRunIsUnchanged) {
   ExpectSameResults(out, dir + "/inproc", "disturbed DDS run vs undisturbed in-process run");
   EXPECT_TRUE(ReadFile(out + "/checkpoints/policy.ckpt") ==
               ReadFile(dir + "/inproc/checkpoints/policy.ckpt"));
+  if (!HasFailure()) fs::remove_all(dir);
+}
+
+TEST(SwarmMalformedSamples, UnderSecurityAnAgentsOwnIdentityOnlyGetsItsSamplesDropped) {
+  if (wire::SecurityPluginDir().empty()) {
+    GTEST_SKIP() << "Cyclone's security plugins are not installed";
+  }
+  // Fewer episodes than above: the attack needs only one episode after it, and a secure run's
+  // handshakes already take seconds.
+  constexpr int kSecureEpisodes = 6;
+  const std::string dir = MakeTempDir("malformed_secure");
+  const std::string config_path = LearningConfig(dir);
+  core::config::RunConfig config = runfiles::LoadRunConfig(config_path);
+  config.run.episodes = kSecureEpisodes;
+  const std::string out = dir + "/dds";
+  Process swarm({kSwarm, "run", config_path, "--out", out, "--progress", "off", "--episodes",
+                 std::to_string(kSecureEpisodes), "--secure"});
+  // Generous: the run's credentials and handshakes come first, on a machine that may be busy.
+  const auto deadline = std::chrono::steady_clock::now() + seconds(180);
+  const RunIds ids = WaitForRunIds(out, seconds(120));
+  ASSERT_GE(ids.domain, 0) << "no world log";
+  ImpostorOfAgent1 impostor(ids.domain, ids.run_id, out,
+                            wire::MakeRunShape(config).observation_size);
+  while (!impostor.Matched()) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline)
+        << "the impostor never matched\n"
+        << ReadFile(out + "/logs/world.log");
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  std::pair<int, int> tick = impostor.Tick();
+  while (tick.second < 2) {
+    ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "the impostor saw no tick";
+    std::this_thread::sleep_for(milliseconds(2));
+    tick = impostor.Tick();
+  }
+  ASSERT_LT(tick.first, kSecureEpisodes - 2) << "the impostor joined too late to attack";
+  impostor.WriteMalformed(tick.first, tick.second);
+
+  const ProcessResult r = swarm.Wait(seconds(240));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = ReadJson(out + "/metrics.json");
+  EXPECT_EQ(m["episodes"], kSecureEpisodes);
+  EXPECT_EQ(m["restarts"], 0);
+  EXPECT_EQ(m["learner"]["final_version"], kSecureEpisodes);
+  // Exactly once each (reliable endpoints, nothing restarted): the learner drops the batch as
+  // range (action 999 is checked before provenance), robots 0, 2, 3 the NaN state as non_finite.
+  EXPECT_EQ(Count(m, "learner", "range"), 1u);
+  EXPECT_EQ(m["learner"]["dropped_samples"], 1);
+  EXPECT_EQ(Count(m, "dds", "non_finite"), 3u);
+  EXPECT_EQ(m["dds"]["dropped_samples"], 3);
   if (!HasFailure()) fs::remove_all(dir);
 }
 

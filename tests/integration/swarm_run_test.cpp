@@ -160,9 +160,10 @@ TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
     std::this_thread::sleep_for(milliseconds(50));
   }
   // The leader (robot 0) is every follower's in-neighbour: stall its loop for 1.5 s. Not with
-  // SIGSTOP: a stopped process is replaced within 100 ms (orchestrator/run_node.cpp). A stall
-  // of a running process is a hang only once the world has flagged its robot held for 1.5 s,
-  // which takes at least 2.5 s here (2 missed ticks of 500 ms first): 1 s of margin.
+  // SIGSTOP: a stopped process is replaced within 100 ms (orchestrator/hung_agent_watch.hpp).
+  // The ptrace stop is a debugger's (state t), which the no-progress rule leaves alone; it is a
+  // hang only once the world has flagged its robot held for 1.5 s, which takes at least 2.5 s
+  // here (2 missed ticks of 500 ms first): 1 s of margin.
   const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 0 "});
   ASSERT_EQ(victims.size(), 1u);
   if (!StallMainThread(victims[0], milliseconds(1500))) {
