@@ -66,6 +66,28 @@ void ValidateObstacles(const ObstaclesConfig& o, const std::string& op, ConfigIs
   }
 }
 
+// The generator's cross-field rules: ranges ordered, enough obstacle bodies, no mix beside it.
+void ValidateGenerator(const ScenarioConfig& s, const std::string& gp, ConfigIssues* issues) {
+  const ScenarioGeneratorConfig& g = s.generator;
+  auto require = [issues](bool ok, const std::string& field, const std::string& message) {
+    if (!ok) issues->push_back({field, message});
+  };
+  require(g.min_obstacles <= g.max_obstacles, gp + "max_obstacles", "must be >= min_obstacles");
+  require(g.min_speed_mps <= g.max_speed_mps, gp + "max_speed_mps", "must be >= min_speed_mps");
+  require(g.min_robots <= g.max_robots, gp + "max_robots", "must be >= min_robots");
+  require(g.min_spacing_m <= g.max_spacing_m, gp + "max_spacing_m", "must be >= min_spacing_m");
+  if (!g.enabled) return;
+  require(!g.patterns.empty(), gp + "patterns", "must not be empty when enabled");
+  for (std::size_t i = 0; i < g.patterns.size(); ++i) {
+    require(g.patterns[i].pattern != ObstaclePattern::kNone, Index(gp + "patterns", i) + ".pattern",
+            "must not be none (min_obstacles >= 1 moving obstacles are drawn)");
+  }
+  require(g.max_obstacles <= s.obstacles.count, gp + "max_obstacles",
+          "must be <= obstacles.count (" + std::to_string(s.obstacles.count) +
+              ", the obstacle bodies of the run)");
+  require(s.obstacle_mix.empty(), gp + "enabled", "excludes obstacle_mix (use patterns)");
+}
+
 }  // namespace
 
 std::optional<ObstaclePattern> ObstaclePatternFromName(std::string_view name) {
@@ -74,6 +96,7 @@ std::optional<ObstaclePattern> ObstaclePatternFromName(std::string_view name) {
   if (name == "side") return ObstaclePattern::kSide;
   if (name == "spread") return ObstaclePattern::kSpread;
   if (name == "random_crossing") return ObstaclePattern::kRandomCrossing;
+  if (name == "static") return ObstaclePattern::kStatic;
   return std::nullopt;
 }
 
@@ -89,8 +112,29 @@ std::string_view ObstaclePatternName(ObstaclePattern pattern) {
       return "spread";
     case ObstaclePattern::kRandomCrossing:
       return "random_crossing";
+    case ObstaclePattern::kStatic:
+      return "static";
   }
   return "none";
+}
+
+std::optional<FormationShape> FormationShapeFromName(std::string_view name) {
+  if (name == "square") return FormationShape::kSquare;
+  if (name == "line") return FormationShape::kLine;
+  if (name == "triangle") return FormationShape::kTriangle;
+  return std::nullopt;
+}
+
+std::string_view FormationShapeName(FormationShape shape) {
+  switch (shape) {
+    case FormationShape::kSquare:
+      return "square";
+    case FormationShape::kLine:
+      return "line";
+    case FormationShape::kTriangle:
+      return "triangle";
+  }
+  return "square";
 }
 
 int RobotCount(const ScenarioConfig& scenario) {
@@ -117,6 +161,7 @@ ConfigIssues Validate(const ScenarioConfig& s, const std::string& prefix) {
       issues.push_back({mp + "radius_m", "must equal obstacles.radius_m"});
     }
   }
+  ValidateGenerator(s, prefix + "generator.", &issues);
   return issues;
 }
 

@@ -55,9 +55,11 @@ enum class ObstaclePattern {
   kSide,            ///< start at y = -spawn_distance, drive along +y (crossing, Fig. 7 middle)
   kSpread,          ///< start near the origin, drive radially outwards (Fig. 7 bottom)
   kRandomCrossing,  ///< start on the circle of radius spawn_distance, cross to about the far side
+  kStatic,  ///< stand still for the whole episode at points drawn along the first formation's
+            ///< route (the middle half of it, up to lateral_spread across it)
 };
 
-/// "none", "opposite", "side", "spread", "random_crossing"; nullopt otherwise.
+/// "none", "opposite", "side", "spread", "random_crossing", "static"; nullopt otherwise.
 std::optional<ObstaclePattern> ObstaclePatternFromName(std::string_view name);
 std::string_view ObstaclePatternName(ObstaclePattern pattern);
 
@@ -74,6 +76,51 @@ struct ObstaclesConfig {
   double jitter_m{0.2};       ///< uniform random displacement of starts and goals, >= 0
   double speed_jitter{0.2};   ///< speed drawn uniformly in speed * [1 - j, 1 + j], in [0, 1)
   double start_delay_s{0.0};  ///< obstacles stand still for this long, >= 0
+  /// No obstacle starts within this clearance of a robot's start disc: a start with
+  /// ||p_o - p_i|| < r_o + r_i + spawn_clearance_m is redrawn (core/formation/scenario.hpp), >= 0.
+  double spawn_clearance_m{0.2};
+};
+
+/// Shapes of the generated formations (core/formation/scenario.hpp MakeFormationRobots).
+enum class FormationShape {
+  kSquare,    ///< a grid of ceil(sqrt(n)) columns, rows filled front to back
+  kLine,      ///< abreast: one row across the direction of travel
+  kTriangle,  ///< rows of 1, 2, 3, ... robots, the apex in front
+};
+/// "square", "line", "triangle"; nullopt otherwise.
+std::optional<FormationShape> FormationShapeFromName(std::string_view name);
+std::string_view FormationShapeName(FormationShape shape);
+
+/// One entry of the generator's pattern list (YAML `{pattern: side}`).
+struct PatternChoice {
+  ObstaclePattern pattern{ObstaclePattern::kSide};
+};
+/// One entry of the generator's shape list (YAML `{shape: line}`).
+struct ShapeChoice {
+  FormationShape shape{FormationShape::kSquare};
+};
+
+/// The scenario generator (issue 20): with `enabled`, each episode draws its obstacles' pattern
+/// (uniformly from `patterns`), how many of the obstacles.count bodies move in it (uniformly in
+/// [min_obstacles, max_obstacles]; the others stand parked outside the arena) and their nominal
+/// speed (uniformly in [min_speed_mps, max_speed_mps], then obstacles.speed_jitter); the rest of
+/// `obstacles` (spawn distance, spreads, jitters, radius, clearance) is kept. Off: the episode is
+/// generated from `obstacles` or `obstacle_mix` exactly as without a generator.
+/// The formation's shape and size are fixed per run (the process layout, core/formation/layout.hpp,
+/// is built once), so `shapes`, the robot count and the spacing are drawn per scenario variant
+/// (core/formation/scenario.hpp DrawScenarioVariant), not per episode.
+struct ScenarioGeneratorConfig {
+  bool enabled{false};
+  std::vector<PatternChoice> patterns;  ///< non-empty when enabled; not `none`
+  int min_obstacles{2};                 ///< >= 1
+  int max_obstacles{8};                 ///< in [min_obstacles, obstacles.count]
+  double min_speed_mps{0.2};            ///< > 0
+  double max_speed_mps{0.7};            ///< >= min_speed_mps
+  std::vector<ShapeChoice> shapes;      ///< variants: non-empty to draw formations
+  int min_robots{3};                    ///< variants: >= 1
+  int max_robots{6};                    ///< variants: >= min_robots
+  double min_spacing_m{0.5};            ///< variants: distance of neighbouring robots, > 0
+  double max_spacing_m{0.7};            ///< variants: >= min_spacing_m
 };
 
 /// A static axis-aligned box obstacle (optional).
@@ -113,6 +160,8 @@ struct ScriptedPolicyConfig {
 inline constexpr int kMaxSteps = 1'000'000;
 inline constexpr int kMaxObstacles = 1000;
 inline constexpr std::size_t kMaxStaticBoxes = 1000;
+/// Bound on the robots of a generated formation (ScenarioGeneratorConfig::max_robots).
+inline constexpr int kMaxGeneratedRobots = 64;
 
 struct ScenarioConfig {
   std::string name{"unnamed"};
@@ -133,6 +182,8 @@ struct ScenarioConfig {
   /// bodies of obstacles.radius_m; `obstacles` still fixes those two.
   std::vector<ObstaclesConfig> obstacle_mix;
   std::vector<StaticBoxConfig> static_boxes;
+  /// Optional per-episode generator (off by default; excludes obstacle_mix).
+  ScenarioGeneratorConfig generator;
 };
 
 /// Total number of formation robots over all formations.

@@ -26,9 +26,14 @@ inline constexpr EnumSpec<control::Topology> kTopologySpec{control::TopologyFrom
 
 inline constexpr ObstaclePattern kObstaclePatterns[] = {
     ObstaclePattern::kNone, ObstaclePattern::kOpposite, ObstaclePattern::kSide,
-    ObstaclePattern::kSpread, ObstaclePattern::kRandomCrossing};
+    ObstaclePattern::kSpread, ObstaclePattern::kRandomCrossing, ObstaclePattern::kStatic};
 inline constexpr EnumSpec<ObstaclePattern> kObstaclePatternSpec{
     ObstaclePatternFromName, ObstaclePatternName, kObstaclePatterns};
+
+inline constexpr FormationShape kFormationShapes[] = {
+    FormationShape::kSquare, FormationShape::kLine, FormationShape::kTriangle};
+inline constexpr EnumSpec<FormationShape> kFormationShapeSpec{
+    FormationShapeFromName, FormationShapeName, kFormationShapes};
 
 template <ConfigOf<ArenaConfig> S, typename V>
 void VisitFields(S& a, V& v) {
@@ -128,6 +133,45 @@ void VisitFields(S& o, V& v) {
                            "speed drawn uniformly in speed * [1 - j, 1 + j]"});
   v.Field(o.start_delay_s,
           {"start_delay_s", "s", Closed(0.0), "obstacles stand still for this long"});
+  v.Field(o.spawn_clearance_m,
+          {"spawn_clearance_m", "m", Closed(0.0),
+           "a start closer than this to a robot's start disc is redrawn (at most 100 times)"});
+}
+
+template <ConfigOf<PatternChoice> S, typename V>
+void VisitFields(S& p, V& v) {
+  v.Enum(p.pattern, Plain("pattern", "an obstacle pattern the generator may draw"),
+         kObstaclePatternSpec);
+}
+
+template <ConfigOf<ShapeChoice> S, typename V>
+void VisitFields(S& c, V& v) {
+  v.Enum(c.shape, Plain("shape", "a formation shape the variants may draw"), kFormationShapeSpec);
+}
+
+template <ConfigOf<ScenarioGeneratorConfig> S, typename V>
+void VisitFields(S& g, V& v) {
+  v.Field(g.enabled, Plain("enabled", "draw each episode's obstacles from the ranges below"));
+  v.StructList(g.patterns,
+               Plain("patterns", "patterns drawn uniformly per episode (not none)").Flow());
+  v.Field(g.min_obstacles, {"min_obstacles", "", Closed(1, kMaxObstacles),
+                            "fewest moving obstacles of an episode"});
+  v.Field(g.max_obstacles, {"max_obstacles", "", Closed(1, kMaxObstacles),
+                            "most moving obstacles of an episode (<= obstacles.count)"});
+  v.Field(g.min_speed_mps,
+          {"min_speed_mps", "m/s", Positive(), "lowest nominal obstacle speed of an episode"});
+  v.Field(g.max_speed_mps,
+          {"max_speed_mps", "m/s", Positive(), "highest nominal obstacle speed of an episode"});
+  v.StructList(g.shapes,
+               Plain("shapes", "scenario variants: formation shapes drawn uniformly").Flow());
+  v.Field(g.min_robots,
+          {"min_robots", "", Closed(1, kMaxGeneratedRobots), "scenario variants: fewest robots"});
+  v.Field(g.max_robots,
+          {"max_robots", "", Closed(1, kMaxGeneratedRobots), "scenario variants: most robots"});
+  v.Field(g.min_spacing_m, {"min_spacing_m", "m", Positive(),
+                            "scenario variants: smallest distance of neighbouring robots"});
+  v.Field(g.max_spacing_m, {"max_spacing_m", "m", Positive(),
+                            "scenario variants: largest distance of neighbouring robots"});
 }
 
 template <ConfigOf<StaticBoxConfig> S, typename V>
@@ -162,6 +206,7 @@ void VisitFields(S& s, V& v) {
   v.StructList(
       s.static_boxes,
       Plain("static_boxes", "static axis-aligned box obstacles").Sizes(0, kMaxStaticBoxes).Flow());
+  v.Struct(s.generator, Plain("generator", "optional: draw each episode's obstacles from ranges"));
 }
 
 }  // namespace swarm::core::config
