@@ -167,7 +167,8 @@ swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int 
                             command.rho2,
                             command.noise_variance,
                             command.ratio,
-                            {}};
+                            {},
+                            static_cast<int16_t>(command.epistemic_gate)};
 }
 
 Checked<cf::Command> FromWire(const swarm_wire_Command& msg, const RunShape& shape) {
@@ -178,6 +179,11 @@ Checked<cf::Command> FromWire(const swarm_wire_Command& msg, const RunShape& sha
   if (!Finite({msg.speed, msg.heading_change})) {
     return Rejection{DropReason::kNonFinite,
                      "non-finite command of robot " + std::to_string(msg.robot_id)};
+  }
+  if (msg.epistemic_gate < -1 || msg.epistemic_gate > 1) {
+    return Rejection{DropReason::kRange, "epistemic_gate " + std::to_string(msg.epistemic_gate) +
+                                             " of robot " + std::to_string(msg.robot_id) +
+                                             " is not -1, 0 or 1"};
   }
   cf::Command c;
   c.robot_id = static_cast<int>(msg.robot_id);
@@ -193,6 +199,7 @@ Checked<cf::Command> FromWire(const swarm_wire_Command& msg, const RunShape& sha
   c.rho2 = msg.rho2;
   c.noise_variance = msg.noise_variance;
   c.ratio = msg.ratio;
+  c.epistemic_gate = msg.epistemic_gate;
   return c;
 }
 

@@ -45,6 +45,7 @@ template <typename Checkpoint>
 void WriteCheckpoint(const fs::path& path, CheckpointKind kind, const Checkpoint& c) {
   ByteWriter payload;
   VisitFields(c.header, payload);
+  VisitHeaderExtensions(c.header, payload);
   VisitBody(c, payload, kCheckpointFormat);
   const std::string& body = payload.Bytes();
   ByteWriter preamble;
@@ -132,8 +133,9 @@ template <typename Checkpoint>
 Checkpoint ReadPayload(const Container& c, const fs::path& path) {
   ByteReader r(c.payload, path.string());
   Checkpoint out;
-  if (c.format >= 4) {  // format 5's header is format 4's
+  if (c.format >= 4) {  // formats 5 and 6 start with format 4's header
     VisitFields(out.header, r);
+    if (c.format >= 6) VisitHeaderExtensions(out.header, r);
   } else {
     out.header = ReadLegacyHeader(r, c.format);
   }
@@ -201,6 +203,13 @@ std::string Describe(const core::config::ThreatGateConfig& g) {
   return out.str();
 }
 
+std::string Describe(const core::config::EpistemicGateConfig& g) {
+  std::ostringstream out;
+  out << "the epistemic gate at zeta " << g.zeta_threshold << " handing over to "
+      << core::config::EpistemicFallbackName(g.fallback);
+  return out.str();
+}
+
 std::string Describe(const core::config::SafetyShieldConfig& g) {
   std::ostringstream out;
   out << "the safety shield at horizon " << g.horizon_s << " s, margin " << g.margin_m << " m";
@@ -226,6 +235,9 @@ void AdoptTrainedFilters(const CheckpointHeader& h, core::config::RunConfig* c,
                          const fs::path& file) {
   Adopt(h.threat_gate, &c->learning.threat_gate, "learning.threat_gate", file);
   Adopt(h.safety_shield, &c->learning.safety_shield, "learning.safety_shield", file);
+  if (h.epistemic_gate) {
+    Adopt(*h.epistemic_gate, &c->learning.epistemic_gate, "learning.epistemic_gate", file);
+  }
 }
 
 void WritePolicyCheckpoint(const fs::path& path, const PolicyCheckpoint& c) {

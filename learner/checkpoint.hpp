@@ -37,7 +37,7 @@
 
 namespace swarm::learner {
 
-/// The format this build writes; it reads formats 1 to 5. Format 5 adds, after the progress, the
+/// The format this build writes; it reads formats 1 to 6. Format 5 adds, after the progress, the
 /// agents' rank-one updates since the last publication (ActorUpdates, one list per robot), so a
 /// resumed run plays exactly the episodes of the uninterrupted one; a format-4 training
 /// checkpoint resumes with empty lists. Format 4 writes the header from its
@@ -46,7 +46,10 @@ namespace swarm::learner {
 /// the safety shield); their bodies are stored as format 4 stores them, so their models load
 /// bit for bit (the shipped models/bnl_ids_formation.ckpt is format 3). A format-1-3 training
 /// checkpoint reads, but cannot be resumed (CheckResumable).
-inline constexpr std::uint32_t kCheckpointFormat = 5;
+/// Format 6 adds, after the header's declared fields, the header extensions
+/// (VisitHeaderExtensions: the calibrated epistemic gate); formats 1-5 read with no gate, which
+/// `swarm eval` reports.
+inline constexpr std::uint32_t kCheckpointFormat = 6;
 
 enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 
@@ -54,7 +57,8 @@ enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 /// shield they were trained with are part of the policy. For each of the two, a config without
 /// it takes the checkpoint's; a config that turns it on keeps its own if the checkpoint has none
 /// (evaluating a policy trained without it with it, as the config asks) and must equal the
-/// checkpoint's otherwise (CheckpointError naming both).
+/// checkpoint's otherwise (CheckpointError naming both). The epistemic gate is adopted the same
+/// way from the header's calibrated one (none: the config's stays).
 void AdoptTrainedFilters(const CheckpointHeader& header, core::config::RunConfig* config,
                          const std::filesystem::path& file);
 

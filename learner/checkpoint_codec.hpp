@@ -11,7 +11,7 @@
 ///   std::vector<std::string>: u64 count, then each string;
 ///   Eigen matrix or vector: i64 rows, i64 cols, then rows x cols scalars, column-major;
 ///   nested struct: its fields; list of structs: u64 count, then each; optional struct: u8
-///   present (0 or 1), then the struct if present.
+///   present (0 or 1), then the struct if present; a config enum: its name, as a string.
 /// Formats 1-3 stored every model, learner state and the progress exactly so (the statistics
 /// as six raw 8-byte values, which is their declared encoding), so one body reader serves all.
 
@@ -63,6 +63,11 @@ class ByteWriter {
   void Optional(const std::optional<S>& x, const F&) {
     Put(static_cast<std::uint8_t>(x ? 1 : 0));
     if (x) VisitFields(*x, *this);
+  }
+  /// A config enum (the epistemic gate's fallback) is stored by its name, as YAML names it.
+  template <typename E>
+  void Enum(const E& x, const core::config::FieldInfo&, const core::config::EnumSpec<E>& spec) {
+    Put(std::string(spec.name(x)));
   }
 
   template <CheckpointNumber T>
@@ -145,6 +150,15 @@ class ByteReader {
     Get(present);
     x.reset();
     if (present) VisitFields(x.emplace(), *this);
+  }
+  template <typename E>
+  void Enum(E& x, const core::config::FieldInfo& f, const core::config::EnumSpec<E>& spec) {
+    const Scope scope(this, f.key);
+    std::string name;
+    Get(name);
+    const std::optional<E> value = spec.from_name(name);
+    if (!value) Fail("unknown value '" + name + "' (one of " + spec.Names() + ")");
+    x = *value;
   }
 
   template <CheckpointNumber T>

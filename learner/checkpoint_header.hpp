@@ -52,6 +52,10 @@ struct CheckpointHeader {
   /// Recorded from format 4 on; nullopt for a checkpoint read from formats 1-3, which did not
   /// record them (such a training checkpoint cannot be resumed: CheckResumable says why).
   std::optional<TrainingSettings> training;
+  /// The epistemic gate calibrated for these models (`swarm calibrate-gate`), stored from format
+  /// 6 on after the declared fields (VisitHeaderExtensions); nullopt when read from formats 1-5
+  /// or never calibrated: the gate stays off.
+  std::optional<core::config::EpistemicGateConfig> epistemic_gate;
   bool operator==(const CheckpointHeader&) const = default;
 };
 
@@ -105,6 +109,14 @@ void VisitFields(S& h, V& v) {
   v.Struct(h.threat_gate, HeaderField{"learning.threat_gate", Match::kRecorded});
   v.Struct(h.safety_shield, HeaderField{"learning.safety_shield", Match::kRecorded});
   v.Optional(h.training, HeaderField{"learning", Match::kTraining});
+}
+
+/// The header fields of format 6 and later, after VisitFields' (one visit per format keeps the
+/// older formats readable by the same declaration). Recorded, never matched: the gate belongs to
+/// the models it was calibrated for and is adopted by an evaluation (AdoptTrainedFilters).
+template <core::math::StateOf<CheckpointHeader> S, typename V>
+void VisitHeaderExtensions(S& h, V& v) {
+  v.Optional(h.epistemic_gate, HeaderField{"learning.epistemic_gate", Match::kRecorded});
 }
 
 /// The header a run of `config` would write after `episodes` episodes.

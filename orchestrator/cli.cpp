@@ -118,6 +118,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   eval->add_flag("--no-shield", o.no_shield,
                  "evaluate without the safety shield the checkpoint was trained with (to measure "
                  "what the shield does)");
+  eval->add_flag("--no-gate", o.no_gate,
+                 "evaluate without the epistemic gate calibrated into the checkpoint (to measure "
+                 "what the gate does)");
   eval->add_option("--seed", o.seed,
                    "master seed (default: the config's run.seed; use one the policy never saw)")
       ->transform(WholeNumber64());
@@ -157,6 +160,26 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   average->add_option("--out", o.average_out, "the policy checkpoint to write")->required();
   average->add_flag("--force", o.force, "replace --out if it exists");
 
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate-gate",
+      "write CKPT with its epistemic gate at the zeta quantile of evaluations on its training "
+      "distribution");
+  calibrate->add_option("checkpoint", o.checkpoint, "the policy checkpoint to calibrate")
+      ->required();
+  calibrate
+      ->add_option("runs", o.parts,
+                   "swarm eval folders of CKPT without a gate (--no-gate) on training scenes")
+      ->required();
+  calibrate->add_option("--out", o.average_out, "the gated policy checkpoint to write")
+      ->required();
+  calibrate->add_option("--quantile", o.gate_quantile, "zeta quantile of the threshold")
+      ->check(CLI::Range(0.0, 1.0));
+  calibrate
+      ->add_option("--fallback", o.gate_fallback,
+                   "whom a robot hands over to: orca, or the shield's most conservative action")
+      ->check(CLI::IsMember({"orca", "conservative"}));
+  calibrate->add_flag("--force", o.force, "replace --out if it exists");
+
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
   if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
   if (run->parsed() && o.resume.empty() && (o.config.empty() || out->count() == 0)) {
@@ -170,6 +193,7 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
              : eval->parsed()      ? CliCommand::Verb::kEval
              : replay->parsed()    ? CliCommand::Verb::kReplay
              : average->parsed()   ? CliCommand::Verb::kAverage
+             : calibrate->parsed() ? CliCommand::Verb::kCalibrateGate
                                    : CliCommand::Verb::kRun;
   return cmd;
 }

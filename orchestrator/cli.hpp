@@ -11,6 +11,8 @@
 ///   swarm replay RUN_DIR [--episodes N]   (rewrites RUN_DIR/replay.html, orchestrator/replay_page.hpp)
 ///   swarm average RUN_DIR CKPT... --out FILE [--force]   (weight average of a run's policy
 ///             checkpoints, learner/checkpoint_average.hpp)
+///   swarm calibrate-gate CKPT EVAL_DIR... --out FILE [--quantile Q] [--fallback F] [--force]
+///             (the epistemic gate's threshold, orchestrator/gate_calibration.hpp)
 ///   swarm --version
 ///
 /// `swarm` alone or with an unknown command lists the commands; an unknown command or option is
@@ -50,14 +52,26 @@ struct RunOptions {
   std::filesystem::path resume;       ///< run: continue this run folder from its checkpoint
   std::filesystem::path checkpoint;   ///< eval: the frozen policy
   bool no_shield{false};              ///< eval: turn the checkpoint's safety shield off
+  bool no_gate{false};                ///< eval: turn the checkpoint's epistemic gate off
   bool explain{false};                ///< validate: print the resolved config, defaults marked
   std::filesystem::path run_dir;      ///< report: the finished run folder; average: the run
   std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
-  std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
+  std::filesystem::path average_out;         ///< average, calibrate-gate: --out, the checkpoint to write
+  double gate_quantile{0.99};                ///< calibrate-gate: --quantile
+  std::string gate_fallback{"orca"};         ///< calibrate-gate: --fallback
 };
 
 struct CliCommand {
-  enum class Verb { kRun, kValidate, kEval, kConfigReference, kReport, kReplay, kAverage };
+  enum class Verb {
+    kRun,
+    kValidate,
+    kEval,
+    kConfigReference,
+    kReport,
+    kReplay,
+    kAverage,
+    kCalibrateGate
+  };
   Verb verb{Verb::kRun};
   RunOptions options;
 };

@@ -63,9 +63,10 @@ bool WriteExplorationReport(const fs::path& exe_dir, const fs::path& run_dir,
   std::int64_t count = 0;
   world_sim::ForEachCsvRow(
       decisions, world_sim::kDecisionsHeader, [&](const std::vector<std::string>& c, int line) {
-        if (c.size() != 9) {
+        if (c.size() != world_sim::kDecisionsFields) {
           throw std::runtime_error(decisions.string() + ":" + std::to_string(line) +
-                                   ": expected 9 fields");
+                                   ": expected " +
+                                   std::to_string(world_sim::kDecisionsFields) + " fields");
         }
         const int episode = static_cast<int>(Cell(c[0], decisions, line));
         if (from < 0) from = episode - episode % interval_episodes;

@@ -29,6 +29,7 @@
 #include "idl/files/file_write.hpp"
 #include "learner/checkpoint.hpp"
 #include "learner/checkpoint_average.hpp"
+#include "orchestrator/gate_calibration.hpp"
 #include "learner/save_checkpoints.hpp"
 #include "orchestrator/cli.hpp"
 #include "orchestrator/config_explain.hpp"
@@ -256,6 +257,26 @@ int Average(const orch::RunOptions& o) {
   return 0;
 }
 
+// swarm calibrate-gate (orchestrator/gate_calibration.hpp).
+int CalibrateGate(const orch::RunOptions& o) {
+  if (fs::exists(o.average_out) && !o.force) {
+    std::cerr << "swarm calibrate-gate: " << o.average_out.string()
+              << " exists (--force replaces it)\n";
+    return 2;
+  }
+  const swarm::learner::PolicyCheckpoint in = swarm::learner::ReadPolicyCheckpoint(o.checkpoint);
+  std::size_t decisions = 0;
+  const swarm::learner::PolicyCheckpoint gated = orch::CalibrateGate(
+      in, o.parts, o.gate_quantile,
+      *swarm::core::config::EpistemicFallbackFromName(o.gate_fallback), &decisions);
+  swarm::learner::WritePolicyCheckpoint(o.average_out, gated);
+  std::cout << "swarm: " << o.average_out.string() << ": epistemic gate at zeta "
+            << gated.header.epistemic_gate->zeta_threshold << " (the " << o.gate_quantile
+            << " quantile of " << decisions << " decisions), handing over to " << o.gate_fallback
+            << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -290,6 +311,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (cmd.verb == orch::CliCommand::Verb::kAverage) return Average(cmd.options);
+    if (cmd.verb == orch::CliCommand::Verb::kCalibrateGate) return CalibrateGate(cmd.options);
     if (cmd.verb == orch::CliCommand::Verb::kReport) {
       std::cout << orch::FormatRunSummary(orch::ReadFinishedRunMetrics(cmd.options.run_dir));
       return 0;

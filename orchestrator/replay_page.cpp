@@ -37,6 +37,7 @@ struct EpisodeData {
   std::vector<std::string> kinds;  ///< per body: "0" robot, "1" obstacle
   std::vector<std::string> actions;
   std::vector<std::string> zeta;
+  std::vector<std::string> gate;  ///< the epistemic gate: 1 closed, 0 open, null not judged
   std::size_t rows{0};  ///< trajectory rows seen
 };
 
@@ -119,10 +120,12 @@ void ReadDecisions(const fs::path& path, int robots, std::map<int, EpisodeData>*
     const std::size_t cells = static_cast<std::size_t>(e.result.ticks) * robots;
     e.actions.assign(cells, "null");
     e.zeta.assign(cells, "null");
+    e.gate.assign(cells, "null");
   }
   ReadCsv(path, world_sim::kDecisionsHeader, [&](const std::vector<std::string>& c, int line) {
-    if (c.size() != 9) {
-      throw ReplayInputError(path.string() + ":" + std::to_string(line) + ": expected 9 fields");
+    if (c.size() != world_sim::kDecisionsFields) {
+      throw ReplayInputError(path.string() + ":" + std::to_string(line) + ": expected " +
+                                   std::to_string(world_sim::kDecisionsFields) + " fields");
     }
     const int episode = IntCell(c[0], path, line);
     if (episode > last_shown) return false;
@@ -138,6 +141,7 @@ void ReadDecisions(const fs::path& path, int robots, std::map<int, EpisodeData>*
     const std::size_t at = static_cast<std::size_t>(tick) * robots + id;
     e.actions[at] = std::to_string(IntCell(c[3], path, line));
     if (!c[4].empty()) e.zeta[at] = NumberText(c[4], path, line);
+    if (!c[9].empty()) e.gate[at] = c[9] == "1" ? "1" : "0";
     return true;
   });
 }
@@ -180,6 +184,8 @@ std::string EpisodeJson(const EpisodeData& e, bool with_decisions) {
     AppendArray(&out, e.actions);
     out += ",\"zeta\":";
     AppendArray(&out, e.zeta);
+    out += ",\"gate\":";
+    AppendArray(&out, e.gate);
   }
   out += '}';
   return out;

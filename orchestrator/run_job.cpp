@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 
@@ -130,6 +131,12 @@ RunJob PrepareEval(const RunOptions& o) {
   learner::AdoptTrainedFilters(ckpt.header, &job.config, checkpoint);
   AdoptTrainedNetwork(ckpt, &job.config);
   if (o.no_shield) job.config.learning.safety_shield.enabled = false;
+  if (!ckpt.header.epistemic_gate && !job.config.learning.epistemic_gate.enabled) {
+    std::cerr << "swarm eval: " << checkpoint.string()
+              << " has no calibrated epistemic gate (written before format 6, or never "
+                 "calibrated): evaluating without it (swarm calibrate-gate adds one)\n";
+  }
+  if (o.no_gate) job.config.learning.epistemic_gate.enabled = false;
   job.eval = true;
   job.checkpoint_file = fs::absolute(checkpoint);
   job.frozen_models = ckpt.models;

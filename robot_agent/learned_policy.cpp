@@ -35,6 +35,7 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       proximity_margin_m_(config.learning.proximity_margin_m),
       threat_gate_(config.learning.threat_gate, config.scenario.dt_s),
       safety_shield_(config.learning.safety_shield),
+      epistemic_gate_(config.learning.epistemic_gate),
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       local_updates_(!frozen && config.learning.local_posterior_updates),
@@ -139,9 +140,15 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     ++stats_.gate_closed;
   } else {
     const int chosen = actor_.Act(obs_, rng);
+    // Teammates at the commands they will send this tick (core/formation/safety_shield.hpp).
+    std::optional<cf::BodyForecast> forecast;
+    if (safety_shield_.enabled || epistemic_gate_.enabled) {
+      forecast = cf::ForecastBodies(input.scenario, input.layout, s, input.robot_id, actions_);
+    }
     const cf::ShieldChoice shielded =
         cf::ShieldAction(safety_shield_, s, input.robot_id, input.scenario.unicycle,
-                         input.consensus, actions_, actor_.LastDecision().value, chosen);
+                         input.consensus, actions_, actor_.LastDecision().value, chosen,
+                         forecast ? &*forecast : nullptr);
     if (shielded.vetoed) ++stats_.shield_vetoes;
     d.action_index = shielded.action;
     d.correction = actions_.Correction(d.action_index);
@@ -149,6 +156,10 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     // NaN (a model without posteriors) stays NaN.
     const double zeta2 = actor_.LastZeta2(d.action_index);
     d.zeta = std::isnan(zeta2) ? zeta2 : std::sqrt(std::max(0.0, zeta2));
+    if (epistemic_gate_.enabled && frozen_ && !std::isnan(d.zeta)) {
+      d.epistemic_gate = d.zeta > epistemic_gate_.zeta_threshold ? 1 : 0;
+      if (d.epistemic_gate == 1) HandOver(input, *forecast, rng, &d);
+    }
     const learning::DecisionRecord record = actor_.LastRecord();
     d.explored = record.explored ? 1 : 0;
     d.rho2 = record.rho2;
@@ -165,6 +176,22 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     pending_tick_ = s.tick;
   }
   return d;
+}
+
+void LearnedPolicy::HandOver(const PolicyInput& input, const cf::BodyForecast& forecast,
+                             core::math::Rng& rng, PolicyDecision* d) {
+  ++stats_.epistemic_handovers;
+  if (epistemic_gate_.fallback == core::config::EpistemicFallback::kOrca) {
+    d->correction = orca_.Decide(input, rng).correction;
+    d->action_index = -1;  // ORCA's command is not one of the action set's
+    return;
+  }
+  // The shield's most conservative action, with the shield's horizon and margin even where the
+  // shield itself is off (its defaults then).
+  d->action_index =
+      cf::ConservativeAction(safety_shield_, input.snapshot, input.robot_id,
+                             input.scenario.unicycle, input.consensus, actions_, &forecast);
+  d->correction = actions_.Correction(d->action_index);
 }
 
 void LearnedPolicy::EndEpisode(const PolicyInput& final_input) {

@@ -43,6 +43,13 @@
 /// the robot takes the best-valued action that is not. The transition records the action taken,
 /// so the learner learns the values of the shielded behaviour.
 ///
+/// Epistemic gate (learning.epistemic_gate, issue 20), frozen policies only: once the shield has
+/// chosen, if zeta of the action to take is above the gate's zeta_threshold the robot hands this
+/// tick over to the gate's fallback, the ORCA rule (orca_policy.hpp, its defaults) or the shield's
+/// most conservative action (core/formation/safety_shield.hpp ConservativeAction). The decision
+/// keeps that zeta and records the gate (PolicyDecision::epistemic_gate, decisions.csv). A model
+/// without posteriors (DQN, zeta NaN) is never gated.
+///
 /// A frozen policy (evaluation) acts greedily on the posterior means (C51 means for DQN) and
 /// neither records transitions nor updates its posteriors.
 
@@ -53,12 +60,14 @@
 #include "core/config/run_config.hpp"
 #include "core/formation/action_set.hpp"
 #include "core/formation/observation.hpp"
+#include "core/formation/safety_shield.hpp"
 #include "core/formation/threat_gate.hpp"
 #include "core/learning/n_step.hpp"
 #include "core/learning/q_actor.hpp"
 #include "core/learning/q_policy_snapshot.hpp"
 #include "core/learning/transition.hpp"
 #include "core/math/rng.hpp"
+#include "robot_agent/orca_policy.hpp"
 #include "robot_agent/policy_io.hpp"
 
 namespace swarm::robot_agent {
@@ -71,6 +80,7 @@ struct LearnedPolicyStats {
   std::uint64_t neutral_without_model{0};  ///< decisions before any model was installed
   std::uint64_t gate_closed{0};  ///< steps the threat gate left to the consensus command
   std::uint64_t shield_vetoes{0};  ///< decisions the safety shield replaced
+  std::uint64_t epistemic_handovers{0};  ///< decisions the epistemic gate handed over
 };
 
 class LearnedPolicy {
@@ -107,6 +117,9 @@ class LearnedPolicy {
   // Ends the n-step stream (episode end) and absorbs its last windows.
   void FlushNStep();
 
+  // The epistemic gate is closed: the fallback's correction replaces *d's (file comment).
+  void HandOver(const PolicyInput& input, const core::formation::BodyForecast& forecast,
+                core::math::Rng& rng, PolicyDecision* d);
   // Size of a correction in [0, 1] (training reward, file comment).
   double CorrectionSize(int action) const;
   // 1 - min clearance / margin, clamped to [0, 1]: 0 when every body is at least the margin away,
@@ -127,6 +140,8 @@ class LearnedPolicy {
   double proximity_margin_m_;
   core::formation::ThreatGate threat_gate_;
   core::config::SafetyShieldConfig safety_shield_;
+  core::config::EpistemicGateConfig epistemic_gate_;
+  OrcaPolicy orca_;
   double v_max_mps_;
   bool frozen_;
   bool local_updates_;

@@ -35,6 +35,8 @@ struct PolicyDecision {
   double rho2{std::numeric_limits<double>::quiet_NaN()};
   double noise_variance{std::numeric_limits<double>::quiet_NaN()};
   double ratio{std::numeric_limits<double>::quiet_NaN()};
+  /// The epistemic gate (learned_policy.hpp): 1 closed (handed over), 0 open, -1 not judged.
+  int epistemic_gate{-1};
 };
 
 }  // namespace swarm::robot_agent

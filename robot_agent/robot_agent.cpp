@@ -94,6 +94,7 @@ cf::Command RobotAgent::Act(const cf::WorldSnapshot& snapshot,
   command.rho2 = decision.rho2;
   command.noise_variance = decision.noise_variance;
   command.ratio = decision.ratio;
+  command.epistemic_gate = decision.epistemic_gate;
   command.missing_neighbours = static_cast<std::uint32_t>(missing_neighbours_ - missing_before);
   return command;
 }

@@ -6,11 +6,14 @@
 # stage 3 does the same with configs/experiments/formation_learn_stage3.yaml (safety shield on,
 # formation cost 0.1) to episode 6000, keeping the policy checkpoint at 5000, 5250, 5500, 5750 and
 # 6000 episodes; `swarm average` then writes their weight average, DIR/policy_average.ckpt.
+# Last, the epistemic gate (issue 20): the average is evaluated without a gate on 200 fresh
+# episodes (seed 4001) of stage 3's config, the training distribution, and `swarm calibrate-gate`
+# writes DIR/policy_gated.ckpt with the gate at the 99th percentile of their zeta (fallback ORCA).
 # Usage: tools/train_formation_policy.sh [--out DIR] [--transport inproc|dds]
 #   --out DIR        run folder (default runs/formation_policy; overwritten)
 #   --transport T    inproc (default, one process) or dds (world, 4 agents and the learner as
 #                    processes); both give the same bytes in sync mode
-# Prints the SHA-256 of DIR/policy_average.ckpt. Exit 2 on bad arguments.
+# Prints the SHA-256 of DIR/policy_average.ckpt and DIR/policy_gated.ckpt. Exit 2 on bad arguments.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/runs/formation_policy
@@ -19,7 +22,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --transport) transport=${2:?--transport needs inproc or dds}; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_formation_policy: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -40,4 +43,9 @@ for episodes in 5000 5250 5500 5750 6000; do
   parts+=("$out/averaged/policy_$episodes.ckpt")
 done
 "$swarm" average "$out" "${parts[@]}" --out "$out/policy_average.ckpt" --force
-sha256sum "$out/policy_average.ckpt"
+"$swarm" eval "$root/configs/experiments/formation_learn_stage3.yaml" \
+    --checkpoint "$out/policy_average.ckpt" --out "$out/gate_calibration" --force --no-gate \
+    --seed 4001 --episodes 200 --transport "$transport"
+"$swarm" calibrate-gate "$out/policy_average.ckpt" "$out/gate_calibration" \
+    --out "$out/policy_gated.ckpt" --quantile 0.99 --fallback orca --force
+sha256sum "$out/policy_average.ckpt" "$out/policy_gated.ckpt"

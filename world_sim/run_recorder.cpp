@@ -122,6 +122,7 @@ void AppendDecisionRow(std::string* out, int episode, const cf::Command& c) {
     out->push_back(',');
     if (!std::isnan(x)) AppendNumber(out, x);
   }
+  out->append(c.epistemic_gate < 0 ? "," : c.epistemic_gate > 0 ? ",1" : ",0");
 }
 
 std::string DecisionRow(int episode, const cf::Command& c) {

@@ -29,10 +29,13 @@ inline constexpr const char* kEpisodesHeader =
 /// that choice (core/formation/types.hpp Command::zeta; empty when NaN), then its exploration
 /// record: explored (1: the exploration rule left the greedy action, 0: it did not, empty: no
 /// learned decision), rho2, noise_variance and ratio (Command::explored and after; empty when
-/// NaN). Ticks with a missing (held) command have
+/// NaN), then the epistemic gate (Command::epistemic_gate: 1 closed, the robot handed over and
+/// action is -1 for ORCA; 0 open; empty: not judged). Ticks with a missing (held) command have
 /// no row.
 inline constexpr const char* kDecisionsHeader =
-    "episode,tick,robot_id,action,zeta,explored,rho2,noise_variance,ratio";
+    "episode,tick,robot_id,action,zeta,explored,rho2,noise_variance,ratio,gate";
+/// Fields of a decisions.csv row (the header's).
+inline constexpr std::size_t kDecisionsFields = 10;
 
 /// One trajectories.csv line (without newline) per body of a snapshot; kind is "robot" or
 /// "obstacle", numbers in the shortest form that reads back exactly (std::to_chars), so identical

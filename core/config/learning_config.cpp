@@ -25,6 +25,16 @@ std::string_view ModelSharingName(ModelSharing sharing) {
   return sharing == ModelSharing::kPerRobot ? "per_robot" : "shared";
 }
 
+std::optional<EpistemicFallback> EpistemicFallbackFromName(std::string_view name) {
+  if (name == "orca") return EpistemicFallback::kOrca;
+  if (name == "conservative") return EpistemicFallback::kConservative;
+  return std::nullopt;
+}
+
+std::string_view EpistemicFallbackName(EpistemicFallback fallback) {
+  return fallback == EpistemicFallback::kConservative ? "conservative" : "orca";
+}
+
 ConfigIssues Validate(const LearningConfig& c) {
   ConfigIssues issues = CheckFields(c, "learning.");
   if (!(c.v_min < c.v_max)) issues.push_back({"learning.v_max", "must be > v_min"});

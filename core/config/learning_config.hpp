@@ -58,6 +58,27 @@ struct SafetyShieldConfig {
   bool operator==(const SafetyShieldConfig&) const = default;
 };
 
+/// Whom the epistemic gate hands a robot over to.
+enum class EpistemicFallback {
+  kOrca,          ///< the ORCA rule (robot_agent/orca_policy.hpp)
+  kConservative,  ///< the safety shield's most conservative action (core/formation/safety_shield.hpp)
+};
+std::optional<EpistemicFallback> EpistemicFallbackFromName(std::string_view name);
+std::string_view EpistemicFallbackName(EpistemicFallback fallback);
+
+/// The epistemic safety gate of a frozen learned policy (issue 20; robot_agent/learned_policy.hpp):
+/// when zeta (the square root of the Eq. 7 epistemic variance) of the action the policy would
+/// take is above zeta_threshold, the robot hands that tick over to `fallback`. Off by default.
+/// The threshold is calibrated on the training distribution (`swarm calibrate-gate`) and stored
+/// in the policy checkpoint (learner/checkpoint.hpp), which `swarm eval` adopts. Evaluation only:
+/// a training run ignores it (it learns from its own actions).
+struct EpistemicGateConfig {
+  bool enabled{false};
+  double zeta_threshold{1.0};  ///< hand over when zeta > this, >= 0
+  EpistemicFallback fallback{EpistemicFallback::kOrca};
+  bool operator==(const EpistemicGateConfig&) const = default;
+};
+
 struct LearningConfig {
   LearningMode mode{LearningMode::kSync};
   ModelSharing sharing{ModelSharing::kShared};
@@ -96,6 +117,8 @@ struct LearningConfig {
   ThreatGateConfig threat_gate;
   // Which of the model's actions may be taken.
   SafetyShieldConfig safety_shield;
+  // When a frozen policy hands over to a safe controller.
+  EpistemicGateConfig epistemic_gate;
   // Exploration (the MDP defaults of core/learning/mdp_exploration_defaults.hpp).
   double ids_lambda{learning::kMdpIdsLambda};
   double ids_regret_exponent{learning::kMdpIdsRegretExponent};

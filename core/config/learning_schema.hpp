@@ -49,6 +49,24 @@ void VisitFields(S& g, V& v) {
                        "safety shield: clearance wanted beyond the sum of the radii"});
 }
 
+inline constexpr EpistemicFallback kEpistemicFallbacks[] = {EpistemicFallback::kOrca,
+                                                            EpistemicFallback::kConservative};
+inline constexpr EnumSpec<EpistemicFallback> kEpistemicFallbackSpec{
+    EpistemicFallbackFromName, EpistemicFallbackName, kEpistemicFallbacks};
+
+template <ConfigOf<EpistemicGateConfig> S, typename V>
+void VisitFields(S& g, V& v) {
+  v.Field(g.enabled, Plain("enabled",
+                           "evaluation: hand a robot over to the fallback while zeta of its action "
+                           "is above zeta_threshold"));
+  v.Field(g.zeta_threshold, {"zeta_threshold", "", Closed(0, 1e6),
+                             "epistemic gate: zeta above which the robot hands over (calibrated "
+                             "by swarm calibrate-gate)"});
+  v.Enum(g.fallback,
+         Plain("fallback", "epistemic gate: orca, or the shield's most conservative action"),
+         kEpistemicFallbackSpec);
+}
+
 template <ConfigOf<LearningConfig> S, typename V>
 void VisitFields(S& l, V& v) {
   v.Enum(l.mode,
@@ -118,6 +136,9 @@ void VisitFields(S& l, V& v) {
   v.Struct(l.safety_shield, Plain("safety_shield",
                                   "which of the model's actions may be taken "
                                   "(core/formation/safety_shield.hpp); off by default"));
+  v.Struct(l.epistemic_gate, Plain("epistemic_gate",
+                                   "when a frozen policy hands over to a safe controller "
+                                   "(robot_agent/learned_policy.hpp); off by default"));
   v.Field(l.ids_lambda, {"ids_lambda", "", Closed(0, 1e6), "IDS confidence width, Eq. 10"});
   v.Field(l.ids_regret_exponent, {"ids_regret_exponent", "", Closed(1e-3, 10),
                                   "IDS: p of the ratio Delta^p / I (Eq. 9-11)"});

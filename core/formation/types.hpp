@@ -86,6 +86,10 @@ struct Command {
   double rho2{std::numeric_limits<double>::quiet_NaN()};
   double noise_variance{std::numeric_limits<double>::quiet_NaN()};
   double ratio{std::numeric_limits<double>::quiet_NaN()};
+  /// The epistemic gate of the same decision (robot_agent/learned_policy.hpp): 1 closed (the
+  /// robot handed over to the gate's fallback), 0 open, -1 not judged (no gate, no learned
+  /// decision, or no posterior). Recorded in decisions.csv.
+  int epistemic_gate{-1};
 };
 
 /// What a robot publishes to its graph neighbours at tick k (topic swarm/agent_state): its p and

@@ -56,12 +56,12 @@ class Stranger {
       if (m.run_id != run_id_ || m.phase != swarm_wire_kPhaseTick) return;
       // Steer robot 1 at the tick in progress: full speed, hard turn.
       swarm_wire_Command c{1, run_id_, m.episode, m.tick, 0.5, 0.6, -1, 0, 0, 0,
-                           0.0, -1, 0.0, 0.0, 0.0, {}};
+                           0.0, -1, 0.0, 0.0, 0.0, {}, -1};
       command_.Write(c);
     });
     // A fake readiness announcement.
     swarm_wire_Command ready{2,   run_id_, 0,   -1,  0.0, 0.0, -1, 0, 0, 0,
-                             0.0, -1,      0.0, 0.0, 0.0, {}};
+                             0.0, -1,      0.0, 0.0, 0.0, {}, -1};
     command_.Write(ready);
     swarm_wire_RunControl stop{run_id_, swarm_wire_kControlStop, 0, swarm_wire_kModeLockstep};
     run_control_.Write(stop);

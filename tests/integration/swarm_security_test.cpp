@@ -154,7 +154,7 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
   for (int i = 0; i < kRobots; ++i) bodies[static_cast<std::size_t>(i)].id = i;
   const auto deadline = std::chrono::steady_clock::now() + duration;
   // The tick to steer: the newest one it could read (tick 0 of episode 0 if it reads nothing).
-  swarm_wire_Command turn{1, run_id, 0, 0, 0.5, 0.6, -1, 0, 0, 0, 0.0, -1, 0.0, 0.0, 0.0, {}};
+  swarm_wire_Command turn{1, run_id, 0, 0, 0.5, 0.6, -1, 0, 0, 0, 0.0, -1, 0.0, 0.0, 0.0, {}, -1};
   while (std::chrono::steady_clock::now() < deadline) {
     if (watch) {
       watch->TakeAll([&](const swarm_wire_WorldState& m) {

@@ -116,6 +116,33 @@ TEST(CheckpointFormats, TheShippedPolicyLoadsBitForBit) {
   fs::remove_all(dir);
 }
 
+// The epistemic gate is stored from format 6 on: it reads back as written; the shipped format-3
+// policy has none (its evaluation runs without a gate and says so); an evaluation adopts it.
+TEST(CheckpointFormats, TheEpistemicGateIsStoredFromFormat6AndOldFormatsHaveNone) {
+  const fs::path dir = FreshDir("ckpt_gate");
+  PolicyCheckpoint p = ReadPolicyCheckpoint(kShipped);
+  EXPECT_FALSE(p.header.epistemic_gate.has_value());
+  const core::config::EpistemicGateConfig gate{
+      .enabled = true,
+      .zeta_threshold = 0.0375,
+      .fallback = core::config::EpistemicFallback::kConservative};
+  p.header.epistemic_gate = gate;
+  const fs::path file = dir / "gated.ckpt";
+  WritePolicyCheckpoint(file, p);
+  EXPECT_EQ(FileFormat(file), 6);
+  const PolicyCheckpoint back = ReadPolicyCheckpoint(file);
+  ASSERT_TRUE(back.header.epistemic_gate.has_value());
+  EXPECT_EQ(*back.header.epistemic_gate, gate);
+  EXPECT_EQ(Body(back), Body(p));
+  core::config::RunConfig run;
+  AdoptTrainedFilters(back.header, &run, file);
+  EXPECT_EQ(run.learning.epistemic_gate, gate);
+  core::config::RunConfig other;
+  other.learning.epistemic_gate = {.enabled = true, .zeta_threshold = 0.5};
+  EXPECT_THROW(AdoptTrainedFilters(back.header, &other, file), CheckpointError);
+  fs::remove_all(dir);
+}
+
 // Fixtures written by the build before format 4 (tests/learner/data/README.md): format 1 (no
 // gate, no shield), format 2 (the gate), format 3 (gate and shield), both kinds.
 TEST(CheckpointFormats, OldFormatsLoadBitForBit) {
@@ -253,7 +280,8 @@ TEST(CheckpointCompatibility, AResumeWithAnEditedTrainingSettingIsRefusedNamingI
   fs::remove_all(dir);
 }
 
-// A format-4 training checkpoint (format 5 without the agents' updates after the progress) still
+// A format-4 training checkpoint (format 6 without the header extensions and the agents' updates
+// after the progress) still
 // reads and resumes; its agents start from the published models, as they did before format 5.
 TEST(CheckpointFormats, AFormat4TrainingCheckpointResumesWithoutTheAgentsUpdates) {
   const core::config::RunConfig c = SmallRun();
@@ -266,6 +294,13 @@ TEST(CheckpointFormats, AFormat4TrainingCheckpointResumesWithoutTheAgentsUpdates
   std::string payload = bytes.substr(28);
   ASSERT_TRUE(payload.ends_with(Actors(t5)));
   payload.resize(payload.size() - Actors(t5).size());
+  // Format 6's header extensions (after format 4's header) go too.
+  ByteWriter head;
+  VisitFields(t5.header, head);
+  ByteWriter extensions;
+  VisitHeaderExtensions(t5.header, extensions);
+  ASSERT_EQ(payload.substr(head.Bytes().size(), extensions.Bytes().size()), extensions.Bytes());
+  payload.erase(head.Bytes().size(), extensions.Bytes().size());
   std::string old = bytes.substr(0, 8);
   const std::uint32_t format = 4;
   const std::uint32_t kind = 2;

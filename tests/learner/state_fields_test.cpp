@@ -46,6 +46,10 @@ class FieldCounter {
   void Optional(const std::optional<S>&, const F&) {
     ++count;
   }
+  template <typename E, typename Spec>
+  void Enum(const E&, const core::config::FieldInfo&, const Spec&) {
+    ++count;
+  }
   int count{0};
 };
 
@@ -186,9 +190,18 @@ TEST(StateFields, EveryMemberIsDeclared) {
     EXPECT_EQ(DeclaredFields<TrainingSettings>(), 10);
   }
   {
-    [[maybe_unused]] const auto& [a, b, c, d, e, f, g, h, i, j, k, l, m, n, o] =
+    // 15 in VisitFields (formats 4 and on), 1 in VisitHeaderExtensions (format 6 and on).
+    [[maybe_unused]] const auto& [a, b, c, d, e, f, g, h, i, j, k, l, m, n, o, p] =
         CheckpointHeader{};
     EXPECT_EQ(DeclaredFields<CheckpointHeader>(), 15);
+    FieldCounter extensions;
+    const CheckpointHeader header{};
+    VisitHeaderExtensions(header, extensions);
+    EXPECT_EQ(extensions.count, 1);
+  }
+  {
+    [[maybe_unused]] const auto& [a, b, c] = core::config::EpistemicGateConfig{};
+    EXPECT_EQ(DeclaredFields<core::config::EpistemicGateConfig>(), 3);
   }
   // The gate and the shield are visited through their config schema, which lists them whole.
   {
@@ -247,12 +260,13 @@ TEST(StateFields, AReaderNamesTheFieldWhereTheBytesEnd) {
 // (filled as above). A change to a declaration or to the encoding changes them; then bump
 // kCheckpointFormat (learner/checkpoint.hpp), keep a reader for the old layout
 // (checkpoint_legacy.hpp, or a format test in the reader) and update these figures, so that no
-// file changes without a new format. Format 5 is format 4 and the agents' updates.
-TEST(StateFields, TheFormat5LayoutIsPinned) {
+// file changes without a new format. Format 5 is format 4 and the agents' updates; format 6 is
+// format 5 and the header extensions (the epistemic gate, pinned at the end).
+TEST(StateFields, TheFormat6LayoutIsPinned) {
   auto crc = [](const std::string& bytes) {
     return Crc32(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size());
   };
-  EXPECT_EQ(kCheckpointFormat, 5u);
+  EXPECT_EQ(kCheckpointFormat, 6u);
   const std::string actors = EncodeFields(Filled<ActorUpdates>());
   EXPECT_EQ(actors.size(), 138u);
   EXPECT_EQ(crc(actors), 942689080u);
@@ -268,6 +282,15 @@ TEST(StateFields, TheFormat5LayoutIsPinned) {
   EXPECT_EQ(crc(state), 3215098639u);
   EXPECT_EQ(progress.size(), 120u);
   EXPECT_EQ(crc(progress), 507148066u);
+  // present flag 1, enabled 1, threshold 8, the fallback's name as a string 8 + 12.
+  CheckpointHeader gated;
+  gated.epistemic_gate = core::config::EpistemicGateConfig{
+      .enabled = true, .zeta_threshold = 0.25,
+      .fallback = core::config::EpistemicFallback::kConservative};
+  ByteWriter extensions;
+  VisitHeaderExtensions(gated, extensions);
+  EXPECT_EQ(extensions.Bytes().size(), 30u);
+  EXPECT_EQ(crc(extensions.Bytes()), 3622563275u);
 }
 
 // Changes the `target`-th leaf of a header (in declaration order) and records its Match.

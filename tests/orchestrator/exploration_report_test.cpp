@@ -52,12 +52,12 @@ TEST_F(ExplorationReportTest, SummarisesLearnedDecisionsPerIntervalOfEpisodes) {
   // Episodes 0-1 form the first interval of 2, episode 2 the second. The row of episode 0 with
   // an empty `explored` is no learned decision (no model yet) and is left out.
   WriteDecisions(
-      "0,0,0,3,,,,,\n"
-      "0,1,0,3,1,1,0.25,0.5,2\n"
-      "0,1,1,4,2,0,0.5,0.5,3\n"
-      "1,0,0,3,3,0,0.75,0.5,4\n"
-      "1,0,1,3,4,1,1,0.5,5\n"
-      "2,0,0,1,0.5,0,,,\n");
+      "0,0,0,3,,,,,,\n"
+      "0,1,0,3,1,1,0.25,0.5,2,\n"
+      "0,1,1,4,2,0,0.5,0.5,3,\n"
+      "1,0,0,3,3,0,0.75,0.5,4,\n"
+      "1,0,1,3,4,1,1,0.5,5,\n"
+      "2,0,0,1,0.5,0,,,,\n");
   ASSERT_TRUE(WriteExplorationReport("/nonexistent", dir_, 2));
   const std::vector<std::vector<std::string>> rows = Rows();
   ASSERT_EQ(rows.size(), 2u);
@@ -93,7 +93,7 @@ TEST_F(ExplorationReportTest, NothingWithoutDecisionsAndAMalformedFileIsRefused)
 }
 
 TEST_F(ExplorationReportTest, AnUnwritableReportNamesTheFileAndTheReason) {
-  WriteDecisions("0,0,0,3,0.5,1,0.25,0.5,2\n");
+  WriteDecisions("0,0,0,3,0.5,1,0.25,0.5,2,\n");
   fs::create_directories(dir_ / "exploration.csv");  // a folder where the file goes
   try {
     WriteExplorationReport("/nonexistent", dir_, 50);

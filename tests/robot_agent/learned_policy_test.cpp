@@ -219,19 +219,31 @@ TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
   // that moves the robot passes within reach of it (the largest turn, 0.2 pi, leaves it
   // 1 m x sin(0.63) = 0.59 m off the path) and only stopping is safe. Behind: it comes from 1 m
   // behind at 0.45 m/s, so stopping or driving slower is caught and only full speed is safe.
-  // No action is safe in both, so the model's choices cannot all be. Frozen policies, one model:
-  // the shielded one must take the unshielded one's choice whenever that is safe, and a safe
-  // action otherwise.
+  // No action is safe in both, so the model's choices cannot all be. Robot 1 is a formation of
+  // its own, 5 m to the side, driving +x to its own goal (the shield predicts it at its
+  // consensus command, core/formation/safety_shield.hpp). Frozen policies, one model: the
+  // shielded one must take the unshielded one's choice whenever that is safe, and a safe action
+  // otherwise.
   core::config::RunConfig off = TwoRobots();
+  core::config::FormationConfig side = off.scenario.formations[0];
+  side.start_m = {-1.0, 5.0};
+  side.goal_m = {50.0, 5.0};
+  side.robots = {side.robots[1]};
+  side.robots[0].offset_m.setZero();
+  off.scenario.formations[0].robots = {off.scenario.formations[0].robots[0]};
+  off.scenario.formations.push_back(side);
   core::config::RunConfig on = off;
   on.learning.safety_shield = {true, 1e6, 0.7};
   auto scene = [](int tick) {
     cf::WorldSnapshot s = Snap(0, tick, -0.01, false, false);
     const bool ahead = tick % 2 == 1;
+    s.bodies[1].p_m.y() = 5.0;
     s.bodies[2].p_m = s.bodies[0].p_m + Eigen::Vector2d(ahead ? 1.0 : -1.0, 0.0);
     s.bodies[2].v_mps = Eigen::Vector2d(ahead ? 0.0 : 0.45, 0.0);
     return s;
   };
+  const cf::ScenarioLayout layout = cf::BuildLayout(on.scenario);
+  const cf::ActionSet actions(on.scenario.actions);
   RobotAgent plain(off.scenario, 0, MakePolicy(off.run.policy, off, true), 1);
   RobotAgent shielded(on.scenario, 0, MakePolicy(on.run.policy, on, true), 1);
   plain.Learned()->Install(Model(off));
@@ -241,9 +253,10 @@ TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
     const cf::WorldSnapshot s = scene(tick);
     const cf::Command a = plain.Act(s, {});
     const cf::Command b = shielded.Act(s, {});
+    const cf::BodyForecast forecast = cf::ForecastBodies(on.scenario, layout, s, 0, actions);
     auto collision_time = [&](const cf::Command& c) {
-      return cf::PredictedCollisionTime(s, s.bodies[0], {c.speed_mps, c.heading_change_rad},
-                                        0.7);
+      return cf::PredictedCollisionTime(s, s.bodies[0], {c.speed_mps, c.heading_change_rad}, 0.7,
+                                        forecast);
     };
     EXPECT_TRUE(std::isinf(collision_time(b))) << "tick " << tick;
     if (std::isinf(collision_time(a))) {
@@ -255,6 +268,59 @@ TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
   EXPECT_GT(unsafe_choices, 0u);
   EXPECT_EQ(shielded.Learned()->Stats().shield_vetoes, unsafe_choices);
   EXPECT_EQ(plain.Learned()->Stats().shield_vetoes, 0u);
+}
+
+// The epistemic gate: a frozen policy whose zeta is above the threshold hands the tick over to
+// its fallback (ORCA: action -1 and ORCA's correction; conservative: the shield's most
+// conservative action) and says so; below it the policy's own action stands; a training policy
+// ignores the gate.
+TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
+  core::config::RunConfig c = TwoRobots();
+  const cf::WorldSnapshot snap = Snap(0, 1, -0.01, false, false);
+  auto act = [&](const core::config::RunConfig& config, bool frozen) {
+    RobotAgent agent(config.scenario, 0, MakePolicy(config.run.policy, config, frozen), 1);
+    agent.Learned()->Install(Model(config));
+    return std::make_pair(agent.Act(snap, {}), agent.Learned()->Stats().epistemic_handovers);
+  };
+  const auto [ungated, none] = act(c, true);
+  EXPECT_EQ(ungated.epistemic_gate, -1);
+  ASSERT_FALSE(std::isnan(ungated.zeta));
+  ASSERT_GT(ungated.zeta, 0.0);
+
+  c.learning.epistemic_gate.enabled = true;
+  c.learning.epistemic_gate.zeta_threshold = 1e6;  // above any zeta: open
+  const auto [open, open_handovers] = act(c, true);
+  EXPECT_EQ(open.epistemic_gate, 0);
+  EXPECT_EQ(open.action_index, ungated.action_index);
+  EXPECT_EQ(open_handovers, 0u);
+
+  c.learning.epistemic_gate.zeta_threshold = 0.0;  // below any zeta: closed
+  const auto [orca, orca_handovers] = act(c, true);
+  EXPECT_EQ(orca.epistemic_gate, 1);
+  EXPECT_EQ(orca.action_index, -1);
+  EXPECT_EQ(orca.zeta, ungated.zeta);  // the zeta that closed the gate
+  EXPECT_EQ(orca_handovers, 1u);
+  RobotAgent orca_agent(c.scenario, 0, MakePolicy(core::config::PolicyKind::kOrca, c), 1);
+  const cf::Command reference = orca_agent.Act(snap, {});
+  EXPECT_EQ(orca.speed_mps, reference.speed_mps);
+  EXPECT_EQ(orca.heading_change_rad, reference.heading_change_rad);
+
+  c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kConservative;
+  const auto [conservative, conservative_handovers] = act(c, true);
+  EXPECT_EQ(conservative.epistemic_gate, 1);
+  EXPECT_EQ(conservative_handovers, 1u);
+  const cf::ScenarioLayout layout = cf::BuildLayout(c.scenario);
+  const cf::ActionSet actions(c.scenario.actions);
+  const cf::BodyForecast forecast = cf::ForecastBodies(c.scenario, layout, snap, 0, actions);
+  RobotAgent probe(c.scenario, 0, MakePolicy(core::config::PolicyKind::kConsensus, c), 1);
+  const cf::Command u = probe.Act(snap, {});  // the consensus command itself
+  EXPECT_EQ(conservative.action_index,
+            cf::ConservativeAction(c.learning.safety_shield, snap, 0, c.scenario.unicycle,
+                                   {u.speed_mps, u.heading_change_rad}, actions, &forecast));
+
+  const auto [training, training_handovers] = act(c, false);
+  EXPECT_EQ(training.epistemic_gate, -1);
+  EXPECT_EQ(training_handovers, 0u);
 }
 
 TEST(LearnedPolicyTest, ThreatGateNeedsTheZeroCorrection) {

@@ -209,7 +209,7 @@ TEST(RunRecorderTest, RecordsDecisionsWithTheirEpisode) {
   }
   const std::string text = Slurp(dir / "decisions.csv");
   EXPECT_EQ(
-      text.rfind(std::string(kDecisionsHeader) + "\n0,0,0,3,0.25,1,0.5,,2\n0,0,1,4,,,,,\n", 0),
+      text.rfind(std::string(kDecisionsHeader) + "\n0,0,0,3,0.25,1,0.5,,2,\n0,0,1,4,,,,,,\n", 0),
       0u);
   TruncateResults(dir, 1);
   const std::string cut = Slurp(dir / "decisions.csv");

@@ -98,5 +98,91 @@ TEST(SafetyShieldTest, RejectsMismatchedValuesChoicesAndRobots) {
                std::invalid_argument);
 }
 
+// Two teammates 0.32 m apart (centres; 0.07 m beyond the shield's reach of 0.25 m), both driving
+// +x at 0.5 m/s in one formation whose slots match their places, the goal far ahead.
+struct Teammates {
+  config::ScenarioConfig scenario;
+  ScenarioLayout layout;
+  WorldSnapshot snapshot;
+};
+
+Teammates TwoAbreast(double y1, double goal_x = 20.0) {
+  Teammates t;
+  config::ScenarioConfig& s = t.scenario;
+  s.unicycle = Limits();
+  config::FormationConfig f;
+  f.start_m = {0.0, 0.16};
+  f.goal_m = {goal_x, 0.16};
+  f.robots = {{{0.0, -0.16}, 0.1}, {{0.0, 0.16}, 0.1}};
+  s.formations.push_back(f);
+  t.layout = BuildLayout(s);
+  t.snapshot.bodies = {{0, BodyKind::kRobot, {0.0, 0.0}, {0.5, 0.0}, 0.0, 0.1},
+                       {1, BodyKind::kRobot, {0.0, y1}, {0.5, 0.0}, 0.0, 0.1}};
+  t.snapshot.robots = {{0}, {1}};
+  return t;
+}
+
+// The remaining collisions: two teammates turning into each other in the same tick.
+// Robot 0's left turn alone (robot 1 kept at its velocity) reaches robot 1 only after 0.29 s,
+// beyond this shield's 0.25 s; with robot 1 turning right in the same tick they meet within the
+// tick (0.15 s). The forecast holds that command among robot 1's possible ones: vetoed.
+TEST(SafetyShieldTest, CatchesTwoTeammatesTurningIntoEachOtherInOneTick) {
+  const Teammates t = TwoAbreast(0.32);
+  const ActionSet actions = Actions();
+  const BodyForecast forecast = ForecastBodies(t.scenario, t.layout, t.snapshot, 0, actions);
+  const control::UnicycleCommand left{0.5, 0.5};
+  EXPECT_GT(PredictedCollisionTime(t.snapshot, t.snapshot.bodies[0], left, 0.05), 0.25);
+  EXPECT_LT(PredictedCollisionTime(t.snapshot, t.snapshot.bodies[0], left, 0.05, forecast),
+            t.scenario.dt_s);
+  Eigen::VectorXd values(6);
+  values << -0.9, -0.8, -0.7, -0.2, -0.1, 0.0;  // the model wants the left turn (5)
+  const ShieldChoice old_rule =
+      ShieldAction(Shield(0.25), t.snapshot, 0, Limits(), Straight(), actions, values, 5);
+  EXPECT_FALSE(old_rule.vetoed);  // current velocities: missed
+  const ShieldChoice with_intent = ShieldAction(Shield(0.25), t.snapshot, 0, Limits(), Straight(),
+                                                actions, values, 5, &forecast);
+  EXPECT_TRUE(with_intent.vetoed);
+  // Straight on, the next best (4), is safe: robot 1's sharpest turn alone needs 0.29 s to reach
+  // it, beyond the tick.
+  EXPECT_EQ(with_intent.action, 4);
+}
+
+// A teammate out of its slot: robot 1 is 0.6 m from robot 0, its slot 0.32 m, and the goal is
+// 1 m ahead (so the goal term does not drown the formation term of Eq. 13): its consensus command
+// turns it towards robot 0 while its velocity is still parallel. Predicted at that command (the
+// one it will send), robot 0 driving straight meets it within 3 s; at its velocity, never.
+TEST(SafetyShieldTest, PredictsATeammateWithTheCommandItWillSend) {
+  const Teammates t = TwoAbreast(0.6, 1.0);
+  const ActionSet actions = Actions();
+  const BodyForecast forecast = ForecastBodies(t.scenario, t.layout, t.snapshot, 0, actions);
+  EXPECT_LT(forecast.v_mps[1].y(), -0.1);  // heading down, towards robot 0
+  EXPECT_EQ(forecast.v_mps[0], t.snapshot.bodies[0].v_mps);  // itself: untouched
+  const control::UnicycleCommand straight{0.5, 0.0};
+  EXPECT_TRUE(std::isinf(PredictedCollisionTime(t.snapshot, t.snapshot.bodies[0], straight, 0.05)));
+  EXPECT_LT(PredictedCollisionTime(t.snapshot, t.snapshot.bodies[0], straight, 0.05, forecast),
+            3.0);
+}
+
+// The epistemic gate's fallback: with nothing near, every action is safe and the slowest,
+// straightest one (stop, no turn: index 1) is the most conservative; with an obstacle closing
+// from behind faster than the robot, stopping meets it first, so a moving action is taken, and
+// its predicted collision is the latest of all.
+TEST(SafetyShieldTest, ConservativeActionIsTheLatestCollisionThenTheSlowest) {
+  const ActionSet actions = Actions();
+  const WorldSnapshot far = Scene({5.0, 5.0}, {0.0, 0.0});
+  EXPECT_EQ(ConservativeAction(Shield(1.0), far, 0, Limits(), Straight(), actions), 1);
+  const WorldSnapshot rear = Scene({-0.75, 0.0}, {1.0, 0.0});
+  const int a = ConservativeAction(Shield(3.0), rear, 0, Limits(), Straight(), actions);
+  const control::UnicycleCommand u =
+      control::CombineCommands(Limits(), Straight(), actions.Correction(a));
+  EXPECT_GT(u.v_mps, 0.0);
+  const double t = PredictedCollisionTime(rear, rear.bodies[0], u, 0.05);
+  for (int b = 0; b < actions.Size(); ++b) {
+    const control::UnicycleCommand ub =
+        control::CombineCommands(Limits(), Straight(), actions.Correction(b));
+    EXPECT_GE(std::min(t, 3.0), std::min(PredictedCollisionTime(rear, rear.bodies[0], ub, 0.05), 3.0));
+  }
+}
+
 }  // namespace
 }  // namespace swarm::core::formation

@@ -277,15 +277,16 @@ void ExpectUnknownKeysRefused(const YAML::Node& root, YAML::Node node, const std
 TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   // One entry in every list of mappings, so that every mapping of the schema is present.
   const YAML::Node root = YAML::Load(DumpRunConfig(ReadRunConfig(
-      "scenario: {formations: [{robots: [{}]}], obstacle_mix: [{}], static_boxes: [{}]}\n"
+      "scenario: {formations: [{robots: [{}]}], obstacle_mix: [{}], static_boxes: [{}],\n"
+      "           generator: {patterns: [{}], shapes: [{}]}}\n"
       "hosts: {machines: [{name: h1, address: 10.0.0.1}]}\n",
       "x.yaml")));
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
   // The root, scenario and its 6 sub-mappings, a formation, a robot, obstacles, a mix entry, a
-  // box, run, learning and its threat_gate and safety_shield, runtime, security, deployment, hosts
-  // and a host.
-  EXPECT_EQ(mappings, 22);
+  // box, the generator with a pattern and a shape entry, run, learning and its threat_gate,
+  // safety_shield and epistemic_gate, runtime, security, deployment, hosts and a host.
+  EXPECT_EQ(mappings, 26);
 }
 
 TEST(ConfigSchemaTest, AMisspeltKeyGetsTheNearestKnownOne) {
