@@ -170,6 +170,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   eval->add_flag("--no-shield", o.no_shield,
                  "evaluate without the safety shield the checkpoint was trained with (to measure "
                  "what the shield does)");
+  eval->add_flag("--no-gate", o.no_gate,
+                 "evaluate without the epistemic gate calibrated into the checkpoint (to measure "
+                 "what the gate does)");
   eval->add_option("--seed", o.seed,
                    "master seed (default: the config's run.seed, or the next one up when the "
                    "checkpoint was trained with it; the run says which)")
@@ -221,6 +224,25 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
   CLI::App* topics = nullptr;
   CLI::App* echo = nullptr;
   AddObserverCommands(&app, &o, &topics, &echo);
+  CLI::App* calibrate = app.add_subcommand(
+      "calibrate-gate",
+      "write CKPT with its epistemic gate at the zeta quantile of evaluations on its training "
+      "distribution");
+  calibrate->add_option("checkpoint", o.checkpoint, "the policy checkpoint to calibrate")
+      ->required();
+  calibrate
+      ->add_option("runs", o.parts,
+                   "swarm eval folders of CKPT without a gate (--no-gate) on training scenes")
+      ->required();
+  calibrate->add_option("--out", o.average_out, "the gated policy checkpoint to write")
+      ->required();
+  calibrate->add_option("--quantile", o.gate_quantile, "zeta quantile of the threshold")
+      ->check(CLI::Range(0.0, 1.0));
+  calibrate
+      ->add_option("--fallback", o.gate_fallback,
+                   "whom a robot hands over to: orca, or the shield's most conservative action")
+      ->check(CLI::IsMember({"orca", "conservative"}));
+  calibrate->add_flag("--force", o.force, "replace --out if it exists");
 
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));
   if (const std::optional<int> code = cli::Parse(&app, "swarm", argc, argv)) return *code;
@@ -237,6 +259,7 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
              : average->parsed()   ? CliCommand::Verb::kAverage
              : topics->parsed()    ? CliCommand::Verb::kTopics
              : echo->parsed()      ? CliCommand::Verb::kEcho
+             : calibrate->parsed() ? CliCommand::Verb::kCalibrateGate
                                    : CliCommand::Verb::kRun;
   return cmd;
 }

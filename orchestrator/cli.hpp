@@ -14,6 +14,8 @@
 ///   swarm replay RUN_DIR [--episodes N]   (rewrites RUN_DIR/replay.html, orchestrator/replay_page.hpp)
 ///   swarm average RUN_DIR CKPT... --out FILE [--force]   (weight average of a run's policy
 ///             checkpoints, learner/checkpoint_average.hpp)
+///   swarm calibrate-gate CKPT EVAL_DIR... --out FILE [--quantile Q] [--fallback F] [--force]
+///             (the epistemic gate's threshold, orchestrator/gate_calibration.hpp)
 ///   swarm --version
 ///
 /// `swarm` alone or with an unknown command lists the commands; an unknown command or option is
@@ -56,22 +58,34 @@ struct RunOptions {
   std::filesystem::path resume;       ///< run: continue this run folder from its checkpoint
   std::filesystem::path checkpoint;   ///< eval: the frozen policy
   bool no_shield{false};              ///< eval: turn the checkpoint's safety shield off
+  bool no_gate{false};                ///< eval: turn the checkpoint's epistemic gate off
   bool explain{false};                ///< validate: print the resolved config, defaults marked
   std::filesystem::path run_dir;      ///< average: the run
   std::vector<std::filesystem::path> report_dirs;  ///< report: the finished run folders
   std::optional<std::string> report_format;        ///< report: --format (text, md, csv, json)
   std::vector<std::filesystem::path> parts;  ///< average: the policy checkpoints to average
-  std::filesystem::path average_out;         ///< average: --out, the checkpoint to write
+  std::filesystem::path average_out;         ///< average, calibrate-gate: --out, the checkpoint to write
   bool watch{false};  ///< run/eval: serve the live view (orchestrator/live_view.hpp)
   int port{kDefaultWatchPort};  ///< run/eval: its port on 127.0.0.1 (0: a free one)
   std::string topic;                ///< echo: the topic
   std::optional<int> count;         ///< echo: stop after this many samples
   std::optional<int> robot;         ///< echo: only this robot's samples
+  double gate_quantile{0.99};                ///< calibrate-gate: --quantile
+  std::string gate_fallback{"orca"};         ///< calibrate-gate: --fallback
 };
 
 struct CliCommand {
   enum class Verb {
-    kRun, kValidate, kEval, kConfigReference, kReport, kReplay, kAverage, kTopics, kEcho
+    kRun,
+    kValidate,
+    kEval,
+    kConfigReference,
+    kReport,
+    kReplay,
+    kAverage,
+    kTopics,
+    kEcho,
+    kCalibrateGate
   };
   Verb verb{Verb::kRun};
   RunOptions options;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -131,6 +132,12 @@ RunJob PrepareEval(const RunOptions& o) {
   ApplyOverrides(overrides, &job.config);
   learner::AdoptEvalCheckpoint(ckpt, checkpoint, &job.config);
   if (o.no_shield) job.config.learning.safety_shield.enabled = false;
+  if (!ckpt.header.epistemic_gate && !job.config.learning.epistemic_gate.enabled) {
+    std::cerr << "swarm eval: " << checkpoint.string()
+              << " has no calibrated epistemic gate (written before format 6, or never "
+                 "calibrated): evaluating without it (swarm calibrate-gate adds one)\n";
+  }
+  if (o.no_gate) job.config.learning.epistemic_gate.enabled = false;
   job.eval = true;
   job.checkpoint_file = fs::absolute(checkpoint);
   job.frozen_models = ckpt.models;
