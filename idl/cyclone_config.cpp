@@ -7,6 +7,8 @@ namespace swarm::wire {
 
 namespace {
 
+bool IsLoopback(const std::string& address) { return address.rfind("127.", 0) == 0; }
+
 std::string FileUri(const std::filesystem::path& p) { return "file:" + p.string(); }
 
 std::string PluginLibrary(const std::string& file, const char* init, const char* finalize) {
@@ -63,7 +65,17 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
 
   std::string xml = "<CycloneDDS><Domain id=\"any\">";
   xml += "<General><Interfaces><NetworkInterface address=\"" + params.interface_address +
-         "\"/></Interfaces><AllowMulticast>false</AllowMulticast></General>";
+         "\"/></Interfaces><AllowMulticast>false</AllowMulticast>";
+  if (IsLoopback(params.interface_address)) {
+    // Loopback carries 64 KiB datagrams: a world_state of 1024 robots (about 80 kB) went out
+    // in 60 fragments of the default 1344 B to every reader, a burst of commands one message
+    // per 14.7 kB; now 2 fragments and 4 times fewer messages (docs/benchmarks.md, "The
+    // transport"). Between hosts the defaults stay below a 1500-byte MTU.
+    xml += "<MaxMessageSize>" + std::to_string(kLoopbackMessageBytes) +
+           "B</MaxMessageSize><FragmentSize>" + std::to_string(kLoopbackFragmentBytes) +
+           "B</FragmentSize>";
+  }
+  xml += "</General>";
   xml += "<Discovery><ParticipantIndex>auto</ParticipantIndex>";
   xml += "<MaxAutoParticipantIndex>" + std::to_string(max_index) + "</MaxAutoParticipantIndex>";
   xml += "<Peers>";
@@ -75,6 +87,19 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   }
   xml += "</Discovery>";
   xml += "<Internal>";
+  // Every process takes bursts now: a world_state of 1024 robots is two 62 kB datagrams per
+  // reader, and the world gets every agent process's commands as one message each at once.
+  // With Linux's default 208 KiB buffer, 1024 robots overflowed it (15k UDP RcvbufErrors in a
+  // few runs) and each loss waited for a heartbeat and a NACK (10-20 ms a tick).
+  xml += "<SocketReceiveBufferSize max=\"4MiB\"/>";
+  // A writer stops sending while its unacknowledged samples pass the high-water mark, which
+  // starts at 30 kB: a world_state of 256 robots (25 kB, two kept) then waited for the readers'
+  // acks, which come only after the next heartbeat (5-10 ms): 4.7 ms a tick at 256 robots and
+  // 22 ms at 1024, with the processes mostly idle. The histories bound what a writer keeps
+  // (keep-last 2 per instance), so the mark only has to be above that.
+  xml += "<Watermarks><WhcHigh>" + std::to_string(kWriterHighWaterBytes) +
+         "B</WhcHigh><WhcHighInit>" + std::to_string(kWriterHighWaterBytes) +
+         "B</WhcHighInit></Watermarks>";
   if (!large) {
     // A lost packet is repaired after the writer's next heartbeat and the reader's NACK delay
     // (100 ms each by default): 1 % loss cut a lockstep run from 2877 to 27 ticks/s and
@@ -90,7 +115,6 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
     xml +=
         "<HeartbeatInterval>2s</HeartbeatInterval>"
         "<DeliveryQueueMaxSamples>4096</DeliveryQueueMaxSamples>"
-        "<SocketReceiveBufferSize max=\"4MiB\"/>"
         "<MultipleReceiveThreads>false</MultipleReceiveThreads>";
   }
   if (params.loss_per_mille > 0) {
@@ -103,6 +127,14 @@ std::string MakeCycloneConfig(const CycloneConfigParams& params) {
   if (params.security) xml += SecurityXml(*params.security);
   xml += "</Domain></CycloneDDS>";
   return xml;
+}
+
+std::string WithBatchedWrites(const std::string& base) {
+  // Cyclone merges the comma-separated parts of a configuration in order.
+  const std::string batch =
+      "<CycloneDDS><Domain id=\"any\"><Internal><WriteBatch>true</WriteBatch></Internal>"
+      "</Domain></CycloneDDS>";
+  return base.empty() ? batch : base + "," + batch;
 }
 
 }  // namespace swarm::wire

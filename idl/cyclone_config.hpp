@@ -4,7 +4,9 @@
 /// host address instead of loopback, and every host's address as a peer), automatic participant index with
 /// MaxAutoParticipantIndex sized to the run, and for large runs the discovery / heartbeat /
 /// buffer settings DDS.md measured (SPDP 5 s, lease 30 s, heartbeat 2 s, delivery queue 4096,
-/// 4 MiB receive buffer, one receive thread).
+/// one receive thread). Every run asks for a 4 MiB socket receive buffer and lets a writer keep
+/// 4 MiB unacknowledged (kWriterHighWaterBytes), and on loopback uses 64 KiB messages
+/// (kLoopbackMessageBytes).
 
 #include <filesystem>
 #include <optional>
@@ -22,6 +24,16 @@ inline constexpr int kMaxParticipantsPerDomain = 119;
 /// Runs with more participants than this get the large-swarm tuning. Below it the plain
 /// loopback rules discover faster (DDS.md: 0.3-0.4 s instead of 1.2 s at 20 participants).
 inline constexpr int kLargeRunParticipants = 20;
+
+/// On loopback (interface 127.x): the UDP payload Cyclone may build (General/MaxMessageSize,
+/// below the 65507-byte UDP limit) and the fragment a large sample is cut into
+/// (General/FragmentSize, leaving room for the RTPS headers). Bytes.
+inline constexpr int kLoopbackMessageBytes = 65000;
+inline constexpr int kLoopbackFragmentBytes = 62000;
+
+/// The unacknowledged bytes at which a writer stops sending (Internal/Watermarks/WhcHigh and
+/// WhcHighInit, 500 kB and 30 kB by default), every run.
+inline constexpr int kWriterHighWaterBytes = 4 << 20;
 
 /// The folder of Cyclone's builtin security plugins (libdds_security_{auth,ac,crypto}.so; in
 /// Debian, the libddsc0debian private folder), found when the project was configured; "" if
@@ -45,6 +57,13 @@ struct CycloneConfigParams {
   /// DDS Security for this process (authentication, access control, encryption); none = off.
   std::optional<SecurityFiles> security{};
 };
+
+/// `base` (a CYCLONEDDS_URI value: XML or file URIs, may be empty) with Internal/WriteBatch on:
+/// a write then waits in its writer's message until Writer::Flush (idl/entities.hpp) or the
+/// message is full, so a burst of samples of one writer leaves as one UDP message instead of one
+/// each. For a process whose loop flushes every writer before it blocks
+/// (robot_agent/agent_host_node.hpp); Cyclone 0.10 batches every writer of the process or none.
+std::string WithBatchedWrites(const std::string& base);
 
 /// The XML for CYCLONEDDS_URI (domain id "any": the domain id is passed to the participant).
 /// Throws std::invalid_argument if participants is outside [1, kMaxParticipantsPerDomain] or the

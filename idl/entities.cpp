@@ -1,5 +1,6 @@
 #include "idl/entities.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace swarm::wire {
@@ -70,6 +71,39 @@ Subscriber::Subscriber(const Participant& participant, const std::vector<std::st
     : Entity(CheckDds(
           dds_create_subscriber(participant.get(), PartitionQos(partitions).get(), nullptr),
           "dds_create_subscriber")) {}
+
+void FlushWriter(dds_entity_t writer) { dds_write_flush(writer); }
+
+namespace {
+
+// The children of `parent`; none for an entity that cannot have any (a topic, a waitset).
+std::vector<dds_entity_t> ChildrenOf(dds_entity_t parent) {
+  const dds_return_t n = dds_get_children(parent, nullptr, 0);
+  if (n <= 0) return {};
+  std::vector<dds_entity_t> children(static_cast<std::size_t>(n));
+  const dds_return_t got = dds_get_children(parent, children.data(), children.size());
+  children.resize(std::min(children.size(), static_cast<std::size_t>(std::max(got, 0))));
+  return children;
+}
+
+// Cyclone 0.10 has no public entity-kind query; only a writer has a publication-matched status.
+bool IsWriter(dds_entity_t entity) {
+  dds_publication_matched_status_t status;
+  return dds_get_publication_matched_status(entity, &status) == DDS_RETCODE_OK;
+}
+
+}  // namespace
+
+std::vector<dds_entity_t> WritersOf(const Participant& participant) {
+  // Writers are the children of the participant's publishers.
+  std::vector<dds_entity_t> writers;
+  for (dds_entity_t child : ChildrenOf(participant.get())) {
+    for (dds_entity_t grandchild : ChildrenOf(child)) {
+      if (IsWriter(grandchild)) writers.push_back(grandchild);
+    }
+  }
+  return writers;
+}
 
 std::uint32_t MatchedReaders(dds_entity_t writer) {
   dds_publication_matched_status_t status;

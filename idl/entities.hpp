@@ -90,6 +90,12 @@ class Topic : public Entity {
 std::uint32_t MatchedReaders(dds_entity_t writer);
 std::uint32_t MatchedWriters(dds_entity_t reader);
 
+/// Sends the writes that batching (idl/cyclone_config.hpp, WithBatchedWrites) keeps in
+/// `writer`'s message (Cyclone 0.10 reports nothing back; an invalid writer is ignored).
+void FlushWriter(dds_entity_t writer);
+/// Every writer of `participant` (under any of its publishers), as they are now.
+std::vector<dds_entity_t> WritersOf(const Participant& participant);
+
 /// A typed data writer.
 template <typename T>
 class Writer : public Entity {
@@ -109,6 +115,9 @@ class Writer : public Entity {
   }
   /// Remote readers currently matched (publication-matched status).
   std::uint32_t Matched() const { return MatchedReaders(get()); }
+  /// Sends what batched writes left in the writer's message (idl/cyclone_config.hpp,
+  /// WithBatchedWrites); a no-op when nothing waits.
+  void Flush() const { FlushWriter(get()); }
   /// Waits until every matched reader acknowledged all samples, at most `timeout`.
   bool WaitForAcks(std::chrono::nanoseconds timeout) const {
     return dds_wait_for_acks(get(), timeout.count()) == DDS_RETCODE_OK;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <set>
@@ -14,6 +15,7 @@
 
 #include "core/formation/layout.hpp"
 #include "core/formation/learning_setup.hpp"
+#include "idl/cyclone_config.hpp"
 #include "idl/entities.hpp"
 #include "idl/provenance.hpp"
 #include "idl/run_shape.hpp"
@@ -44,13 +46,25 @@ struct PolicyEndpoints {
   wire::Reader<swarm_wire_Policy> reader;
 };
 
-// What the process's robots only read, once per process.
+// Partitions of the process's robots (its command writer writes in each).
+std::vector<std::string> HostedPartitions(HostedRobots hosted) {
+  std::vector<std::string> out;
+  for (int id = hosted.first; id < hosted.first + hosted.count; ++id) {
+    out.push_back(wire::RobotPartition(id));
+  }
+  return out;
+}
+
+// The process's shared endpoints: what its robots only read, and the writer of their commands.
 struct HostEndpoints {
-  HostEndpoints(const wire::Participant& participant, bool learned)
+  HostEndpoints(const wire::Participant& participant, bool learned, HostedRobots hosted)
       : world_state_topic(wire::WorldStateTopic(participant)),
         run_control_topic(wire::RunControlTopic(participant)),
+        command_topic(wire::CommandTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
+        command_publisher(participant, HostedPartitions(hosted)),
+        command(command_publisher, command_topic, wire::CommandQos()),
         world_state(subscriber, world_state_topic, wire::WorldStateQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
         control_waitset(participant),
@@ -64,8 +78,11 @@ struct HostEndpoints {
   }
   wire::Topic<swarm_wire_WorldState> world_state_topic;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
+  wire::Topic<swarm_wire_Command> command_topic;
   wire::Publisher publisher;    // default partition: the robots' experience writers
   wire::Subscriber subscriber;  // default partition: world_state, run_control, policy
+  wire::Publisher command_publisher;        // every hosted robot's partition
+  wire::Writer<swarm_wire_Command> command;  // every hosted robot's commands
   wire::Reader<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_RunControl> run_control;
   std::unique_ptr<PolicyEndpoints> policy;
@@ -79,10 +96,11 @@ class AgentHost {
             const wire::Participant& participant)
       : config_(config),
         options_(options),
+        hosted_{options.first_robot, options.robot_count},
         layout_(cf::BuildLayout(config.scenario)),
         shape_(wire::MakeRunShape(config)),
         learned_(core::config::IsLearned(config.run.policy)),
-        ep_(participant, learned_),
+        ep_(participant, learned_, hosted_),
         control_(ep_.run_control, options.run_id, options.identities),
         world_filter_(shape_, options.run_id, options.identities),
         async_(config.learning.mode == core::config::LearningMode::kAsync) {
@@ -90,9 +108,9 @@ class AgentHost {
     for (int i = 0; i < options.robot_count; ++i) {
       const int id = options.first_robot + i;
       robots_.push_back(std::make_unique<RobotLink>(config, layout_, shape_, participant,
-                                                    ep_.publisher, options.run_id,
-                                                    options.identities, id, options.rejoin,
-                                                    options.frozen));
+                                                    ep_.publisher, ep_.command, options.run_id,
+                                                    options.identities, id, hosted_,
+                                                    options.rejoin, options.frozen));
       if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
         ep_.neighbour_waitset.AttachReader(reader);
       }
@@ -117,6 +135,7 @@ class AgentHost {
     // there let a model that reached two robots 200 ms apart drop a neighbour from Eq. 13).
     first_tick_timeout_ = sync_model_wait ? Seconds(config.learning.sync_timeout_s)
                                           : Clock::duration(neighbour_timeout_);
+    writers_ = wire::WritersOf(participant);
   }
 
   // The loop of agent_host_node.hpp, in phases: readiness; then per world_state: close the
@@ -159,6 +178,16 @@ class AgentHost {
   }
 
  private:
+  // Every wait of the loop: the process's batched writes (RunAgentHost) leave first, so
+  // whatever the loop wrote is on the wire while it waits for the answers.
+  void Block(const wire::WaitSet& waitset, Clock::duration d) {
+    FlushWrites();
+    waitset.Wait(d);
+  }
+  void FlushWrites() const {
+    for (dds_entity_t writer : writers_) wire::FlushWriter(writer);
+  }
+
   std::string Name() const {
     const int last = options_.first_robot + options_.robot_count - 1;
     return options_.robot_count == 1
@@ -192,7 +221,7 @@ class AgentHost {
       if (host.models_) host.models_->Take();
       return wire::Readiness::kWaiting;
     }
-    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    void Block(Clock::duration d) { host.Block(host.ep_.control_waitset, d); }
     Clock::time_point Now() const { return Clock::now(); }
   };
 
@@ -232,7 +261,7 @@ class AgentHost {
       return in.stop || in.run_end || !in.snapshots.empty();
     }
     void Resend() { host.ResendCommanded(); }
-    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    void Block(Clock::duration d) { host.Block(host.ep_.control_waitset, d); }
     Clock::time_point Now() const { return Clock::now(); }
   };
 
@@ -299,7 +328,7 @@ class AgentHost {
       host.FlushExperience();
       return wire::Readiness::kWaiting;
     }
-    void Block(Clock::duration d) { host.ep_.control_waitset.Wait(d); }
+    void Block(Clock::duration d) { host.Block(host.ep_.control_waitset, d); }
     Clock::time_point Now() const { return Clock::now(); }
   };
 
@@ -350,12 +379,13 @@ class AgentHost {
     void Resend() {
       for (const auto& robot : host.robots_) robot->Resend();
     }
-    void Block(Clock::duration d) { host.ep_.neighbour_waitset.Wait(d); }
+    void Block(Clock::duration d) { host.Block(host.ep_.neighbour_waitset, d); }
     Clock::time_point Now() const { return Clock::now(); }
   };
 
   void AnswerTick(const cf::WorldSnapshot& snapshot) {
     for (const auto& robot : robots_) robot->Answer(snapshot);
+    OfferLocalStates(snapshot.episode);
     const auto deadline =
         Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
     NeighbourWait wait{*this, snapshot, TakeDropped(), robots_.size()};
@@ -365,6 +395,17 @@ class AgentHost {
       if (robot->Commanded()) continue;
       robot->Command(snapshot, wait.dropped);
       wait.dropped = {};
+    }
+  }
+
+  // Each robot's agent_state(k) to its in-neighbours of this process (robot_link_node.hpp,
+  // "Neighbour exchange").
+  void OfferLocalStates(int episode) {
+    for (const auto& robot : robots_) {
+      for (int j : robot->Agent().InNeighbours()) {
+        if (!hosted_.Holds(j)) continue;
+        robot->Offer(episode, robots_[static_cast<std::size_t>(j - hosted_.first)]->State());
+      }
     }
   }
 
@@ -391,6 +432,7 @@ class AgentHost {
     };
     for (;;) {
       FlushExperience();
+      FlushWrites();
       if (drained() || Clock::now() >= deadline) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
@@ -404,6 +446,7 @@ class AgentHost {
 
   const core::config::RunConfig& config_;
   const AgentHostOptions& options_;
+  const HostedRobots hosted_;  ///< this process's robots
   const cf::ScenarioLayout layout_;
   const wire::RunShape shape_;  ///< what every sample must fit (idl/run_shape.hpp)
   const bool learned_;
@@ -417,6 +460,7 @@ class AgentHost {
   runfiles::DropCounts dropped_reported_;
   const bool async_;
   wire::TickBarrier barrier_;
+  std::vector<dds_entity_t> writers_;  ///< every writer of the process (FlushWrites)
   // The newest tick answered (episode, tick) and when its world_state came.
   int last_episode_{-1};
   int last_tick_{-1};
@@ -434,7 +478,10 @@ int RunAgentHost(const core::config::RunConfig& config, const AgentHostOptions& 
         std::to_string(options.first_robot + options.robot_count - 1) +
         " are not all in the scenario (robots 0 .. " + std::to_string(robots - 1) + ")");
   }
-  const wire::Participant participant(options.domain_id);
+  // Batched writes: a tick's commands (one writer, an instance per robot) leave as one message.
+  const char* uri = std::getenv("CYCLONEDDS_URI");
+  const wire::Participant participant(options.domain_id,
+                                      wire::WithBatchedWrites(uri != nullptr ? uri : ""));
   spdlog::info("agents {} .. {}: domain {}", options.first_robot,
                options.first_robot + options.robot_count - 1, options.domain_id);
   AgentHost host(config, options, participant);

@@ -3,9 +3,10 @@
 /// core/config/run_config.hpp) on one DDS participant, run by one loop on one thread.
 ///
 /// Each robot keeps its own logic, policy and seeds (robot_agent/robot_agent.hpp) and its own
-/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so the
-/// consensus exchange between two robots of one process still goes through DDS (Cyclone hands
-/// the sample to the local reader directly) and a command is still its robot's own writer's.
+/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so a command
+/// is still its robot's own writer's. The consensus exchange goes through DDS between robots of
+/// different processes only: within a process the loop hands each robot's agent_state(k) to its
+/// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
 /// and checked once per process, not once per robot), one swarm/run_control reader and, for a
 /// learned policy, one swarm/policy reader.
@@ -14,8 +15,9 @@
 /// once its endpoints are matched), then per world_state: close the episodes it ends, take the
 /// models, and answer a new tick; at the end drain the experience and report.
 ///
-/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), writes
-/// every robot's agent_state(k), then gathers each robot's in-neighbour states and writes its
+/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), makes
+/// every robot's agent_state(k) (written for other processes, offered to this one's), then
+/// gathers each robot's in-neighbour states and writes its
 /// command(k) as soon as its states are in (at most runtime.neighbour_timeout_ms, or in sync
 /// learning the model timeout at tick 0). Writing all states before waiting for any keeps the
 /// exchange free of waits in a cycle. Both waits, for the neighbour states and for the next

@@ -20,13 +20,24 @@ std::vector<std::string> Partitions(const std::vector<int>& robot_ids) {
   return out;
 }
 
-// Robots that read this robot's agent_state (those that list it as an in-neighbour).
-std::vector<int> OutNeighbours(const cf::ScenarioLayout& layout, int robot_id) {
+// Robots of other processes that read this robot's agent_state (those that list it as an
+// in-neighbour).
+std::vector<int> RemoteOutNeighbours(const cf::ScenarioLayout& layout, int robot_id,
+                                     HostedRobots hosted) {
   std::vector<int> out;
   for (const cf::RobotLayout& r : layout.robots) {
+    if (hosted.Holds(r.id)) continue;
     for (const cf::InNeighbour& n : r.in_neighbours) {
       if (n.robot_id == robot_id) out.push_back(r.id);
     }
+  }
+  return out;
+}
+
+std::vector<int> Remote(const std::vector<int>& robot_ids, HostedRobots hosted) {
+  std::vector<int> out;
+  for (int id : robot_ids) {
+    if (!hosted.Holds(id)) out.push_back(id);
   }
   return out;
 }
@@ -35,31 +46,31 @@ std::vector<int> OutNeighbours(const cf::ScenarioLayout& layout, int robot_id) {
 
 RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
                      const wire::RunShape& shape, const wire::Participant& participant,
-                     const wire::Publisher& publisher, std::uint64_t run_id,
-                     const std::filesystem::path& identities, int robot_id, bool rejoin,
-                     bool frozen)
+                     const wire::Publisher& publisher,
+                     const wire::Writer<swarm_wire_Command>& command, std::uint64_t run_id,
+                     const std::filesystem::path& identities, int robot_id,
+                     HostedRobots hosted, bool rejoin, bool frozen)
     : shape_(shape),
       run_id_(run_id),
       agent_(config.scenario, robot_id, MakePolicy(config.run.policy, config, frozen),
              config.run.seed),
-      out_neighbours_(OutNeighbours(layout, robot_id)),
+      remote_out_(RemoteOutNeighbours(layout, robot_id, hosted)),
       agent_state_topic_(wire::AgentStateTopic(participant)),
-      command_topic_(wire::CommandTopic(participant)),
       own_publisher_(participant, Partitions({robot_id})),
-      command_(own_publisher_, command_topic_, wire::CommandQos()),
+      command_(command),
       neighbour_writers_(identities, "agent_state", shape.robots),
       neighbour_drops_("agent " + std::to_string(robot_id), "agent_state") {
-  if (!out_neighbours_.empty()) {
+  remote_in_ = Remote(agent_.InNeighbours(), hosted);
+  if (!remote_out_.empty()) {
     agent_state_out_ = std::make_unique<wire::Writer<swarm_wire_AgentState>>(
         own_publisher_, agent_state_topic_, wire::AgentStateQos());
     wire::DeclareIdentity(
         wire::IdentityFile(identities, wire::RobotRole("agent_state", robot_id)),
         agent_state_out_->get());
   }
-  const std::vector<int>& in_neighbours = agent_.InNeighbours();
-  if (!in_neighbours.empty()) {
+  if (!remote_in_.empty()) {
     neighbour_subscriber_ =
-        std::make_unique<wire::Subscriber>(participant, Partitions(in_neighbours));
+        std::make_unique<wire::Subscriber>(participant, Partitions(remote_in_));
     agent_state_in_ = std::make_unique<wire::Reader<swarm_wire_AgentState>>(
         *neighbour_subscriber_, agent_state_topic_, wire::AgentStateQos());
   }
@@ -67,9 +78,10 @@ RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLa
     learning_.emplace(config, participant, publisher, identities, robot_id, run_id, rejoin, frozen,
                       learned);
   }
-  spdlog::info("agent {}: in-neighbours {}, out-neighbours {}{}{}", robot_id,
-               in_neighbours.size(), out_neighbours_.size(), rejoin ? ", rejoining" : "",
-               learning_ ? ", learned policy" : "");
+  spdlog::info("agent {}: in-neighbours {} ({} in other processes), out-neighbours in other "
+               "processes {}{}{}",
+               robot_id, agent_.InNeighbours().size(), remote_in_.size(), remote_out_.size(),
+               rejoin ? ", rejoining" : "", learning_ ? ", learned policy" : "");
   wire::DeclareIdentity(wire::IdentityFile(identities, wire::RobotRole("command", robot_id)),
                         command_.get());
 }
@@ -79,8 +91,8 @@ dds_entity_t RobotLink::NeighbourReader() const {
 }
 
 bool RobotLink::EndpointsMatched(bool world_only, bool report) const {
-  const std::size_t in_degree = agent_.InNeighbours().size();
-  const std::size_t out_degree = out_neighbours_.size();
+  const std::size_t in_degree = remote_in_.size();
+  const std::size_t out_degree = remote_out_.size();
   const bool world = command_.Matched() >= 1;
   const bool neighbours =
       world_only || ((!agent_state_in_ || agent_state_in_->Matched() >= in_degree) &&
@@ -106,9 +118,9 @@ void RobotLink::Answer(const cf::WorldSnapshot& snapshot) {
   tick_ = snapshot.tick;
   sent_command_.reset();
   sent_state_.reset();
+  state_ = AgentStateFromSnapshot(snapshot, RobotId());
   if (agent_state_out_) {
-    sent_state_ = wire::ToWire(AgentStateFromSnapshot(snapshot, RobotId()), run_id_,
-                               snapshot.episode);
+    sent_state_ = wire::ToWire(state_, run_id_, snapshot.episode);
     agent_state_out_->Write(*sent_state_);
   }
   awaited_.clear();
@@ -135,17 +147,21 @@ bool RobotLink::Gather() {
         neighbour_drops_.DropForeign(wire::RobotRole("agent_state", static_cast<int>(m.robot_id)));
         return;
       }
-      // States of earlier ticks are late leftovers of a timed-out tick: drop them.
-      if (m.episode != episode_ || m.tick != tick_) return;
-      for (std::size_t i = 0; i < awaited_.size(); ++i) {
-        if (static_cast<std::uint32_t>(awaited_[i]) == m.robot_id && !have_[i]) {
-          have_[i] = true;
-          neighbours_.push_back(state.value());
-        }
-      }
+      Offer(m.episode, state.value());
     });
   }
   return neighbours_.size() == awaited_.size();
+}
+
+void RobotLink::Offer(int episode, const cf::AgentState& state) {
+  // States of earlier ticks are late leftovers of a timed-out tick: drop them.
+  if (episode != episode_ || state.tick != tick_) return;
+  for (std::size_t i = 0; i < awaited_.size(); ++i) {
+    if (awaited_[i] == state.robot_id && !have_[i]) {
+      have_[i] = true;
+      neighbours_.push_back(state);
+    }
+  }
 }
 
 void RobotLink::Command(const cf::WorldSnapshot& snapshot, const runfiles::DropCounts& dropped) {

@@ -191,7 +191,7 @@ struct ReadinessCheck {
   Inbox& inbox;
   wire::RunControlWatch& control;
   std::uint32_t readers;  // one world_state reader per agent process, and the monitor's
-  std::uint32_t writers;  // one command writer per robot
+  std::uint32_t writers;  // one command writer per agent process
   bool need_announcements;
 
   wire::Readiness Check() {
@@ -261,9 +261,10 @@ class WorldRun {
   std::optional<int> AwaitReadiness() {
     spdlog::info("world: domain {}, run {}, {} robots, waiting for readiness", options_.domain_id,
                  options_.run_id, robots_);
-    const auto readers = static_cast<std::uint32_t>(
-        core::config::AgentProcessCount(robots_, config_.deployment) + 1);
-    const auto writers = static_cast<std::uint32_t>(robots_);
+    const auto processes =
+        static_cast<std::uint32_t>(core::config::AgentProcessCount(robots_, config_.deployment));
+    const auto readers = processes + 1;
+    const auto writers = processes;
     // The agents announced themselves to the world that died; a restarted one needs the matches.
     ReadinessCheck check{ep_, inbox_, control_, readers, writers,
                          /*need_announcements=*/!options_.recover};
@@ -275,7 +276,7 @@ class WorldRun {
           "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
           "matched {}/{}, robots not ready: [{}], run_control START {}",
           config_.runtime.discovery_timeout_s, ep_.world_state.Matched(), readers,
-          ep_.commands.Matched(), robots_, JoinIds(inbox_.NotReady()),
+          ep_.commands.Matched(), writers, JoinIds(inbox_.NotReady()),
           control_.Started() ? "received" : "missing");
       return 3;
     }

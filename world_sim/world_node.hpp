@@ -14,7 +14,8 @@
 ///
 /// Readiness barrier (idl/readiness.hpp): ticking starts only when the world_state writer has
 /// matched every agent process's reader (one per process, robot_agent/agent_host_node.hpp) and
-/// the orchestrator's monitor, the command reader has matched every agent's writer, every agent
+/// the orchestrator's monitor, the command reader has matched every agent process's writer (one
+/// per process, an instance per robot), every agent
 /// has announced itself with a tick = -1 command (sent once its own endpoints are matched) and
 /// the orchestrator's START has arrived. If that does not happen within
 /// runtime.discovery_timeout_s the node fails with a message naming the missing robots.

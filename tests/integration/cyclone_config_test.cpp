@@ -33,6 +33,7 @@ TEST(CycloneConfig, OneHostRunKeepsExactlyTheLoopbackElements) {
             "<CycloneDDS><Domain id=\"any\"><General><Interfaces>"
             "<NetworkInterface address=\"127.0.0.1\"/></Interfaces>"
             "<AllowMulticast>false</AllowMulticast>"
+            "<MaxMessageSize>65000B</MaxMessageSize><FragmentSize>62000B</FragmentSize>"
             "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
             "<MaxAutoParticipantIndex>14</MaxAutoParticipantIndex><Peers><Peer "
             "address=\"127.0.0.1\"/></Peers></Discovery>");
@@ -53,6 +54,9 @@ TEST(CycloneConfig, SeveralHostsBindTheHostAddressAndPeerEveryHost) {
                        "<Peer address=\"10.231.0.3\"/></Peers>"));
   EXPECT_TRUE(Has(xml, "<AllowMulticast>false</AllowMulticast>"));
   EXPECT_FALSE(Has(xml, "127.0.0.1"));
+  // Between hosts the messages stay below a 1500-byte MTU (Cyclone's defaults).
+  EXPECT_FALSE(Has(xml, "MaxMessageSize"));
+  EXPECT_FALSE(Has(xml, "FragmentSize"));
   EXPECT_THROW(MakeCycloneConfig({.participants = 6, .peers = {}}), std::invalid_argument);
   EXPECT_THROW(MakeCycloneConfig({.participants = 6, .interface_address = ""}),
                std::invalid_argument);
@@ -70,6 +74,28 @@ TEST(CycloneConfig, LargeRunsGetTheSwarmTuningAndACappedIndex) {
   EXPECT_THROW(MakeCycloneConfig({.participants = 0}), std::invalid_argument);
 }
 
+// Every run: a writer may keep 4 MiB unacknowledged (the 30 kB start of Cyclone's mark held a
+// 256-robot world_state until the next heartbeat) and the socket buffer takes bursts.
+TEST(CycloneConfig, EveryRunRaisesTheWriterMarkAndTheReceiveBuffer) {
+  for (int participants : {6, 66}) {
+    const std::string xml = MakeCycloneConfig({.participants = participants});
+    EXPECT_TRUE(Has(xml, "<WhcHigh>4194304B</WhcHigh><WhcHighInit>4194304B</WhcHighInit>"))
+        << participants;
+    EXPECT_TRUE(Has(xml, "<SocketReceiveBufferSize max=\"4MiB\"/>")) << participants;
+  }
+}
+
+// The agent processes' configuration: the run's, then WriteBatch on (Cyclone merges the parts
+// in order); alone when no CYCLONEDDS_URI was given.
+TEST(CycloneConfig, BatchedWritesAppendWriteBatchToTheRunsConfig) {
+  const std::string base = MakeCycloneConfig({.participants = 6});
+  const std::string batched = WithBatchedWrites(base);
+  EXPECT_EQ(batched.rfind(base + ",", 0), 0u);
+  EXPECT_TRUE(Has(batched.substr(base.size()), "<WriteBatch>true</WriteBatch>"));
+  EXPECT_FALSE(Has(base, "WriteBatch"));
+  EXPECT_EQ(WithBatchedWrites("").find(','), std::string::npos);
+}
+
 TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
   // A domain created from the text must come up (Cyclone rejects unknown or malformed elements).
   const DomainClaim claim(-1, 200);
@@ -81,6 +107,10 @@ TEST(CycloneConfig, CycloneAcceptsTheGeneratedXml) {
       EXPECT_GT(p.get(), 0);
     }
   }
+  // The agent processes' batched variant too (one domain at a time: the first is gone).
+  const Participant batched(claim.DomainId(),
+                            WithBatchedWrites(MakeCycloneConfig({.participants = 4})));
+  EXPECT_GT(batched.get(), 0);
 }
 
 TEST(CycloneConfig, LossInjectionIsOneInternalTestElement) {

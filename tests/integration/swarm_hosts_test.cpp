@@ -71,6 +71,8 @@ TEST(SwarmHosts, EveryRobotsPerProcessPlaysTheInprocRunByteForByte) {
     const nlohmann::json m = ReadJson(dir + "/" + name + "/metrics.json");
     const int processes = k == 1 ? 4 : k == 3 ? 2 : 1;
     EXPECT_EQ(m["processes"], 1 + processes) << name;  // world + agent processes
+    // One command writer per agent process (an instance per robot), not one per robot.
+    EXPECT_EQ(m["dds"]["peak_command_writers"], processes) << name;
     ExpectCleanDdsRun(m, name);
     ExpectSameResults(dir + "/" + name, dir + "/inproc", name + " vs inproc");
   }
@@ -88,6 +90,30 @@ TEST(SwarmHosts, EveryRobotsPerProcessPlaysTheInprocRunByteForByte) {
     EXPECT_TRUE(fs::exists(dir + "/secure/security/agents_2-3/cert.pem"));
     EXPECT_FALSE(fs::exists(dir + "/secure/security/agent_2"));
   }
+  fs::remove_all(dir);
+}
+
+// 64 robots in two processes of 32 (scale_64's deployment): each process's commands leave as
+// one batched message and the consensus exchange inside a formation never touches DDS; the run
+// still equals the in-process one. One short episode (40 ticks) keeps it to seconds.
+TEST(SwarmHosts, SixtyFourRobotsInTwoProcessesPlayTheInprocRunByteForByte) {
+  const std::string dir = MakeTempDir("hosts-64");
+  const std::string config = Config(dir, "scale_64.yaml", "", "s64");
+  std::string text = ReadFile(config);
+  const std::string from = "max_steps: 500";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "max_steps: 40");
+  std::ofstream(config) << text;
+  for (const std::string transport : {"inproc", "dds"}) {
+    const ProcessResult r = Swarm({"run", config, "--out", dir + "/" + transport, "--episodes",
+                                   "1", "--policy", "consensus", "--transport", transport});
+    ASSERT_EQ(r.exit_code, 0) << transport << ": " << r.output;
+  }
+  const nlohmann::json m = ReadJson(dir + "/dds/metrics.json");
+  EXPECT_EQ(m["dds"]["peak_command_writers"], 2);
+  ExpectCleanDdsRun(m, "scale_64");
+  ExpectSameResults(dir + "/dds", dir + "/inproc", "scale_64 K=32 vs inproc");
   fs::remove_all(dir);
 }
 
