@@ -1,0 +1,155 @@
+#!/usr/bin/python3
+"""Issue 23, the tick and the transport: two builds of bnl-swarm (`--old`, `--new`: folders
+holding swarm, swarm-world, swarm-agent) measured interleaved, round by round, in one session.
+
+Per round, in this order:
+  - the `ddsperf` ping/pong round trip (ddsperf_floor.py: loopback namespace, cores awake as the
+    runs beside it keep them);
+  - the 4-robot lockstep tick: formation_opposite, --policy scripted, over DDS, with the config's
+    deployment (one agent process per robot) and with all 4 robots in one agent process
+    (deployment.robots_per_process: 4); tick p50 / p99 from logs/world_stats.json (world_state(k)
+    written to the last command(k) taken);
+  - scale_64 / scale_256 / scale_1024 (their own K), --policy consensus, over DDS: ticks/s,
+    discovery, bytes and packets on `lo` per tick (scale_point.py, each run in a namespace of
+    its own), and the same config in process (new build) for the DDS / in-process ratio.
+Old and new alternate within a round (the order flips every round). Medians over rounds.
+Needs root (network namespaces). Bounded: every run has a timeout.
+
+  /usr/bin/python3 bench/swarm/transport_ab.py --old /tmp/base/bin --new build/bin \\
+      [--rounds 3] [--tick-episodes 100] [--scale-episodes 3] [--robots 64,256,1024]
+"""
+
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+
+import yaml
+
+from ddsperf_floor import measure_floor
+from net_namespace import lo_delta, loopback_namespace
+from scale_point import measure_point
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def tick_point(bin_dir, k, episodes, tag):
+    """{'p50_us', 'p99_us', 'ticks_per_second', 'packets_per_tick', 'held'} of one 4-robot run,
+    or {'error': ...}."""
+    with open(os.path.join(REPO, "configs/scenarios/formation_opposite.yaml")) as f:
+        config = yaml.safe_load(f)
+    config.setdefault("runtime", {})["network_isolation"] = "off"  # the namespace below is its own
+    if k > 1:
+        config.setdefault("deployment", {})["robots_per_process"] = k
+    tmp = tempfile.mkdtemp(prefix="bnl-tick-")
+    try:
+        path = os.path.join(tmp, "config.yaml")
+        with open(path, "w") as f:
+            yaml.safe_dump(config, f, sort_keys=False)
+        run = os.path.join(tmp, "run")
+        argv = [os.path.join(bin_dir, "swarm"), "run", path, "--out", run, "--transport", "dds",
+                "--policy", "scripted", "--episodes", str(episodes), "--progress", "off"]
+        with loopback_namespace(tag) as ns:
+            before = ns.lo_counters()
+            try:
+                r = subprocess.run(ns.command(argv), capture_output=True, text=True,
+                                   timeout=300)
+            except subprocess.TimeoutExpired:
+                return {"error": "timed out"}
+            lo = lo_delta(before, ns.lo_counters())
+        if r.returncode != 0:
+            return {"error": f"exit {r.returncode}: {r.stderr.strip()[-300:]}"}
+        with open(os.path.join(run, "logs", "world_stats.json")) as f:
+            s = json.load(f)
+        ticks = s["metrics"]["ticks"]
+        return {"p50_us": s["tick_latency_p50_us"], "p99_us": s["tick_latency_p99_us"],
+                "ticks_per_second": s["ticks_per_second"], "held": s["held_commands"],
+                "packets_per_tick": lo["tx_packets"] / ticks}
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def scale_config(robots):
+    with open(os.path.join(REPO, f"configs/scenarios/scale_{robots}.yaml")) as f:
+        return yaml.safe_load(f)
+
+
+def median(points, key):
+    values = [p[key] for p in points if "error" not in p and p.get(key) is not None]
+    return statistics.median(values) if values else None
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--old", required=True, help="folder of the baseline build's binaries")
+    ap.add_argument("--new", required=True, help="folder of the new build's binaries")
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--tick-episodes", type=int, default=100)
+    ap.add_argument("--scale-episodes", type=int, default=3)
+    ap.add_argument("--robots", default="64,256,1024", help="scale points, comma-separated")
+    ap.add_argument("--json", help="write every run's figures here")
+    a = ap.parse_args()
+    builds = {"old": os.path.abspath(a.old), "new": os.path.abspath(a.new)}
+    sizes = [int(x) for x in a.robots.split(",") if x]
+    runs = {"rtt": [], "tick": {}, "scale": {}, "inproc": {}}
+    for rnd in range(a.rounds):
+        order = ["old", "new"] if rnd % 2 == 0 else ["new", "old"]
+        floor = measure_floor(5, f"r{rnd}")
+        if floor:
+            runs["rtt"].append(floor)
+        print(f"round {rnd}: load {os.getloadavg()[0]:.1f}, ddsperf {floor}", file=sys.stderr)
+        for k in (1, 4):
+            for b in order:
+                p = tick_point(os.path.join(builds[b]), k, a.tick_episodes, f"t{rnd}{b}{k}")
+                runs["tick"].setdefault(f"{b} k{k}", []).append(p)
+                print(f"  tick {b} K={k}: {p}", file=sys.stderr)
+        for n in sizes:
+            config = scale_config(n)
+            k = int(config.get("deployment", {}).get("robots_per_process", 1))
+            for b in order:
+                p = measure_point(os.path.join(builds[b], "swarm"), config, "dds", k,
+                                  a.scale_episodes, 10**6, 900, 0.5, f"s{rnd}{b}{n}")
+                runs["scale"].setdefault(f"{b} {n}", []).append(p)
+                print(f"  scale {n} {b}: " + json.dumps({key: p.get(key) for key in (
+                    "ticks_per_second", "discovery_s", "bytes_per_tick", "packets_per_tick",
+                    "held_commands", "error")}), file=sys.stderr)
+            p = measure_point(os.path.join(builds["new"], "swarm"), config, "inproc", k,
+                              a.scale_episodes, 10**6, 900, 0.5, f"i{rnd}{n}")
+            runs["inproc"].setdefault(str(n), []).append(p)
+            print(f"  inproc {n}: {p.get('ticks_per_second')}", file=sys.stderr)
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(runs, f, indent=1)
+    rtt = statistics.median(r["rtt_p50_us"] for r in runs["rtt"]) if runs["rtt"] else None
+    print(f"ddsperf round trip p50 (median of {len(runs['rtt'])}): {rtt} us\n")
+    print("| 4-robot tick | build | p50 us | p99 us | p50 / RTT | ticks/s | packets/tick |")
+    print("|---|---|---|---|---|---|---|")
+    for k in (1, 4):
+        for b in ("old", "new"):
+            pts = runs["tick"][f"{b} k{k}"]
+            p50 = median(pts, "p50_us")
+            ratio = f"{p50 / rtt:.1f}" if p50 and rtt else "-"
+            print(f"| K = {k} | {b} | {p50:.0f} | {median(pts, 'p99_us'):.0f} | {ratio} | "
+                  f"{median(pts, 'ticks_per_second'):.0f} | {median(pts, 'packets_per_tick'):.1f} |")
+    print("\n| robots | build | DDS ticks/s | in-process ticks/s | DDS / in-process | discovery s "
+          "| bytes/tick | packets/tick | held |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for n in sizes:
+        inproc = median(runs["inproc"][str(n)], "ticks_per_second")
+        for b in ("old", "new"):
+            pts = runs["scale"][f"{b} {n}"]
+            tps = median(pts, "ticks_per_second")
+            if tps is None:
+                print(f"| {n} | {b} | failed: {pts[0].get('error')} | | | | | | |")
+                continue
+            print(f"| {n} | {b} | {tps:.1f} | {inproc:.0f} | {100 * tps / inproc:.1f} % | "
+                  f"{median(pts, 'discovery_s'):.2f} | {median(pts, 'bytes_per_tick'):.0f} | "
+                  f"{median(pts, 'packets_per_tick'):.0f} | {median(pts, 'held_commands'):.0f} |")
+
+
+if __name__ == "__main__":
+    main()
