@@ -179,7 +179,7 @@ class AgentHost {
 
  private:
   // Every wait of the loop: the process's batched writes (RunAgentHost) leave first, so
-  // whatever the loop wrote is on the wire while it waits for the answers.
+  // whatever the loop wrote is on the wire while it waits for the answers (a no-op unbatched).
   void Block(const wire::WaitSet& waitset, Clock::duration d) {
     FlushWrites();
     waitset.Wait(d);
@@ -478,10 +478,13 @@ int RunAgentHost(const core::config::RunConfig& config, const AgentHostOptions& 
         std::to_string(options.first_robot + options.robot_count - 1) +
         " are not all in the scenario (robots 0 .. " + std::to_string(robots - 1) + ")");
   }
-  // Batched writes: a tick's commands (one writer, an instance per robot) leave as one message.
+  // Batched writes when the process hosts several robots: a tick's commands (one writer, an
+  // instance per robot) leave as one message. A process of one robot writes one command a tick:
+  // nothing to batch, so it keeps the run's configuration as it is.
   const char* uri = std::getenv("CYCLONEDDS_URI");
-  const wire::Participant participant(options.domain_id,
-                                      wire::WithBatchedWrites(uri != nullptr ? uri : ""));
+  const std::string run_uri = uri != nullptr ? uri : "";
+  const wire::Participant participant(
+      options.domain_id, options.robot_count > 1 ? wire::WithBatchedWrites(run_uri) : "");
   spdlog::info("agents {} .. {}: domain {}", options.first_robot,
                options.first_robot + options.robot_count - 1, options.domain_id);
   AgentHost host(config, options, participant);
