@@ -115,9 +115,6 @@ class Writer : public Entity {
   }
   /// Remote readers currently matched (publication-matched status).
   std::uint32_t Matched() const { return MatchedReaders(get()); }
-  /// Sends what batched writes left in the writer's message (idl/cyclone_config.hpp,
-  /// WithBatchedWrites); a no-op when nothing waits.
-  void Flush() const { FlushWriter(get()); }
   /// Waits until every matched reader acknowledged all samples, at most `timeout`.
   bool WaitForAcks(std::chrono::nanoseconds timeout) const {
     return dds_wait_for_acks(get(), timeout.count()) == DDS_RETCODE_OK;

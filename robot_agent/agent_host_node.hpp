@@ -25,6 +25,11 @@
 /// tick is unacknowledged by a newer tick, every resend interval of silence writes it again
 /// (world_node.hpp, "Resend").
 ///
+/// Writes: the robots' commands go through the process's one command writer; a process of
+/// several robots batches its writes (idl/cyclone_config.hpp, WithBatchedWrites), and every wait
+/// of the loop flushes every writer of the process first, so a tick's commands leave as one
+/// message and nothing written waits while the loop sleeps.
+///
 /// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
 /// episode e until every robot holds version RequiredVersion(e) (at most
 /// learning.sync_timeout_s from the tick's arrival); in async mode it installs whatever arrives.
