@@ -55,12 +55,12 @@ RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLa
       agent_(config.scenario, robot_id, MakePolicy(config.run.policy, config, frozen),
              config.run.seed),
       remote_out_(RemoteOutNeighbours(layout, robot_id, hosted)),
+      remote_in_(Remote(agent_.InNeighbours(), hosted)),
       agent_state_topic_(wire::AgentStateTopic(participant)),
       own_publisher_(participant, Partitions({robot_id})),
       command_(command),
       neighbour_writers_(identities, "agent_state", shape.robots),
       neighbour_drops_("agent " + std::to_string(robot_id), "agent_state") {
-  remote_in_ = Remote(agent_.InNeighbours(), hosted);
   if (!remote_out_.empty()) {
     agent_state_out_ = std::make_unique<wire::Writer<swarm_wire_AgentState>>(
         own_publisher_, agent_state_topic_, wire::AgentStateQos());
