@@ -90,6 +90,12 @@ class Topic : public Entity {
 std::uint32_t MatchedReaders(dds_entity_t writer);
 std::uint32_t MatchedWriters(dds_entity_t reader);
 
+/// Sends the writes that batching (idl/cyclone_config.hpp, WithBatchedWrites) keeps in
+/// `writer`'s message (Cyclone 0.10 reports nothing back; an invalid writer is ignored).
+void FlushWriter(dds_entity_t writer);
+/// Every writer of `participant` (under any of its publishers), as they are now.
+std::vector<dds_entity_t> WritersOf(const Participant& participant);
+
 /// A typed data writer.
 template <typename T>
 class Writer : public Entity {

@@ -3,9 +3,10 @@
 /// core/config/run_config.hpp) on one DDS participant, run by one loop on one thread.
 ///
 /// Each robot keeps its own logic, policy and seeds (robot_agent/robot_agent.hpp) and its own
-/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so the
-/// consensus exchange between two robots of one process still goes through DDS (Cyclone hands
-/// the sample to the local reader directly) and a command is still its robot's own writer's.
+/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so a command
+/// is still its robot's own writer's. The consensus exchange goes through DDS between robots of
+/// different processes only: within a process the loop hands each robot's agent_state(k) to its
+/// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
 /// and checked once per process, not once per robot), one swarm/run_control reader and, for a
 /// learned policy, one swarm/policy reader.
@@ -14,14 +15,20 @@
 /// once its endpoints are matched), then per world_state: close the episodes it ends, take the
 /// models, and answer a new tick; at the end drain the experience and report.
 ///
-/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), writes
-/// every robot's agent_state(k), then gathers each robot's in-neighbour states and writes its
+/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), makes
+/// every robot's agent_state(k) (written for other processes, offered to this one's), then
+/// gathers each robot's in-neighbour states and writes its
 /// command(k) as soon as its states are in (at most runtime.neighbour_timeout_ms, or in sync
 /// learning the model timeout at tick 0). Writing all states before waiting for any keeps the
 /// exchange free of waits in a cycle. Both waits, for the neighbour states and for the next
 /// world_state, are the tick barrier of idl/tick_barrier.hpp: while the answer to the newest
 /// tick is unacknowledged by a newer tick, every resend interval of silence writes it again
 /// (world_node.hpp, "Resend").
+///
+/// Writes: the robots' commands go through the process's one command writer; a process of
+/// several robots batches its writes (idl/cyclone_config.hpp, WithBatchedWrites), and every wait
+/// of the loop flushes every writer of the process first, so a tick's commands leave as one
+/// message and nothing written waits while the loop sleeps.
 ///
 /// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
 /// episode e until every robot holds version RequiredVersion(e) (at most
