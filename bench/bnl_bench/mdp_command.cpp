@@ -253,6 +253,7 @@ nlohmann::json Summary(const MdpOptions& o, const std::vector<MdpRun>& runs,
                         {"first_solved_step", r.first_solved_step},
                         {"training_episodes", r.training_episodes},
                         {"wall_seconds", r.train_seconds},
+                        {"train_cpu_seconds", r.train_cpu_seconds},
                         {"steps_per_second", o.steps / std::max(r.train_seconds, 1e-9)},
                         {"nonfinite_steps", r.nonfinite_steps}});
   }

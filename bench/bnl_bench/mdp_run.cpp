@@ -1,5 +1,7 @@
 #include "bench/bnl_bench/mdp_run.hpp"
 
+#include <time.h>
+
 #include <chrono>
 #include <limits>
 #include <stdexcept>
@@ -16,6 +18,13 @@ namespace {
 namespace envs = core::envs;
 namespace learning = core::learning;
 using Clock = std::chrono::steady_clock;
+
+// CPU seconds the calling thread has used (CLOCK_THREAD_CPUTIME_ID).
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Stream ids under the run's master seed.
@@ -100,7 +109,9 @@ MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t
   run.seed = seed;
   const double threshold = envs::RewardThreshold(env);
   double train_seconds = 0.0;
+  double train_cpu_seconds = 0.0;
   auto started = Clock::now();
+  double cpu_started = ThreadCpuSeconds();
   Eigen::VectorXf obs = envs::Reset(env, reset_rng);
   agent.StartEpisode(action_rng);
   learning::Transition t;
@@ -134,14 +145,17 @@ MdpRun Train(const Config& config, const MdpRunSettings& settings, std::uint64_t
     if (progress != nullptr) progress->fetch_add(1, std::memory_order_relaxed);
     if (step % settings.eval_interval == 0 || step == settings.steps) {
       train_seconds += std::chrono::duration<double>(Clock::now() - started).count();
+      train_cpu_seconds += ThreadCpuSeconds() - cpu_started;
       const double ret = Evaluate(agent, settings.env, settings.eval_episodes, seed);
       run.evals.push_back({step, train_seconds, ret});
       run.exploration.push_back(exploration.Close(step));
       if (run.first_solved_step < 0 && ret >= threshold) run.first_solved_step = step;
       started = Clock::now();
+      cpu_started = ThreadCpuSeconds();
     }
   }
   run.train_seconds = train_seconds;
+  run.train_cpu_seconds = train_cpu_seconds;
   run.nonfinite_steps = agent.NonfiniteSteps();
   return run;
 }

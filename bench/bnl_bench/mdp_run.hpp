@@ -27,7 +27,10 @@ struct MdpRun {
   /// What the exploration did between evaluations: one interval per EvalPoint, same steps.
   std::vector<core::learning::ExplorationInterval> exploration;
   int training_episodes{0};
-  double train_seconds{0.0};
+  double train_seconds{0.0};  ///< wall seconds of the training loop, evaluations excluded
+  /// CPU seconds of the training thread over the same loop (evaluations excluded): the figure
+  /// the PyTorch peer is compared on (bench/peers/), steadier than wall time on a busy machine.
+  double train_cpu_seconds{0.0};
   int nonfinite_steps{0};
   /// First evaluation step whose mean return reached the env's reward threshold (-1: never).
   std::int64_t first_solved_step{-1};
