@@ -1,6 +1,7 @@
 #include "core/learning/q_actor.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,7 @@ void QActor::Install(const QPolicySnapshot& snapshot) {
   discount_ = snapshot.discount;
   decisions_since_install_ = 0;
   local_updates_ = 0;
+  forward_obs_.resize(0);  // forward_ belongs to the old network
   // A new model invalidates the Thompson draw; it is made at the next decision.
   thompson_w_.resize(0, 0);
 }
@@ -65,7 +67,7 @@ void QActor::DrawThompsonWeights(math::Rng& rng) {
   const math::PosteriorScale scale = std::get<MdpThompson>(exploration_).scale;
   const int d = network_->FeatureDim();
   thompson_w_.resize(d, static_cast<Eigen::Index>(posteriors_.size()));
-  Eigen::VectorXd w;
+  Eigen::VectorXd& w = ws_.solve;  // sized once: a draw allocates nothing after the first
   for (std::size_t a = 0; a < posteriors_.size(); ++a) {
     posteriors_[a].SampleWeights(rng, scale, &w);
     thompson_w_.col(static_cast<Eigen::Index>(a)) = w - posteriors_[a].Mean();
@@ -73,14 +75,36 @@ void QActor::DrawThompsonWeights(math::Rng& rng) {
   decisions_since_draw_ = 0;
 }
 
-const Eigen::VectorXd& QActor::FeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs) {
+void QActor::CheckObservation(const Eigen::Ref<const Eigen::VectorXf>& obs) const {
   if (obs.size() != network_->ObsDim()) {
     throw std::invalid_argument("QActor: observation has " + std::to_string(obs.size()) +
                                 " values, the model expects " +
                                 std::to_string(network_->ObsDim()));
   }
+}
+
+void QActor::ForwardOf(const Eigen::Ref<const Eigen::VectorXf>& obs) {
+  CheckObservation(obs);
+  // The same input bytes through the same frozen network give the same outputs bit for bit
+  // (bytes, not ==: -0 == +0).
+  if (forward_obs_.size() == obs.size() &&
+      std::memcmp(forward_obs_.data(), obs.data(), sizeof(float) * obs.size()) == 0) {
+    return;
+  }
   network_->Forward(obs, &forward_);
+  forward_obs_ = obs;
+}
+
+const Eigen::VectorXd& QActor::FeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs) {
+  ForwardOf(obs);
   phi_ = forward_.Features().col(0).cast<double>();
+  return phi_;
+}
+
+const Eigen::VectorXd& QActor::HiddenFeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs) {
+  CheckObservation(obs);
+  network_->Net().ForwardFeatures(obs, &hidden_ws_);
+  phi_ = hidden_ws_.Features().col(0).cast<double>();
   return phi_;
 }
 
@@ -134,11 +158,7 @@ int QActor::Choose(const Eigen::VectorXd& phi, math::Rng& rng) {
 }
 
 void QActor::EpistemicVariances(const Eigen::VectorXd& phi, math::PosteriorScale scale) {
-  double unused_mean = 0.0;
-  for (std::size_t a = 0; a < posteriors_.size(); ++a) {
-    posteriors_[a].Predict(phi, scale, &unused_mean, &last_.zeta2[static_cast<Eigen::Index>(a)],
-                           &ws_.solve);
-  }
+  math::BayesLinReg::PredictEach(posteriors_, phi, scale, nullptr, &last_.zeta2, &ws_.solves);
 }
 
 DecisionRecord QActor::LastRecord() const {
@@ -170,10 +190,12 @@ void QActor::UpdatePosterior(const Transition& t) {
   }
   // The refit's target (value_targets.hpp) under the same frozen network, so the rank-one and
   // the refit posteriors of the same transitions agree.
-  FeaturesOf(t.next_obs);
+  // phi(x_t) first, then the full pass on x_{t+n}, which stays in forward_ for the next Act.
+  const Eigen::VectorXd& phi = HiddenFeaturesOf(t.obs);
+  ForwardOf(t.next_obs);
   const double y = MeanBellmanTarget(t.reward, BootstrapDiscount(discount_, t.steps, t.terminal),
                                      forward_.means.col(0));
-  posteriors_[static_cast<std::size_t>(t.action)].Update(FeaturesOf(t.obs), y);
+  posteriors_[static_cast<std::size_t>(t.action)].Update(phi, y);
   ++local_updates_;
 }
 

@@ -101,7 +101,14 @@ class QActor {
   // last_.zeta2 of every action at phi, in `scale`.
   void EpistemicVariances(const Eigen::VectorXd& phi, math::PosteriorScale scale);
   void DrawThompsonWeights(math::Rng& rng);
+  // The model's full forward pass on obs into forward_, skipped when forward_ already holds
+  // obs's (the n-step target's next observation is usually the next decision's observation).
+  void ForwardOf(const Eigen::Ref<const Eigen::VectorXf>& obs);
+  // ForwardOf, then phi_ = phi(obs).
   const Eigen::VectorXd& FeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs);
+  // phi_ = phi(obs) through the hidden layers only; forward_ is untouched.
+  const Eigen::VectorXd& HiddenFeaturesOf(const Eigen::Ref<const Eigen::VectorXf>& obs);
+  void CheckObservation(const Eigen::Ref<const Eigen::VectorXf>& obs) const;
 
   MdpExploration exploration_;
   std::optional<DistributionalQNetwork> network_;
@@ -116,6 +123,8 @@ class QActor {
   Eigen::MatrixXd thompson_w_;
   // Buffers (sized once per model).
   QForward forward_;
+  Eigen::VectorXf forward_obs_;  ///< the input forward_ holds (size 0: none under this model)
+  math::MlpWorkspace<float> hidden_ws_;
   Eigen::VectorXd phi_;
   Eigen::VectorXd distribution_variance_;
   DecisionWorkspace ws_;

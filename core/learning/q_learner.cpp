@@ -167,7 +167,8 @@ void QLearner::RefitPosteriors() {
             BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot)),
             target_forward_.means.col(c));
       }
-      target_.Forward(x.leftCols(len), &target_forward_);
+      // phi(x) alone: the output layer and its softmax are not needed here.
+      target_.Net().ForwardFeatures(x.leftCols(len), &target_forward_.mlp);
       phi.middleCols(start, len) = target_forward_.Features().cast<double>();
     }
     math::BayesLinReg posterior(config_.prior);

@@ -48,19 +48,35 @@ void ProjectBellmanTarget(const CategoricalSupport& support, double reward, doub
   }
   m->setZero(k);
   const double dz = support.Delta();
-  for (int j = 0; j < k; ++j) {
-    // Bellemare et al. 2017, Algorithm 1: Tz_j clipped to the support, then split between the
-    // atoms l = floor(b) and u = ceil(b) around its position b on the atom grid.
-    const double tz = std::clamp(reward + discount * support.Atom(j), support.v_min, support.v_max);
-    const double b = std::clamp((tz - support.v_min) / dz, 0.0, static_cast<double>(k - 1));
-    const int l = static_cast<int>(std::floor(b));
-    const int u = static_cast<int>(std::ceil(b));
-    const double mass = p_next[j];
-    if (l == u) {
-      (*m)[l] += static_cast<float>(mass);
-    } else {
-      (*m)[l] += static_cast<float>(mass * (u - b));
-      (*m)[u] += static_cast<float>(mass * (b - l));
+  // Bellemare et al. 2017, Algorithm 1: Tz_j clipped to the support, then split between the
+  // atoms l = floor(b) and u = ceil(b) around its position b on the atom grid. Two passes over
+  // chunks of atoms: the positions and weights (independent per atom, so they vectorise), then
+  // the scatter in atom order, which adds to *m exactly what one fused loop added, in the same
+  // order. When b lands on an atom (l = u) the whole mass goes to l: weight 1 there, 0 at u.
+  constexpr int kChunk = 64;
+  double lower_weight[kChunk];
+  double upper_weight[kChunk];
+  int lower[kChunk];
+  int upper[kChunk];
+  const double last = static_cast<double>(k - 1);
+  for (int start = 0; start < k; start += kChunk) {
+    const int len = std::min(kChunk, k - start);
+    for (int c = 0; c < len; ++c) {
+      const double tz =
+          std::clamp(reward + discount * support.Atom(start + c), support.v_min, support.v_max);
+      const double b = std::clamp((tz - support.v_min) / dz, 0.0, last);
+      const double l = std::floor(b);
+      const double u = std::ceil(b);
+      const bool on_atom = l == u;
+      lower[c] = static_cast<int>(l);
+      upper[c] = static_cast<int>(u);
+      lower_weight[c] = on_atom ? 1.0 : u - b;
+      upper_weight[c] = on_atom ? 0.0 : b - l;
+    }
+    for (int c = 0; c < len; ++c) {
+      const double mass = p_next[start + c];
+      (*m)[lower[c]] += static_cast<float>(mass * lower_weight[c]);
+      (*m)[upper[c]] += static_cast<float>(mass * upper_weight[c]);
     }
   }
 }

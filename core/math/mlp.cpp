@@ -185,9 +185,9 @@ void Mlp<Scalar>::PrepareForward(Eigen::Index batch, Workspace* ws) const {
 }
 
 template <typename Scalar>
-void Mlp<Scalar>::FinishForward(Workspace* ws) const {
+void Mlp<Scalar>::FinishForward(int last, Workspace* ws) const {
   const int num_layers = NumLayers();
-  for (int l = 1; l <= num_layers; ++l) {
+  for (int l = 1; l <= last; ++l) {
     Matrix& a = ws->activations[static_cast<std::size_t>(l - 1)];
     if (l > 1) {
       const Matrix& a_prev = ws->activations[static_cast<std::size_t>(l - 2)];
@@ -208,7 +208,7 @@ void Mlp<Scalar>::FinishForward(Workspace* ws) const {
 }
 
 template <typename Scalar>
-void Mlp<Scalar>::Forward(const Eigen::Ref<const Matrix>& x, Workspace* ws) const {
+void Mlp<Scalar>::FirstLayerProduct(const Eigen::Ref<const Matrix>& x, Workspace* ws) const {
   if (x.rows() != InputDim()) {
     throw std::invalid_argument("Mlp::Forward: x has " + std::to_string(x.rows()) +
                                 " rows, expected " + std::to_string(InputDim()));
@@ -221,7 +221,19 @@ void Mlp<Scalar>::Forward(const Eigen::Ref<const Matrix>& x, Workspace* ws) cons
     const Eigen::Index len = std::min(chunk, x.cols() - c);
     a1.middleCols(c, len).noalias() = w * x.middleCols(c, len);
   }
-  FinishForward(ws);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::Forward(const Eigen::Ref<const Matrix>& x, Workspace* ws) const {
+  FirstLayerProduct(x, ws);
+  FinishForward(NumLayers(), ws);
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::ForwardFeatures(const Eigen::Ref<const Matrix>& x, Workspace* ws) const {
+  FeatureDim();  // throws std::logic_error without a hidden layer
+  FirstLayerProduct(x, ws);
+  FinishForward(NumLayers() - 1, ws);
 }
 
 template <typename Scalar>
@@ -309,7 +321,7 @@ void Mlp<Scalar>::ForwardSparseBinary(const Eigen::Ref<const ActiveIndices>& act
   CheckActiveIndices(active, InputDim(), "Mlp::ForwardSparseBinary");
   PrepareForward(active.cols(), ws);
   SparseBinaryProduct<Scalar>(Weight(1), active, ws->activations.front());
-  FinishForward(ws);
+  FinishForward(NumLayers(), ws);
 }
 
 template <typename Scalar>

@@ -147,6 +147,13 @@ class Mlp {
   /// x has the wrong number of rows or no columns.
   void Forward(const Eigen::Ref<const Matrix>& x, Workspace* ws) const;
 
+  /// Forward pass through the hidden layers only: ws->Features() (n_{L-1} x B) is bit for bit
+  /// what Forward(x, ws) gives, the output layer is skipped (ws->Output() is left stale and must
+  /// not be read, nor Backward called). For a caller that needs phi(x) alone, e.g. a posterior
+  /// refit: at 4 -> 64 -> 64 -> 102 the output layer is 60 % of the multiply-adds. Throws as
+  /// Forward, and std::logic_error if the network has no hidden layer.
+  void ForwardFeatures(const Eigen::Ref<const Matrix>& x, Workspace* ws) const;
+
   /// Backward pass for the batch of the last Forward(x, ws): given dl_dy = dL/dy (n_L x B),
   /// writes the parameter gradient dL/dtheta into *grad (resized to NumParams(); flat layout)
   /// and, if dl_dx is not null, the input gradient dL/dx (n_0 x B) into *dl_dx. x must be the
@@ -174,8 +181,10 @@ class Mlp {
   void CheckLayer(int layer) const;
   // Sizes ws for a batch of `batch` columns.
   void PrepareForward(Eigen::Index batch, Workspace* ws) const;
-  // Adds b_1 and the ReLU to a_1 (already holding W_1 x), then runs layers 2..L.
-  void FinishForward(Workspace* ws) const;
+  // Adds b_1 and the ReLU to a_1 (already holding W_1 x), then runs layers 2..last.
+  void FinishForward(int last, Workspace* ws) const;
+  // a_1 = W_1 x (no bias yet), after the shape checks of Forward.
+  void FirstLayerProduct(const Eigen::Ref<const Matrix>& x, Workspace* ws) const;
   // Checks shapes, then fills deltas and the gradients of layers L..2 and of b_1; leaves dL/dW_1
   // (and dL/dx) to the caller. Returns delta_1.
   const Matrix& BackwardToFirstLayer(Eigen::Index batch, int input_rows,

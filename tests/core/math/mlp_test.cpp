@@ -122,6 +122,22 @@ TEST(Mlp, ForwardMatchesManualComputationAndFeaturesAreLastHidden) {
   EXPECT_TRUE(ws1.Output().col(0).isApprox(y.col(2), 1e-6f));
 }
 
+// ForwardFeatures stops before the output layer but leaves the features of a full Forward,
+// bit for bit (the posterior refit and the actor rely on that equality).
+TEST(Mlp, ForwardFeaturesEqualsForwardFeaturesExactly) {
+  Rng rng(5);
+  const MlpF net({4, 16, 12, 102}, MlpInitConfig{}, rng);
+  const Eigen::MatrixXf x = RandomMatrix(4, 33, rng).cast<float>();
+  MlpF::Workspace full;
+  MlpF::Workspace hidden;
+  net.Forward(x, &full);
+  net.ForwardFeatures(x, &hidden);
+  ASSERT_EQ(hidden.Features().rows(), 12);
+  ASSERT_EQ(hidden.Features().cols(), 33);
+  EXPECT_TRUE((hidden.Features().array() == full.Features().array()).all());
+  EXPECT_THROW(MlpF({4, 3}).ForwardFeatures(x, &hidden), std::logic_error);
+}
+
 TEST(Mlp, ExportImportRoundTripsExactly) {
   Rng rng(4);
   const MlpF net({117, 50, 2}, MlpInitConfig{WeightInit::kHeUniform, 0.01, 0.0, 1.0}, rng);
