@@ -9,6 +9,7 @@ namespace swarm::core::learning {
 /// overwrites the content; a caller keeps one per agent and passes it to every decision.
 struct DecisionWorkspace {
   Eigen::VectorXd solve;   ///< triangular-solve buffer (d)
+  Eigen::MatrixXd solves;  ///< one triangular-solve buffer per action (d x |A|)
   Eigen::VectorXd mean;    ///< per-action posterior mean mu_a(x) (|A|)
   Eigen::VectorXd zeta2;   ///< per-action epistemic variance zeta_a^2(x) (|A|)
   Eigen::VectorXd sigma2;  ///< per-action noise variance sigma_a^2(x) (|A|)

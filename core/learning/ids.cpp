@@ -63,13 +63,10 @@ int SelectIds(const InformationDirected& ids, std::span<const math::BayesLinReg>
               const Eigen::Ref<const Eigen::VectorXd>& phi, DecisionWorkspace* ws) {
   const auto n = static_cast<Eigen::Index>(arms.size());
   if (n < 1) throw std::invalid_argument("SelectIds: no arms");
-  ws->mean.resize(n);
-  ws->zeta2.resize(n);
+  math::BayesLinReg::PredictEach(arms, phi, ids.scale, &ws->mean, &ws->zeta2, &ws->solves);
   ws->sigma2.resize(n);
   for (Eigen::Index a = 0; a < n; ++a) {
-    const math::BayesLinReg& arm = arms[static_cast<std::size_t>(a)];
-    arm.Predict(phi, ids.scale, &ws->mean[a], &ws->zeta2[a], &ws->solve);
-    ws->sigma2[a] = arm.NoiseVariance();
+    ws->sigma2[a] = arms[static_cast<std::size_t>(a)].NoiseVariance();
   }
   return IdsDecide(ids, ws->mean, ws->zeta2, ws->sigma2);
 }

@@ -13,14 +13,17 @@
 /// double precision, together with the sufficient statistics r = Lambda0 mu0 + Phi y, y'y and n.
 /// Sigma = Lambda^-1 is never formed; every variance is one triangular solve with L. An
 /// observation is absorbed by an O(d^2) Cholesky rank-one update (Sherman-Morrison on Sigma
-/// drifts out of positive definiteness, DESIGN.md §6). The posterior mean mu is cached after each
-/// Update/Refit, so predictions cost O(d^2) (variance) and O(d) (mean).
+/// drifts out of positive definiteness, DESIGN.md §6; the update is GGMS method C1, see
+/// Update). The posterior mean mu and the reciprocals of L's diagonal are cached after each
+/// Update/Refit, so predictions cost O(d^2) (variance) and O(d) (mean). Thompson draws reuse
+/// the same factor (one back substitution per draw, nothing refactorised).
 ///
 /// Thread safety: const methods may run concurrently; they only write caller-owned workspaces.
 
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 
 #include "core/math/rng.hpp"
@@ -134,6 +137,16 @@ class BayesLinReg {
   void Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale, double* mean,
                double* zeta2, Eigen::VectorXd* workspace) const;
 
+  /// Predict(phi, scale, ...) for every posterior of `models` (all of dimension d) at one phi:
+  /// (*mean)[a] and (*zeta2)[a] (both resized to models.size(); mean may be null). The
+  /// triangular solves of four posteriors run interleaved, so each hides the others' latency:
+  /// the numbers of one Predict per posterior, at under half the time (an IDS decision over 15
+  /// actions, d = 64). workspace: resized to d x models.size() if needed. Throws as Predict.
+  static void PredictEach(std::span<const BayesLinReg> models,
+                          const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale,
+                          Eigen::VectorXd* mean, Eigen::VectorXd* zeta2,
+                          Eigen::MatrixXd* workspace);
+
   /// Thompson sample (§IV-A) of w, computed as mu + sigma L^-T z with z ~ N(0, I):
   ///  - kNoiseScaled: sigma^2 ~ IG(a, b), so w ~ N(mu, sigma^2 Lambda^-1); marginally w is
   ///    Student-t with mean mu and covariance b/(a-1) Lambda^-1;
@@ -166,7 +179,11 @@ class BayesLinReg {
   Eigen::MatrixXd chol_;     // L, lower triangular, d x d
   Eigen::VectorXd phi_y_;    // r = Phi y, d x 1
   Eigen::VectorXd mu_;       // cached posterior mean, d x 1
-  Eigen::VectorXd scratch_;  // rank-one update workspace, d x 1
+  Eigen::VectorXd inv_diag_;  // 1 / diag(L), d x 1, refreshed with mu (the solves multiply)
+  Eigen::VectorXd scratch_;  // rank-one update: p = L^-1 phi, d x 1
+  Eigen::VectorXd column_sum_;  // rank-one update: w_j = sum_{i > j} p_i L_i, d x 1
+  Eigen::VectorXd diag_scale_;  // rank-one update: delta_j, d x 1
+  Eigen::VectorXd shear_;       // rank-one update: beta_j, d x 1
   Eigen::MatrixXd refit_chol_;  // Refit's factor under construction, d x d (swapped into chol_)
   double yy_{0.0};
   std::int64_t count_{0};

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include "core/math/information_gain.hpp"
 
@@ -141,6 +142,39 @@ TEST(BayesLinReg, PredictionsMatchExplicitSigma) {
     EXPECT_NEAR(m.NoiseVariance(), noise, 1e-10 * noise);
     EXPECT_NEAR(scaled, noise * zeta2_ref, 1e-9 * noise * zeta2_ref);
   }
+}
+
+// PredictEach over several posteriors (more than one group of four, and a remainder) gives
+// each posterior's own Predict, which the test above ties to the explicit Sigma.
+TEST(BayesLinReg, PredictEachEqualsOnePredictPerPosterior) {
+  const int d = 9;
+  std::vector<BayesLinReg> models;
+  for (int a = 0; a < 7; ++a) {
+    models.emplace_back(BayesLinRegConfig{d, 0.25, 6.0, 6.0});
+    const Data data = MakeData(d, 20 + 5 * a, 100 + static_cast<std::uint64_t>(a));
+    for (Eigen::Index j = 0; j < data.y.size(); ++j) models.back().Update(data.phi.col(j), data.y(j));
+  }
+  const Eigen::VectorXd phi = MakeData(d, 1, 99).phi.col(0);
+  Eigen::VectorXd mean, zeta2, ws;
+  Eigen::MatrixXd solves;
+  for (PosteriorScale scale : {PosteriorScale::kUnit, PosteriorScale::kNoiseScaled}) {
+    BayesLinReg::PredictEach(models, phi, scale, &mean, &zeta2, &solves);
+    ASSERT_EQ(zeta2.size(), 7);
+    for (int a = 0; a < 7; ++a) {
+      double one_mean = 0.0;
+      double one_zeta2 = 0.0;
+      models[static_cast<std::size_t>(a)].Predict(phi, scale, &one_mean, &one_zeta2, &ws);
+      // The same arithmetic per posterior; 4 ulp leaves room for a compiler that contracts
+      // the grouped loop into FMAs differently from the single one.
+      EXPECT_DOUBLE_EQ(mean[a], one_mean);
+      EXPECT_DOUBLE_EQ(zeta2[a], one_zeta2);
+    }
+  }
+  BayesLinReg::PredictEach(models, phi, PosteriorScale::kUnit, nullptr, &zeta2, &solves);
+  EXPECT_EQ(zeta2.size(), 7);
+  EXPECT_THROW(BayesLinReg::PredictEach(models, Eigen::VectorXd::Zero(d + 1), PosteriorScale::kUnit,
+                                        &mean, &zeta2, &solves),
+               std::invalid_argument);
 }
 
 // 10^6 Cholesky rank-one updates stay finite, positive definite and equal to the precision
