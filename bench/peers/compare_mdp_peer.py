@@ -13,7 +13,8 @@ Two CPU figures per bnl-bench run:
     (time.process_time() around its loop). The ratios use this one.
   - process: user + sys of the whole child process (getrusage), startup and the one final
     evaluation episode included, for a binary that has no train_cpu_seconds (an older build).
-Copy bnl-bench outside the source tree (e.g. /tmp/x/bin/) so it finds no plot script and
+With --baseline, an older bnl-bench runs dqn and bnl-ids in the same rounds (old-dqn,
+old-bnl-ids), for old against new on process CPU. Copy bnl-bench outside the source tree (e.g. /tmp/x/bin/) so it finds no plot script and
 spawns no Python child.
 
 The load average before and after the rounds is printed: the machine may be shared.
@@ -36,6 +37,8 @@ ALGOS = ("dqn", "bnl-ids")
 def parse_args(argv):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--bnl-bench", required=True, help="path of the bnl-bench binary")
+    p.add_argument("--baseline", help="an older bnl-bench, run in the same rounds (old-dqn, "
+                   "old-bnl-ids; compare on process CPU if it has no train_cpu_seconds)")
     p.add_argument("--steps", type=int, default=10000, help="environment steps per run")
     p.add_argument("--rounds", type=int, default=5, help="interleaved rounds (median over them)")
     p.add_argument("--seed", type=int, default=0)
@@ -43,8 +46,9 @@ def parse_args(argv):
     args = p.parse_args(argv)
     if args.steps <= 0 or args.rounds <= 0:
         p.error("--steps and --rounds must be > 0")
-    if not os.access(args.bnl_bench, os.X_OK):
-        p.error(f"--bnl-bench {args.bnl_bench}: not an executable file")
+    for path in (args.bnl_bench, args.baseline):
+        if path is not None and not os.access(path, os.X_OK):
+            p.error(f"{path}: not an executable file")
     return args
 
 
@@ -66,8 +70,8 @@ def run_peer(args):
     return {"train": report["cpu_seconds"], "process": process_cpu}
 
 
-def run_bnl(args, algo, out_dir):
-    cmd = [args.bnl_bench, "mdp", "--env", "CartPole-v1", "--algo", algo, "--seeds", "1",
+def run_bnl(args, binary, algo, out_dir):
+    cmd = [binary, "mdp", "--env", "CartPole-v1", "--algo", algo, "--seeds", "1",
            "--seed-offset", str(args.seed), "--threads", "1", "--steps", str(args.steps),
            "--eval-interval", str(args.steps), "--eval-episodes", "1", "--progress", "off",
            "--out", out_dir]
@@ -84,6 +88,8 @@ def run_bnl(args, algo, out_dir):
 def main(argv):
     args = parse_args(argv)
     programs = ["peer"] + list(ALGOS)
+    if args.baseline:
+        programs += ["old-" + a for a in ALGOS]
     times = {p: {"train": [], "process": []} for p in programs}
     print(f"load average before: {os.getloadavg()}")
     with tempfile.TemporaryDirectory(prefix="mdp_peer_") as tmp:
@@ -92,8 +98,10 @@ def main(argv):
             for p in order:
                 if p == "peer":
                     t = run_peer(args)
+                elif p.startswith("old-"):
+                    t = run_bnl(args, args.baseline, p[4:], os.path.join(tmp, f"{p}-{r}"))
                 else:
-                    t = run_bnl(args, p, os.path.join(tmp, f"{p}-{r}"))
+                    t = run_bnl(args, args.bnl_bench, p, os.path.join(tmp, f"{p}-{r}"))
                 for k in t:
                     times[p][k].append(t[k])
                 print(f"round {r + 1} {p:8s} train {t['train']:.3f} s  process "
@@ -101,12 +109,12 @@ def main(argv):
     print(f"load average after: {os.getloadavg()}")
     peer = {k: statistics.median(times["peer"][k]) for k in ("train", "process")}
     print(f"\n{args.steps} steps, one thread, medians of {args.rounds} interleaved rounds")
-    print(f"{'program':10s} {'train CPU s':>12s} {'peer / it':>10s} {'process CPU s':>14s} "
+    print(f"{'program':11s} {'train CPU s':>12s} {'peer / it':>10s} {'process CPU s':>14s} "
           f"{'peer / it':>10s}")
     for p in programs:
         train = statistics.median(times[p]["train"])
         process = statistics.median(times[p]["process"])
-        print(f"{p:10s} {train:12.3f} {peer['train'] / train:10.2f} {process:14.3f} "
+        print(f"{p:11s} {train:12.3f} {peer['train'] / train:10.2f} {process:14.3f} "
               f"{peer['process'] / process:10.2f}")
     return 0
 
