@@ -59,6 +59,11 @@ class PyMdpAgent {
     agent_.Observe(t, rng);
   }
   void EndEpisode() { agent_.EndEpisode(); }
+  void Train(int steps, core::math::Rng& rng) {
+    if (steps < 1) throw std::invalid_argument("MdpAgent.train: steps must be >= 1");
+    agent_.Train(steps, rng);
+  }
+  void Publish() { agent_.Publish(); }
 
   void Save(const std::filesystem::path& path, const std::string& task) const {
     cl::QPolicySnapshot snapshot = agent_.Learner().Latest();
@@ -164,6 +169,10 @@ void BindMdpAgent(py::module_& m) {
            py::arg("next_obs"), py::arg("terminal"), py::arg("rng"),
            "Stores the transition; trains and publishes on the agent's schedule")
       .def("end_episode", &PyMdpAgent::EndEpisode)
+      .def("train", &PyMdpAgent::Train, py::arg("steps"), py::arg("rng"),
+           "Minibatch steps now, outside the schedule (nothing before any transition)")
+      .def("publish", &PyMdpAgent::Publish,
+           "Target sync and posterior refit now; the actor takes the new model (version + 1)")
       .def("save", &PyMdpAgent::Save, py::arg("path"), py::arg("task") = "",
            "Writes the current policy as a policy checkpoint (MdpPolicy reads it)")
       .def_property_readonly("algorithm", &PyMdpAgent::Algorithm)

@@ -117,9 +117,15 @@ void MdpAgent::Observe(const Transition& t, math::Rng& rng) {
   ++steps_;
   if (learner_.Replay().TotalAdded() >= config_.learning_starts &&
       steps_ % config_.train_interval == 0) {
-    nonfinite_steps_ += learner_.Train(config_.train_steps, rng).nonfinite_steps;
+    Train(config_.train_steps, rng);
   }
-  if (steps_ % config_.target_update_interval == 0) actor_.Install(learner_.Publish());
+  if (steps_ % config_.target_update_interval == 0) Publish();
 }
+
+void MdpAgent::Train(int steps, math::Rng& rng) {
+  nonfinite_steps_ += learner_.Train(steps, rng).nonfinite_steps;
+}
+
+void MdpAgent::Publish() { actor_.Install(learner_.Publish()); }
 
 }  // namespace swarm::core::learning

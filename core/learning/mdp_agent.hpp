@@ -80,6 +80,13 @@ class MdpAgent {
   /// The episode ended (terminated or truncated): the pending n-step windows are stored and
   /// absorbed (steps 1-2).
   void EndEpisode();
+  /// Step 3 on demand: `steps` minibatch steps on the replay buffer, whatever the schedule
+  /// (nothing without data). Observe calls it on the schedule; a caller that drives training
+  /// itself (the Python package) calls it directly. rng draws the minibatches.
+  void Train(int steps, math::Rng& rng);
+  /// Step 4 on demand: the learner publishes (target sync, posterior refit, version + 1) and the
+  /// actor installs the new model.
+  void Publish();
 
   const QLearner& Learner() const { return learner_; }
   const MdpAgentConfig& Config() const { return config_; }

@@ -133,6 +133,23 @@ class MdpAgentTest(support.TempDirTest):
                 self.assertEqual(agent.train_steps, 300 - 64 + 1)
                 self.assertGreaterEqual(agent.version, 2)
 
+    def test_train_and_publish_on_demand(self):
+        agent = train_on_cartpole("bnl-ids", 100)
+        before = (agent.train_steps, agent.version)
+        agent.train(25, bnl_swarm.Rng(9))
+        self.assertEqual(agent.train_steps, before[0] + 25)
+        self.assertEqual(agent.version, before[1])  # training alone does not publish
+        obs = np.full(4, 0.05)
+        agent.act(obs, bnl_swarm.Rng(1))
+        values = agent.last_values.copy()
+        agent.publish()
+        self.assertEqual(agent.version, before[1] + 1)
+        agent.act(obs, bnl_swarm.Rng(1))
+        # The actor now evaluates the trained network, not the one published before.
+        self.assertFalse(np.array_equal(values, agent.last_values))
+        with self.assertRaisesRegex(ValueError, "steps must be >= 1"):
+            agent.train(0, bnl_swarm.Rng(0))
+
     def test_checkpoint_round_trip(self):
         for algorithm in ("bnl-ids", "dqn"):
             with self.subTest(algorithm=algorithm):
