@@ -7,8 +7,8 @@ numpy arrays sampled uniformly, batch 32, one Adam step per environment step aft
 TD target r + gamma (1 - terminated) max_a Q_target(x', a) with the mean squared error, and
 epsilon-greedy actions (epsilon 1 -> 0.05, linearly over the first 10 % of the run). The
 schedule is the one `bnl-bench mdp` uses (1000 learning starts, target sync every 500 steps),
-so both train 9000 minibatches in 10 000 steps. The environment is cartpole.py (Gymnasium's
-dynamics), since Gymnasium is not installed.
+so both train 9000 minibatches in 10 000 steps. The environment is bench/python/pure_cartpole.py
+(Gymnasium's dynamics), since Gymnasium is not installed.
 
 Runs on one thread (torch.set_num_threads(1)) and prints one JSON line: the CPU seconds of the
 training loop (time.process_time() around it, so the torch import and the setup are excluded),
@@ -29,8 +29,12 @@ import numpy as np
 import torch
 from torch import nn
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cartpole import NUM_ACTIONS, OBS_DIM, CartPole  # noqa: E402
+# The one pure-Python CartPole of the project (also the baseline of bench/python/).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
+from pure_cartpole import PureCartPole  # noqa: E402
+
+OBS_DIM = 4
+NUM_ACTIONS = 2
 
 
 def parse_args(argv):
@@ -107,7 +111,7 @@ def train(args):
     random.seed(args.seed)
     torch.manual_seed(args.seed)
     rng = np.random.default_rng(args.seed)
-    env = CartPole(rng)
+    env = PureCartPole()
     q = QNetwork(args.hidden)
     target = QNetwork(args.hidden)
     target.load_state_dict(q.state_dict())
@@ -118,20 +122,21 @@ def train(args):
     train_steps = 0
 
     started = time.process_time()
-    obs = env.reset()
+    obs = np.array(env.reset(seed=args.seed)[0], dtype=np.float32)
     for step in range(1, args.steps + 1):
         if random.random() < epsilon_at(step, args.steps):
             action = random.randrange(NUM_ACTIONS)
         else:
             with torch.no_grad():
                 action = int(q(torch.from_numpy(obs)).argmax().item())
-        next_obs, reward, terminated, truncated = env.step(action)
+        next_list, reward, terminated, truncated, _ = env.step(action)
+        next_obs = np.array(next_list, dtype=np.float32)
         buffer.add(obs, next_obs, action, reward, terminated)
         episode_return += reward
         if terminated or truncated:
             returns.append(episode_return)
             episode_return = 0.0
-            obs = env.reset()
+            obs = np.array(env.reset()[0], dtype=np.float32)
         else:
             obs = next_obs
         if step > args.learning_starts:

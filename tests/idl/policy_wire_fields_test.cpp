@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "core/learning/q_learner.hpp"
 #include "core/learning/q_policy_snapshot_fields.hpp"
 #include "idl/learning_convert.hpp"
 #include "learner/checkpoint_codec.hpp"
+#include "tests/idl/trained_policy.hpp"
 
 namespace swarm::wire {
 namespace {
@@ -21,42 +21,12 @@ namespace {
 using runfiles::DropReason;
 
 core::learning::QPolicySnapshot TrainedModel() {
-  core::learning::QLearnerConfig c;
-  c.network.hidden_sizes = {6, 5};
-  c.network.support = {11, -1.0, 1.0};
-  c.batch_size = 4;
-  core::math::Rng init(1);
-  core::learning::QLearner learner(3, 2, c, init);
-  for (int i = 0; i < 20; ++i) {
-    core::learning::Transition t;
-    t.obs = Eigen::VectorXf::Constant(3, 0.1f * i);
-    t.next_obs = Eigen::VectorXf::Constant(3, 0.1f * (i + 1));
-    t.action = i % 2;
-    t.reward = 0.05 * i;
-    learner.Add(t);
-  }
-  core::math::Rng rng(2);
-  learner.Train(5, rng);
-  core::learning::QPolicySnapshot s = learner.Publish();
+  core::learning::QPolicySnapshot s = testing::TrainedModel();
   s.version = 7;  // every field away from its default
   return s;
 }
 
-// TrainedModel's run: 3 observation values, 2 actions, 11 atoms, features of 5.
-RunShape ModelShape() {
-  RunShape s;
-  s.robots = 4;
-  s.bodies = 4;
-  s.episodes = 10;
-  s.observation_size = 3;
-  s.num_actions = 2;
-  s.atoms = 11;
-  s.feature_size = 5;
-  s.models = 1;
-  s.bayesian = true;
-  s.layer_sizes = {3, 6, 5, 22};
-  return s;
-}
+using testing::ModelShape;
 
 TEST(PolicyWireFieldsTest, EveryDeclaredFieldCrossesTheWire) {
   // The checkpoint encoding visits every declared field: equal encodings = every field arrived.
