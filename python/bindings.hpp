@@ -16,6 +16,7 @@ void BindBandit(py::module_& m);       ///< bandit_agent.cpp: BanditAgent
 void BindMdpAgent(py::module_& m);     ///< mdp_agent.cpp: MdpAgent, MdpPolicy
 void BindGymEnv(py::module_& m);       ///< gym_env.cpp
 void BindCartPoleVec(py::module_& m);  ///< cartpole_vec.cpp
+void BindEnvVec(py::module_& m);       ///< env_vec.cpp
 void BindFormationEnv(py::module_& m);  ///< formation_env.cpp
 
 }  // namespace swarm::python

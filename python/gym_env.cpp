@@ -12,14 +12,6 @@ namespace ce = core::envs;
 
 namespace {
 
-std::variant<ce::DiscreteEnv, ce::ContinuousEnv> MakeEnv(const std::string& name) {
-  if (std::optional<ce::DiscreteEnv> d = ce::MakeDiscreteEnv(name)) return std::move(*d);
-  if (std::optional<ce::ContinuousEnv> c = ce::MakeContinuousEnv(name)) return std::move(*c);
-  throw std::invalid_argument("unknown environment '" + name + "'; known: " +
-                              std::string(ce::DiscreteEnvNames()) + ", " +
-                              std::string(ce::ContinuousEnvNames()));
-}
-
 // Every env but DoorKey counts the time limit itself; DoorKey's count is its state's step_count.
 template <typename Env>
 void SetEnvState(Env& env, const Eigen::VectorXd& v, std::optional<int> steps) {
@@ -36,9 +28,31 @@ void SetEnvState(Env& env, const Eigen::VectorXd& v, std::optional<int> steps) {
 
 }  // namespace
 
+CoreEnv MakeCoreEnv(const std::string& name) {
+  if (std::optional<ce::DiscreteEnv> d = ce::MakeDiscreteEnv(name)) return std::move(*d);
+  if (std::optional<ce::ContinuousEnv> c = ce::MakeContinuousEnv(name)) return std::move(*c);
+  throw std::invalid_argument("unknown environment '" + name + "'; known: " +
+                              std::string(ce::DiscreteEnvNames()) + ", " +
+                              std::string(ce::ContinuousEnvNames()));
+}
+
+void SetCoreEnvState(CoreEnv& env, const Eigen::VectorXd& state, std::optional<int> steps) {
+  std::visit(
+      [&](auto& variant) {
+        std::visit([&](auto& e) { SetEnvState(e, state, steps); }, variant);
+      },
+      env);
+}
+
+int CoreEnvSteps(const CoreEnv& env) {
+  return std::visit([](const auto& variant) {
+    return std::visit([](const auto& e) { return e.Steps(); }, variant);
+  }, env);
+}
+
 GymEnv::GymEnv(const std::string& name, bool reward_noise, double noise_scale)
     : name_(name),
-      env_(MakeEnv(name)),
+      env_(MakeCoreEnv(name)),
       reward_noise_(reward_noise),
       noise_scale_(noise_scale),
       reset_rng_(core::math::MakeRng(0, {kResetStream})),
@@ -88,12 +102,7 @@ py::tuple GymEnv::GetState() const {
 void GymEnv::SetState(const py::handle& state, std::optional<int> steps) {
   const int dim = static_cast<int>(
       std::visit([](const auto& e) { return ce::StateFields(e).size(); }, env_));
-  const Eigen::VectorXd v = VectorFrom(state, dim, name_ + ": the state");
-  std::visit(
-      [&](auto& variant) {
-        std::visit([&](auto& e) { SetEnvState(e, v, steps); }, variant);
-      },
-      env_);
+  SetCoreEnvState(env_, VectorFrom(state, dim, name_ + ": the state"), steps);
 }
 
 int GymEnv::ObsDim() const {
@@ -125,11 +134,7 @@ py::list GymEnv::StateFields() const {
   return names;
 }
 
-int GymEnv::Steps() const {
-  return std::visit([](const auto& variant) {
-    return std::visit([](const auto& e) { return e.Steps(); }, variant);
-  }, env_);
-}
+int GymEnv::Steps() const { return CoreEnvSteps(env_); }
 
 void BindGymEnv(py::module_& m) {
   py::class_<GymEnv>(m, "GymEnv", "One core/envs environment, Gymnasium's calling convention")

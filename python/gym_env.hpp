@@ -27,6 +27,16 @@ namespace py = pybind11;
 inline constexpr std::uint64_t kResetStream = 0x6E5E7;
 inline constexpr std::uint64_t kRewardNoiseStream = 0x6015E;
 
+/// Any env of core/envs, discrete or continuous.
+using CoreEnv = std::variant<core::envs::DiscreteEnv, core::envs::ContinuousEnv>;
+/// The env registered as `name`; std::invalid_argument listing the names otherwise.
+CoreEnv MakeCoreEnv(const std::string& name);
+/// Sets the full state (state_fields order) and the time limit's step count (DoorKey: its
+/// step_count is part of the state, and `steps` must equal it or be omitted).
+void SetCoreEnvState(CoreEnv& env, const Eigen::VectorXd& state, std::optional<int> steps);
+/// Steps since the last reset.
+int CoreEnvSteps(const CoreEnv& env);
+
 class GymEnv {
  public:
   /// The env registered as `name` (DiscreteEnvNames / ContinuousEnvNames); std::invalid_argument
@@ -60,7 +70,7 @@ class GymEnv {
   py::tuple Finish(const core::envs::EnvStep& step);
 
   std::string name_;
-  std::variant<core::envs::DiscreteEnv, core::envs::ContinuousEnv> env_;
+  CoreEnv env_;
   bool reward_noise_;
   double noise_scale_;
   core::math::Rng reset_rng_;

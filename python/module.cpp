@@ -9,5 +9,6 @@ PYBIND11_MODULE(_core, m) {
   swarm::python::BindMdpAgent(m);
   swarm::python::BindGymEnv(m);
   swarm::python::BindCartPoleVec(m);
+  swarm::python::BindEnvVec(m);
   swarm::python::BindFormationEnv(m);
 }

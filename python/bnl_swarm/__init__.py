@@ -3,7 +3,7 @@ formation task with PettingZoo's Parallel API shape, the learning core (BayesLin
 agents, the MDP agent) and runs (``run``, ``load_run``). See the README's "From Python"."""
 
 from ._core import BanditAgent, BayesLinReg, MdpAgent, MdpPolicy, Rng
-from .envs import ENV_IDS, CartPoleVectorEnv, Env, make, make_vec, register_gymnasium
+from .envs import ENV_IDS, CartPoleVectorEnv, Env, VectorEnv, make, make_vec, register_gymnasium
 from .formation import FormationEnv
 from .paths import data_path, swarm_program
 from .runs import Run, RunError, load_run, run
@@ -11,7 +11,7 @@ from . import spaces
 
 __all__ = [
     "BanditAgent", "BayesLinReg", "CartPoleVectorEnv", "ENV_IDS", "Env", "FormationEnv",
-    "MdpAgent", "MdpPolicy", "Rng", "Run", "RunError", "data_path", "load_run", "make",
+    "MdpAgent", "MdpPolicy", "Rng", "Run", "RunError", "VectorEnv", "data_path", "load_run", "make",
     "make_vec", "register_gymnasium", "run", "spaces", "swarm_program",
 ]
 

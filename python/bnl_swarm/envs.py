@@ -3,8 +3,9 @@
 ``make(name)`` returns an ``Env``: ``reset(seed=None, options=None) -> (obs, info)``,
 ``step(action) -> (obs, reward, terminated, truncated, info)``, ``observation_space``,
 ``action_space``, ``get_state()`` / ``set_state(state, steps=None)`` (the full state in the
-order of ``state_fields``, and the time limit's step count). ``make_vec("CartPole-v1", n)``
-returns a ``CartPoleVectorEnv`` that steps n copies in C++ in one call.
+order of ``state_fields``, and the time limit's step count). ``make_vec(name, n)`` returns a
+vector env that steps n copies in C++ in one call (``CartPoleVectorEnv`` for CartPole-v1,
+``VectorEnv`` for the others).
 
 reset() without a seed continues the env's random stream (seed 0 until a seeded reset), so a
 run is reproducible from its seeds alone. The observation bounds of the C++ envs are not tracked:
@@ -86,16 +87,45 @@ class CartPoleVectorEnv(_core.CartPoleVec):
         pass
 
 
+class VectorEnv(_core.EnvVec):
+    """n copies of any env of ``ENV_IDS`` (python/env_vec.hpp), with CartPoleVectorEnv's calling
+    convention: ``step(actions)`` takes (n,) integers (discrete) or (n, action_dim) floats
+    (continuous) and returns (obs (n, obs_dim) float32, rewards (n,), terminated (n,),
+    truncated (n,), info)."""
+
+    def __init__(self, name, num_envs):
+        super().__init__(name, num_envs)
+        single = Env(name)
+        self.single_observation_space = single.observation_space
+        self.single_action_space = single.action_space
+        unbounded = np.float32(np.inf)
+        self.observation_space = to_gymnasium(
+            Box(-unbounded, unbounded, (num_envs, self.obs_dim), np.float32))
+        if self.discrete:
+            self.action_space = to_gymnasium(MultiDiscrete([self.action_count] * num_envs))
+        else:
+            self.action_space = to_gymnasium(
+                Box(single.action_low, single.action_high, (num_envs, self.action_count),
+                    np.float64))
+
+    def reset(self, *, seed=None, options=None):
+        return _core.EnvVec.reset(self, seed)
+
+    def close(self):
+        pass
+
+
 def make(name, reward_noise=False, reward_noise_scale=0.1):
     """The environment registered as ``name`` (``ENV_IDS``); ValueError for an unknown one."""
     return Env(name, reward_noise, reward_noise_scale)
 
 
 def make_vec(name, num_envs):
-    """``num_envs`` copies of ``name`` stepped in C++ in one call. CartPole-v1 only."""
-    if name != "CartPole-v1":
-        raise ValueError(f"make_vec: only CartPole-v1 has a vectorised form, not {name!r}")
-    return CartPoleVectorEnv(num_envs)
+    """``num_envs`` copies of ``name`` stepped in C++ in one call: CartPole-v1 by its own batch
+    loop (CartPoleVectorEnv), every other env of ``ENV_IDS`` by VectorEnv."""
+    if name == "CartPole-v1":
+        return CartPoleVectorEnv(num_envs)
+    return VectorEnv(name, num_envs)
 
 
 def register_gymnasium():
