@@ -360,9 +360,10 @@ TEST(SwarmMalformedSamples, UnderSecurityAnAgentsOwnIdentityOnlyGetsItsSamplesDr
   if (wire::SecurityPluginDir().empty()) {
     GTEST_SKIP() << "Cyclone's security plugins are not installed";
   }
-  // Fewer episodes than above: the attack needs only one episode after it, and a secure run's
-  // handshakes already take seconds.
-  constexpr int kSecureEpisodes = 6;
+  // The impostor's own handshakes take seconds and the run does not wait for them: on a quiet
+  // machine it matched in episode 1-2 of 6, but beside two CPU hogs the run was in episode 5 of 6
+  // by then. 40 episodes (about 0.3 s each here) leave it a window some 8 times that wide.
+  constexpr int kSecureEpisodes = 40;
   const std::string dir = MakeTempDir("malformed_secure");
   const std::string config_path = LearningConfig(dir);
   core::config::RunConfig config = runfiles::LoadRunConfig(config_path);
