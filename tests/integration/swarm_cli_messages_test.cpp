@@ -12,6 +12,7 @@
 
 #include "cli/version.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -19,7 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kBin = std::string(BNL_BINARY_DIR) + "/bin/";
 const std::string kSmall =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_no_obstacles.yaml";
 

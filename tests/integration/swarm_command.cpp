@@ -3,7 +3,7 @@
 namespace swarm::integration {
 
 ProcessResult Swarm(const std::vector<std::string>& args, std::chrono::seconds timeout) {
-  std::vector<std::string> argv = {std::string(BNL_BINARY_DIR) + "/bin/swarm"};
+  std::vector<std::string> argv = {kSwarm};
   argv.insert(argv.end(), args.begin(), args.end());
   argv.insert(argv.end(), {"--progress", "off"});
   return RunProcess(argv, timeout);

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -19,7 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 const std::string kShipped = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";

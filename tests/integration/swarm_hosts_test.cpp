@@ -25,8 +25,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kBin = std::string(BNL_BINARY_DIR) + "/bin/";
-const std::string kSwarm = kBin + "swarm";
 const std::string kScenarios = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/";
 
 // `scenario` (a file of configs/scenarios) with `extra` YAML appended, written into `dir`.

@@ -26,8 +26,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kBin = std::string(BNL_BINARY_DIR) + "/bin/";
-const std::string kSwarm = kBin + "swarm";
 const std::string kOpposite = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 
 // formation_opposite with a small, fast learner: it trains and publishes after every episode.

@@ -27,6 +27,7 @@
 #include "cdp_client.hpp"
 #include "headless_chromium.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -37,7 +38,6 @@ using std::chrono::milliseconds;
 using std::chrono::seconds;
 using Clock = std::chrono::steady_clock;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 const std::string kLearn = std::string(BNL_SOURCE_DIR) + "/configs/experiments/formation_learn.yaml";

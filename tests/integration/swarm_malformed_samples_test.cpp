@@ -45,7 +45,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 constexpr int kEpisodes = 20;

@@ -22,6 +22,7 @@
 #include "idl/cyclone_config.hpp"
 #include "orchestrator/host_launch.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 #include "run_equality.hpp"
 
 namespace swarm::integration {
@@ -30,8 +31,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kBin = std::string(BNL_BINARY_DIR) + "/bin/";
-const std::string kSwarm = kBin + "swarm";
 const std::string kScenarios = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/";
 
 // `prefix` followed by `n` (appended: "p" + std::to_string(n) makes GCC 12 warn falsely,

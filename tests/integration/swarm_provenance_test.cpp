@@ -19,6 +19,7 @@
 #include "idl/entities.hpp"
 #include "idl/qos_profiles.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -27,7 +28,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kSmall =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_no_obstacles.yaml";
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -22,7 +23,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kScenarios = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/";
 const std::string kSmall = kScenarios + "formation_no_obstacles.yaml";
 

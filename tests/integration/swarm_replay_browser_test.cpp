@@ -29,6 +29,7 @@
 #include "cdp_client.hpp"
 #include "headless_chromium.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -38,7 +39,6 @@ using nlohmann::json;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 const std::string kShipped = std::string(BNL_SOURCE_DIR) + "/models/bnl_ids_formation.ckpt";

@@ -14,6 +14,7 @@
 
 #include "cli/version.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -21,7 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kSide = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_side.yaml";
 
 bool Has(const std::string& text, const std::string& part) {

@@ -25,7 +25,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kOpposite =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_opposite.yaml";
 

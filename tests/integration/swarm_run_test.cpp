@@ -18,6 +18,7 @@
 
 #include "idl/domain_claim.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -26,8 +27,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kBin = std::string(BNL_BINARY_DIR) + "/bin/";
-const std::string kSwarm = kBin + "swarm";
 const std::string kScenarios = std::string(BNL_SOURCE_DIR) + "/configs/scenarios/";
 const std::string kSmall = kScenarios + "formation_no_obstacles.yaml";
 

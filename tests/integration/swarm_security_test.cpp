@@ -22,6 +22,7 @@
 #include "idl/qos_profiles.hpp"
 #include "orchestrator/run_security.hpp"
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -30,7 +31,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kSmall =
     std::string(BNL_SOURCE_DIR) + "/configs/scenarios/formation_no_obstacles.yaml";
 constexpr int kRobots = 4;

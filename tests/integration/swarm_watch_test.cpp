@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "process_runner.hpp"
+#include "swarm_command.hpp"
 
 namespace swarm::integration {
 namespace {
@@ -17,7 +18,6 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::seconds;
 
-const std::string kSwarm = std::string(BNL_BINARY_DIR) + "/bin/swarm";
 const std::string kPython = "/usr/bin/python3";
 const std::string kPlot = std::string(BNL_SOURCE_DIR) + "/tools/plot_trajectories.py";
 const std::string kOpposite =
