@@ -128,6 +128,32 @@ void WaitSet::AttachReader(dds_entity_t reader) {
   conditions_.push_back(std::move(condition));
 }
 
+void WaitSet::AttachGuard(const GuardCondition& guard) {
+  CheckDds(dds_waitset_attach(waitset_.get(), guard.get(), guard.get()), "dds_waitset_attach");
+}
+
+GuardCondition::GuardCondition(const Participant& participant)
+    : Entity(CheckDds(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")) {}
+
+void GuardCondition::Set() const {
+  CheckDds(dds_set_guardcondition(get(), true), "dds_set_guardcondition");
+}
+
+void GuardCondition::Reset() const {
+  bool was = false;
+  CheckDds(dds_take_guardcondition(get(), &was), "dds_take_guardcondition");
+}
+
+DataListener::DataListener(dds_entity_t reader, Callback on_data, void* arg) : reader_(reader) {
+  dds_listener_t* listener = dds_create_listener(arg);
+  dds_lset_data_available(listener, on_data);
+  const dds_return_t ret = dds_set_listener(reader, listener);
+  dds_delete_listener(listener);
+  CheckDds(ret, "dds_set_listener");
+}
+
+DataListener::~DataListener() { dds_set_listener(reader_, nullptr); }
+
 bool WaitSet::Wait(std::chrono::nanoseconds timeout) const {
   const dds_return_t n =
       CheckDds(dds_waitset_wait(waitset_.get(), nullptr, 0, timeout.count()), "dds_waitset_wait");

@@ -174,12 +174,41 @@ class Reader : public Entity {
   std::uint32_t Matched() const { return MatchedWriters(get()); }
 };
 
+/// A guard condition: a flag any thread may raise (Set) that wakes the waitsets it is attached
+/// to until it is lowered again (Reset). Raising it is sticky, so a Set between a waiter's last
+/// look and its wait is not lost.
+class GuardCondition : public Entity {
+ public:
+  explicit GuardCondition(const Participant& participant);
+  void Set() const;
+  void Reset() const;
+};
+
+/// Calls on_data(reader, arg) on the thread that hands `reader` a sample (Cyclone's receive
+/// thread for a remote writer, the writing thread for a writer of the same process), from
+/// construction to destruction; the destructor waits for a call in progress to return. The
+/// callback runs inside Cyclone (a C caller): it must not throw, and must not wait for
+/// anything only that thread delivers.
+class DataListener {
+ public:
+  using Callback = void (*)(dds_entity_t reader, void* arg);
+  DataListener(dds_entity_t reader, Callback on_data, void* arg);
+  ~DataListener();
+  DataListener(const DataListener&) = delete;
+  DataListener& operator=(const DataListener&) = delete;
+
+ private:
+  dds_entity_t reader_;
+};
+
 /// A waitset with one read condition (any sample state) per attached reader.
 class WaitSet {
  public:
   explicit WaitSet(const Participant& participant);
   /// Wakes the waitset whenever `reader` has data.
   void AttachReader(dds_entity_t reader);
+  /// Wakes the waitset while `guard` is raised (the guard must outlive the waitset).
+  void AttachGuard(const GuardCondition& guard);
   /// Blocks until some attached reader has data or `timeout` passes. Returns true on data.
   bool Wait(std::chrono::nanoseconds timeout) const;
 

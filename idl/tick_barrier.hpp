@@ -45,18 +45,29 @@ class TickBarrier {
   /// arrived is collected once, nothing waits). Resends are timed from the call.
   template <class Node>
   TickEnd Await(Node& node, TimePoint deadline) {
-    TimePoint resend_at = node.Now() + resend_clock_.Interval();
+    Begin(node.Now());
     for (;;) {
       if (node.Collect()) return TickEnd::kComplete;
       const TimePoint now = node.Now();
       if (now >= deadline) return TickEnd::kDeadline;
-      if (now >= resend_at) {
-        node.Resend();
-        ++resends_;
-        resend_at = now + resend_clock_.Interval();
-      }
-      node.Block(std::min(deadline, resend_at) - now);
+      node.Block(std::min(deadline, ResendIfDue(node, now)) - now);
     }
+  }
+
+  /// The same wait in two calls, for a node whose samples are collected on another thread (a
+  /// DDS listener, robot_agent/agent_host_node.hpp): Begin(now) when the wait starts (the first
+  /// resend is an interval away); the thread that keeps the clock calls ResendIfDue(node, now)
+  /// whenever it wakes: it resends once an interval has passed since the start or the last
+  /// resend, and returns when the next resend is due. Node needs only Resend().
+  void Begin(TimePoint now) { resend_at_ = now + resend_clock_.Interval(); }
+  template <class Node>
+  TimePoint ResendIfDue(Node& node, TimePoint now) {
+    if (now >= resend_at_) {
+      node.Resend();
+      ++resends_;
+      resend_at_ = now + resend_clock_.Interval();
+    }
+    return resend_at_;
   }
 
   /// One typical tick took `tick` (the world: publish to the last command; an agent: one
@@ -68,6 +79,7 @@ class TickBarrier {
 
  private:
   ResendClock resend_clock_;
+  TimePoint resend_at_{};  ///< the current wait's next resend
   std::uint64_t resends_{0};
 };
 

@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <stdexcept>
@@ -69,13 +71,18 @@ struct HostEndpoints {
         world_state(subscriber, world_state_topic, wire::WorldStateQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
         control_waitset(participant),
-        neighbour_waitset(participant) {
+        wake(participant),
+        tick_waitset(participant),
+        model_waitset(participant) {
     if (learned) {
       policy = std::make_unique<PolicyEndpoints>(participant, subscriber);
       control_waitset.AttachReader(policy->reader.get());
+      model_waitset.AttachReader(policy->reader.get());
     }
     control_waitset.AttachReader(world_state.get());
     control_waitset.AttachReader(run_control.get());
+    tick_waitset.AttachGuard(wake);
+    tick_waitset.AttachReader(run_control.get());
   }
   wire::Topic<swarm_wire_WorldState> world_state_topic;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
@@ -87,8 +94,10 @@ struct HostEndpoints {
   wire::Reader<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_RunControl> run_control;
   std::unique_ptr<PolicyEndpoints> policy;
-  wire::WaitSet control_waitset;    // world_state, run_control, policy
-  wire::WaitSet neighbour_waitset;  // every robot's agent_state reader
+  wire::WaitSet control_waitset;  // readiness: world_state, run_control, policy
+  wire::GuardCondition wake;      // raised by a listener that needs the loop
+  wire::WaitSet tick_waitset;     // ticking: the wake guard, run_control
+  wire::WaitSet model_waitset;    // the sync model wait: policy
 };
 
 class AgentHost {
@@ -113,7 +122,7 @@ class AgentHost {
                                                     options.identities, id, hosted_,
                                                     options.rejoin, options.frozen));
       if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
-        ep_.neighbour_waitset.AttachReader(reader);
+        tick_readers_.push_back(reader);
       }
       if (LearningLink* link = robots_.back()->Learning()) models.insert(link->Model());
     }
@@ -144,38 +153,15 @@ class AgentHost {
       }
     }
     writers_ = wire::WritersOf(participant);
+    tick_readers_.push_back(ep_.world_state.get());
   }
 
-  // The loop of agent_host_node.hpp, in phases: readiness; then per world_state: close the
-  // episodes it ends, take the models, and answer a new tick; at the end drain and report.
+  // The loop of agent_host_node.hpp, in phases: readiness; then the ticks; at the end drain and
+  // report.
   int Run() {
     const wire::Readiness ready = AwaitReadiness();
     if (ready != wire::Readiness::kReady) return ready == wire::Readiness::kStopped ? 0 : 3;
-    for (;;) {
-      Arrivals in = AwaitWorldState();
-      if (in.stop) break;
-      // An episode's final snapshot closes its last transition, even when the next episode's
-      // first snapshot arrived with it.
-      for (const cf::WorldSnapshot& s : in.snapshots) {
-        if (s.end == cf::EpisodeEnd::kNone) continue;
-        for (const auto& robot : robots_) robot->EndEpisode(s);
-      }
-      if (in.run_end) break;
-      // Sync mode installs models only at an episode's first tick.
-      if (models_ && async_) InstallModels();
-      // Only the newest world_state needs a command; older ones (after a stall) are skipped.
-      if (in.snapshots.empty() || in.snapshots.back().end != cf::EpisodeEnd::kNone) continue;
-      const cf::WorldSnapshot& snapshot = in.snapshots.back();
-      if (snapshot.episode == last_episode_ && snapshot.tick == last_tick_) {
-        // The world wrote this tick again: some answer of it did not arrive.
-        for (const auto& robot : robots_) robot->Resend();
-        continue;
-      }
-      if (models_ && snapshot.episode != last_episode_) AwaitModels(snapshot.episode);
-      NoteTick(snapshot);
-      AnswerTick(snapshot);
-      if (progress_) progress_->Answered({snapshot.episode, snapshot.tick});
-    }
+    PlayTicks();
     Drain();
     if (models_) models_->Report();
     for (const auto& robot : robots_) robot->Report();
@@ -248,40 +234,223 @@ class AgentHost {
     return r;
   }
 
-  // What one wake between ticks brought: the accepted world_state snapshots in arrival order,
-  // whether the run ended, whether STOP came.
-  struct Arrivals {
-    std::vector<cf::WorldSnapshot> snapshots;
-    bool run_end{false};
-    bool stop{false};
+  // Where a tick runs (agent_host_node.hpp, "Where a tick runs"). The ticking state below is
+  // guarded by mutex_; Advance() moves it as far as the samples that arrived allow, without
+  // waiting, on whichever thread holds the mutex: a reader's listener (Cyclone's receive
+  // thread) or this loop, which keeps the clock (deadlines, resends), waits for models and takes
+  // what a listener left. A listener that finds the mutex taken, or leaves work that needs
+  // the loop, raises the wake guard.
+  enum class Phase {
+    kBetweenTicks,    // waiting for the next world_state
+    kGathering,       // tick current_: waiting for in-neighbour states
+    kAwaitingModels,  // tick current_ waits for its episode's models (the loop's wait)
+    kDone,            // run end, STOP, or a listener's failure
   };
 
-  // Between ticks (idl/tick_barrier.hpp without a deadline): waits for the next world_state;
-  // while none comes, the answers to the newest tick go out again every resend interval.
-  struct NextWorldState {
-    AgentHost& host;
-    Arrivals& in;
-
-    bool Collect() {
-      if (host.control_.StopReceived()) in.stop = true;
-      host.TakeWorldStates(&in);
-      // Models are taken as they come (unread, they would keep the waitset awake).
-      if (host.models_) host.models_->Take();
-      return in.stop || in.run_end || !in.snapshots.empty();
+  void PlayTicks() {
+    barrier_.Begin(Clock::now());
+    // No write of this process reaches these readers (a robot reads other processes' robots
+    // only), so a listener never runs on a thread that holds mutex_.
+    std::vector<std::unique_ptr<wire::DataListener>> listeners;
+    for (dds_entity_t reader : tick_readers_) {
+      listeners.push_back(std::make_unique<wire::DataListener>(reader, &AgentHost::OnData, this));
     }
-    void Resend() { host.ResendCommanded(); }
-    void Block(Clock::duration d) { host.Block(host.ep_.control_waitset, d); }
-    Clock::time_point Now() const { return Clock::now(); }
-  };
-
-  Arrivals AwaitWorldState() {
-    Arrivals in;
-    NextWorldState wait{*this, in};
-    barrier_.Await(wait, wire::TickBarrier::kNoDeadline);
-    return in;
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      ep_.wake.Reset();
+      control_.Poll();  // run_control wakes tick_waitset until taken
+      Advance();
+      if (phase_ == Phase::kDone) break;
+      if (phase_ == Phase::kAwaitingModels) {
+        AwaitModels(current_.episode);
+        StartTick();
+        continue;
+      }
+      const std::optional<Clock::time_point> wake = KeepClock(Clock::now());
+      if (!wake) continue;  // the tick's deadline passed: what arrived since is taken next
+      FlushWrites();
+      loop_wakes_at_ = *wake;
+      lock.unlock();
+      ep_.tick_waitset.Wait(std::max(Clock::duration::zero(), *wake - Clock::now()));
+      lock.lock();
+    }
+    lock.unlock();
+    listeners.clear();  // waits for a listener call in progress
+    if (failure_) std::rethrow_exception(failure_);
   }
 
-  void TakeWorldStates(Arrivals* in) {
+  // A listener's call (Cyclone's receive thread): advances the tick if the loop is not at it.
+  static void OnData(dds_entity_t /*reader*/, void* host) noexcept {
+    static_cast<AgentHost*>(host)->OnSamples();
+  }
+  void OnSamples() noexcept {
+    const std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
+    try {
+      if (lock.owns_lock()) {
+        Advance();
+        FlushWrites();
+        if (phase_ != Phase::kBetweenTicks && phase_ != Phase::kGathering) ep_.wake.Set();
+        if (NextTimer() < loop_wakes_at_) ep_.wake.Set();
+      } else {
+        ep_.wake.Set();
+      }
+    } catch (...) {
+      // A robot's logic threw: the loop ends the process with it (agent_host_node.hpp).
+      if (lock.owns_lock()) {
+        failure_ = std::current_exception();
+        phase_ = Phase::kDone;
+      }
+      try {
+        ep_.wake.Set();
+      } catch (...) {  // the guard is gone: the loop still looks again at its next timer
+      }
+    }
+  }
+
+  // Under mutex_: the ticking state as far as the arrived samples allow (no wait).
+  void Advance() {
+    for (;;) {
+      if (phase_ == Phase::kBetweenTicks) {
+        if (!TakeNextTick()) return;
+      } else if (phase_ == Phase::kGathering) {
+        if (!CollectNeighbours()) return;
+        FinishTick();
+      } else {
+        return;
+      }
+    }
+  }
+
+  // Between ticks: takes what arrived; closes the episodes it ends; starts the newest tick (or
+  // hands it to the loop's model wait). Returns false when nothing more can be done now.
+  bool TakeNextTick() {
+    const bool stop = control_.StopReceived();
+    std::vector<cf::WorldSnapshot> snapshots;
+    bool run_end = false;
+    TakeWorldStates(&snapshots, &run_end);
+    // Models are taken as they come (they are installed per tick in async mode).
+    if (models_) models_->Take();
+    if (stop) {
+      phase_ = Phase::kDone;
+      return false;
+    }
+    if (snapshots.empty() && !run_end) return false;
+    // An episode's final snapshot closes its last transition, even when the next episode's
+    // first snapshot arrived with it.
+    for (const cf::WorldSnapshot& s : snapshots) {
+      if (s.end == cf::EpisodeEnd::kNone) continue;
+      for (const auto& robot : robots_) robot->EndEpisode(s);
+    }
+    if (run_end) {
+      phase_ = Phase::kDone;
+      return false;
+    }
+    // Sync mode installs models only at an episode's first tick.
+    if (models_ && async_) InstallModels();
+    cf::WorldSnapshot& snapshot = snapshots.back();
+    // Only the newest world_state needs a command; older ones (after a stall) are skipped. A
+    // sample that starts no tick starts the wait for the next one anew.
+    const bool again = snapshot.episode == last_episode_ && snapshot.tick == last_tick_;
+    if (snapshot.end != cf::EpisodeEnd::kNone || again) {
+      // The world wrote this tick again: some answer of it did not arrive.
+      if (again) {
+        for (const auto& robot : robots_) robot->Resend();
+      }
+      barrier_.Begin(Clock::now());
+      return true;
+    }
+    const bool new_episode = snapshot.episode != last_episode_;
+    current_ = std::move(snapshot);
+    if (models_ && new_episode) {
+      phase_ = Phase::kAwaitingModels;
+      return false;
+    }
+    StartTick();
+    return true;
+  }
+
+  // Tick k: every robot's agent_state(k) first (written for other processes, offered to this
+  // one's), then each robot's command(k) as soon as its in-neighbours' states are in
+  // (CollectNeighbours), or at the tick's deadline (KeepClock).
+  void StartTick() {
+    NoteTick(current_);
+    for (const auto& robot : robots_) robot->Answer(current_);
+    OfferLocalStates(current_.episode);
+    const auto now = Clock::now();
+    tick_deadline_ = now + (current_.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
+    tick_dropped_ = TakeDropped();
+    uncommanded_ = robots_.size();
+    barrier_.Begin(now);
+    phase_ = Phase::kGathering;
+  }
+
+  // Takes the in-neighbour states that arrived; a robot whose states are all in commands. Every
+  // reader is taken (done robots' too, so late duplicates are not left behind); a robot
+  // commands once. True once every robot has commanded.
+  bool CollectNeighbours() {
+    for (const auto& robot : robots_) {
+      if (robot->Gather() && !robot->Commanded()) CommandNow(*robot);
+    }
+    return uncommanded_ == 0;
+  }
+
+  void CommandNow(RobotLink& robot) {
+    robot.Command(current_, tick_dropped_);
+    tick_dropped_ = {};
+    --uncommanded_;
+  }
+
+  void FinishTick() {
+    if (progress_) progress_->Answered({current_.episode, current_.tick});
+    barrier_.Begin(Clock::now());
+    phase_ = Phase::kBetweenTicks;
+  }
+
+  // The loop's clock, both waits of idl/tick_barrier.hpp: while gathering, at the tick's
+  // deadline the robots still waiting command without what did not come (left out of Eq. 13;
+  // the command counts it) and nullopt is returned; before it, and between ticks, the tick's
+  // own samples go out again every resend interval. Returns when to look again.
+  std::optional<Clock::time_point> KeepClock(Clock::time_point now) {
+    if (phase_ == Phase::kGathering) {
+      if (now >= tick_deadline_) {
+        for (const auto& robot : robots_) {
+          if (!robot->Commanded()) CommandNow(*robot);
+        }
+        FinishTick();
+        return std::nullopt;
+      }
+      GatheringResend resend{*this};
+      return std::min(tick_deadline_, barrier_.ResendIfDue(resend, now));
+    }
+    BetweenTicksResend resend{*this};
+    return barrier_.ResendIfDue(resend, now);
+  }
+
+  // When the loop must look next for the current phase (a listener that starts a wait earlier
+  // than the loop's planned wake raises the wake guard).
+  Clock::time_point NextTimer() const {
+    return phase_ == Phase::kGathering ? tick_deadline_ : Clock::time_point::max();
+  }
+
+  // A neighbour may be waiting for these states as long as the answers are missing.
+  struct GatheringResend {
+    AgentHost& host;
+    void Resend() {
+      for (const auto& robot : host.robots_) robot->Resend();
+    }
+  };
+  // No tick came for a resend interval: the answers may have been lost.
+  struct BetweenTicksResend {
+    AgentHost& host;
+    void Resend() {
+      for (const auto& robot : host.robots_) {
+        if (robot->Commanded()) robot->Resend();
+      }
+    }
+  };
+
+  // The accepted world_state snapshots in arrival order, and whether the run ended.
+  void TakeWorldStates(std::vector<cf::WorldSnapshot>* snapshots, bool* run_end) {
     ep_.world_state.TakeAllWithInfo([&](const swarm_wire_WorldState& m,
                                         const dds_sample_info_t& info) {
       std::optional<cf::WorldSnapshot> s = world_filter_.Accept(ep_.world_state.get(), m, info);
@@ -293,8 +462,8 @@ class AgentHost {
         last_episode_ = -1;
         last_tick_ = -1;
       }
-      if (m.phase == swarm_wire_kPhaseRunEnd) in->run_end = true;
-      in->snapshots.push_back(std::move(*s));
+      if (m.phase == swarm_wire_kPhaseRunEnd) *run_end = true;
+      snapshots->push_back(std::move(*s));
     });
   }
 
@@ -337,7 +506,7 @@ class AgentHost {
       host.FlushExperience();
       return wire::Readiness::kWaiting;
     }
-    void Block(Clock::duration d) { host.Block(host.ep_.control_waitset, d); }
+    void Block(Clock::duration d) { host.Block(host.ep_.model_waitset, d); }
     Clock::time_point Now() const { return Clock::now(); }
   };
 
@@ -364,49 +533,6 @@ class AgentHost {
     return delta;
   }
 
-  // Tick k: every robot's agent_state(k) first, then each robot's command(k) as soon as its
-  // in-neighbours' states are in (idl/tick_barrier.hpp), or when the tick's wait is over.
-  struct NeighbourWait {
-    AgentHost& host;
-    const cf::WorldSnapshot& snapshot;
-    runfiles::DropCounts dropped;
-    std::size_t waiting;
-
-    bool Collect() {
-      for (const auto& robot : host.robots_) {
-        // Every reader is taken (done robots' too, so late duplicates do not keep the waitset
-        // awake); a robot commands once.
-        if (robot->Gather() && !robot->Commanded()) {
-          robot->Command(snapshot, dropped);
-          dropped = {};
-          --waiting;
-        }
-      }
-      return waiting == 0;
-    }
-    // A neighbour may be waiting for these states just as long.
-    void Resend() {
-      for (const auto& robot : host.robots_) robot->Resend();
-    }
-    void Block(Clock::duration d) { host.Block(host.ep_.neighbour_waitset, d); }
-    Clock::time_point Now() const { return Clock::now(); }
-  };
-
-  void AnswerTick(const cf::WorldSnapshot& snapshot) {
-    for (const auto& robot : robots_) robot->Answer(snapshot);
-    OfferLocalStates(snapshot.episode);
-    const auto deadline =
-        Clock::now() + (snapshot.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
-    NeighbourWait wait{*this, snapshot, TakeDropped(), robots_.size()};
-    if (barrier_.Await(wait, deadline) == wire::TickEnd::kComplete) return;
-    // What did not come is left out of Eq. 13 (the command counts it).
-    for (const auto& robot : robots_) {
-      if (robot->Commanded()) continue;
-      robot->Command(snapshot, wait.dropped);
-      wait.dropped = {};
-    }
-  }
-
   // Each robot's agent_state(k) to its in-neighbours of this process (robot_link_node.hpp,
   // "Neighbour exchange").
   void OfferLocalStates(int episode) {
@@ -415,13 +541,6 @@ class AgentHost {
         if (!hosted_.Holds(j)) continue;
         robot->Offer(episode, robots_[static_cast<std::size_t>(j - hosted_.first)]->State());
       }
-    }
-  }
-
-  // No tick came for a resend interval: the answers may have been lost.
-  void ResendCommanded() {
-    for (const auto& robot : robots_) {
-      if (robot->Commanded()) robot->Resend();
     }
   }
 
@@ -468,8 +587,18 @@ class AgentHost {
   Clock::duration first_tick_timeout_{0};
   runfiles::DropCounts dropped_reported_;
   const bool async_;
-  wire::TickBarrier barrier_;
   std::vector<dds_entity_t> writers_;  ///< every writer of the process (FlushWrites)
+  std::vector<dds_entity_t> tick_readers_;  ///< world_state and agent_state: listened to
+  // The ticking state (PlayTicks), guarded by mutex_.
+  std::mutex mutex_;
+  Phase phase_{Phase::kBetweenTicks};
+  wire::TickBarrier barrier_;
+  cf::WorldSnapshot current_;  ///< the tick being answered
+  Clock::time_point tick_deadline_;
+  runfiles::DropCounts tick_dropped_;  ///< reported by the tick's first command
+  std::size_t uncommanded_{0};
+  Clock::time_point loop_wakes_at_{Clock::time_point::max()};
+  std::exception_ptr failure_;
   // The newest tick answered (episode, tick) and when its world_state came.
   int last_episode_{-1};
   int last_tick_{-1};

@@ -15,27 +15,36 @@
 /// once its endpoints are matched), then per world_state: close the episodes it ends, take the
 /// models, and answer a new tick; at the end drain the experience and report.
 ///
-/// Tick k (the lockstep of docs/architecture.md): the loop waits for world_state(k), makes
-/// every robot's agent_state(k) (written for other processes, offered to this one's), then
-/// gathers each robot's in-neighbour states and writes its
-/// command(k) as soon as its states are in (at most runtime.neighbour_timeout_ms, or in sync
-/// learning the model timeout at tick 0). Writing all states before waiting for any keeps the
-/// exchange free of waits in a cycle. Both waits, for the neighbour states and for the next
-/// world_state, are the tick barrier of idl/tick_barrier.hpp: while the answer to the newest
-/// tick is unacknowledged by a newer tick, every resend interval of silence writes it again
-/// (world_node.hpp, "Resend").
+/// Tick k (the lockstep of docs/architecture.md): on world_state(k), every robot's
+/// agent_state(k) is made (written for other processes, offered to this one's), then each
+/// robot's in-neighbour states are gathered and its command(k) written as soon as its states
+/// are in (at most runtime.neighbour_timeout_ms, or in sync learning the model timeout at tick
+/// 0). Writing all states before waiting for any keeps the exchange free of waits in a cycle.
+/// Both waits, for the neighbour states and for the next world_state, keep the clock of the tick
+/// barrier (idl/tick_barrier.hpp): while the answer to the newest tick is unacknowledged by a
+/// newer tick, every resend interval of silence writes it again (world_node.hpp, "Resend").
+///
+/// Where a tick runs: on the thread that delivers its samples. The world_state and agent_state
+/// readers have listeners (wire::DataListener) that advance the tick on Cyclone's receive
+/// thread as soon as a sample comes in: the answer is computed and written there, with no hop to
+/// the loop's thread (docs/benchmarks.md, "The tick and the transport": a one-robot process
+/// woke its loop once for world_state and up to 3 times for the neighbour states of every
+/// tick). The loop's thread keeps the clock (the neighbour deadline, resends), holds an
+/// episode's first tick for its models, and takes what a listener could not (it holds the
+/// ticking state's mutex then: the listener never waits for it, it raises a guard condition that
+/// wakes the loop instead). The order and the rule of every step are the same on either thread.
 ///
 /// Writes: the robots' commands go through the process's one command writer; a process of
-/// several robots batches its writes (idl/cyclone_config.hpp, WithBatchedWrites), and every wait
-/// of the loop flushes every writer of the process first, so a tick's commands leave as one
-/// message and nothing written waits while the loop sleeps.
+/// several robots batches its writes (idl/cyclone_config.hpp, WithBatchedWrites), and the
+/// process's writers are flushed after every listener call and before every wait of the loop,
+/// so a tick's commands leave as one message and nothing written waits.
 ///
 /// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
 /// episode e until every robot holds version RequiredVersion(e) (at most
 /// learning.sync_timeout_s from the tick's arrival); in async mode it installs whatever arrives.
 ///
-/// Failure is per process: a robot whose logic throws takes the whole process down (exit 1), so
-/// the supervisor restarts it with all its robots, which rejoin together.
+/// Failure is per process: a robot whose logic throws (on either thread) takes the whole process
+/// down (exit 1), so the supervisor restarts it with all its robots, which rejoin together.
 
 #include <cstdint>
 #include <filesystem>

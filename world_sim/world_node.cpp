@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <chrono>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -45,9 +46,13 @@ struct WorldEndpoints {
         world_state(publisher, world_state_topic, wire::WorldStateQos()),
         commands(command_subscriber, command_topic, wire::CommandQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
-        waitset(participant) {
+        waitset(participant),
+        wake(participant),
+        tick_waitset(participant) {
     waitset.AttachReader(commands.get());
     waitset.AttachReader(run_control.get());
+    tick_waitset.AttachGuard(wake);
+    tick_waitset.AttachReader(run_control.get());
   }
   wire::Participant participant;
   wire::Topic<swarm_wire_WorldState> world_state_topic;
@@ -59,7 +64,9 @@ struct WorldEndpoints {
   wire::Writer<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_Command> commands;
   wire::Reader<swarm_wire_RunControl> run_control;
-  wire::WaitSet waitset;
+  wire::WaitSet waitset;         // readiness: commands, run_control
+  wire::GuardCondition wake;     // raised by the command listener (world_node.hpp, "Waking")
+  wire::WaitSet tick_waitset;    // ticking: the wake guard, run_control
 };
 
 // Commands of the tick in progress, plus the readiness announcements and run control.
@@ -206,20 +213,28 @@ struct ReadinessCheck {
 };
 
 // The world's side of the tick barrier (idl/tick_barrier.hpp): command(k) of every live robot,
-// world_state(k) written again while one is missing; STOP ends the wait too.
+// world_state(k) written again while one is missing; STOP ends the wait too. The loop holds
+// `lock` (the inbox's mutex) except while it blocks; the command listener takes the commands
+// meanwhile and raises the wake guard once they are all in ("Waking" in world_node.hpp).
 struct CommandWait {
   WorldEndpoints& ep;
   Inbox& inbox;
   wire::RunControlWatch& control;
   const std::vector<bool>& live;
   const wire::WorldStateMessage& msg;
+  std::unique_lock<std::mutex>& lock;
 
   bool Collect() {
     inbox.Drain(ep);
     return inbox.AllReceived(live) || control.StopReceived();
   }
   void Resend() { ep.world_state.Write(msg.msg()); }
-  void Block(Clock::duration d) { ep.waitset.Wait(d); }
+  void Block(Clock::duration d) {
+    lock.unlock();
+    ep.tick_waitset.Wait(d);
+    ep.wake.Reset();  // what raised it is taken by the Collect that follows
+    lock.lock();
+  }
   Clock::time_point Now() const { return Clock::now(); }
 };
 
@@ -298,6 +313,8 @@ class WorldRun {
     recorder_.emplace(config_.scenario, files);
     episode_times_.emplace(options_.out_dir / "logs" / "episode_times.csv", kEpisodeTimesHeader,
                            append_);
+    inbox_lock_.lock();
+    command_listener_.emplace(ep_.commands.get(), &WorldRun::OnCommands, this);
     loop_start_ = Clock::now();
   }
 
@@ -330,6 +347,7 @@ class WorldRun {
   // Phase: the run is over (done, or stopped: an episode cut short is dropped, the files hold
   // finished episodes only). Tells the agents, writes the whole-run figures, returns the code.
   int Finish(bool stopped) {
+    command_listener_.reset();
     UpdateCounters();
     msg_.Fill(world_.Snapshot(), swarm_wire_kPhaseRunEnd);
     ep_.world_state.Write(msg_.msg());
@@ -401,7 +419,8 @@ class WorldRun {
     const bool first_after_recovery = options_.recover && ticks_ == 0;
     const Clock::time_point deadline =
         CommandDeadline(waits_, published, slot, tick, first_after_recovery);
-    CommandWait wait{ep_, inbox_, control_, live_, msg_};
+    CommandWait wait{ep_, inbox_, control_, live_, msg_, inbox_lock_};
+    ep_.wake.Reset();  // a raise of the tick before is stale: its commands were taken
     barrier_.Await(wait, deadline);
     const Clock::duration took = Clock::now() - published;
     // Tick 0 may wait for a model, a recovered world's first tick for discovery: not typical
@@ -433,6 +452,26 @@ class WorldRun {
         spdlog::info("world: robot {} answers again", i);
       }
       live_[u] = now_live;
+    }
+  }
+
+  // The command listener's call (Cyclone's receive thread, world_node.hpp "Waking"): takes the
+  // commands if the loop is blocked, and wakes it once every live robot's is in (or whenever it
+  // cannot look: the loop then takes them).
+  static void OnCommands(dds_entity_t /*reader*/, void* run) noexcept {
+    static_cast<WorldRun*>(run)->TakeCommands();
+  }
+  void TakeCommands() noexcept {
+    const std::unique_lock<std::mutex> lock(inbox_mutex_, std::try_to_lock);
+    try {
+      if (lock.owns_lock()) inbox_.Drain(ep_);
+      if (!lock.owns_lock() || inbox_.AllReceived(live_)) ep_.wake.Set();
+    } catch (...) {
+      // A failed take: the loop's next Collect takes the same samples and reports the error.
+      try {
+        ep_.wake.Set();
+      } catch (...) {  // the guard is gone: the loop still looks again at its deadline
+      }
     }
   }
 
@@ -484,6 +523,11 @@ class WorldRun {
   const CommandWaits waits_;
   Clock::time_point loop_start_;
   std::int64_t ticks_{0};  // ticks stepped by this world start
+  // Ticking (OpenResults to Finish): the loop holds the inbox's mutex except while it blocks;
+  // the command listener (declared last: removed first) takes commands in between.
+  std::mutex inbox_mutex_;
+  std::unique_lock<std::mutex> inbox_lock_{inbox_mutex_, std::defer_lock};
+  std::optional<wire::DataListener> command_listener_;
 };
 
 }  // namespace

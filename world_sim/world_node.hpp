@@ -25,6 +25,10 @@
 /// held (World::Step: safe hold) and counted, never waited on forever. The deadline of each kind
 /// of tick is world_sim/command_deadline.hpp.
 ///
+/// Waking: while the world waits for command(k), a listener on the command reader takes the
+/// commands on Cyclone's receive thread as they come and wakes the loop once every live robot's
+/// is in (a guard condition), not once per command; run_control (STOP) wakes it too.
+///
 /// Resend: while a live robot's command(k) is missing, world_state(k) is written again every
 /// resend interval (50 ms, longer for slow ticks: idl/resend_clock.hpp). Under packet loss
 /// Cyclone 0.10 sometimes left a lost sample unrepaired until the writer

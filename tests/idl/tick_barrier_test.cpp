@@ -105,5 +105,22 @@ TEST(TickBarrier, SlowTicksStretchTheResendInterval) {
   EXPECT_EQ(node.resent_at, expected);
 }
 
+// The split form (Begin / ResendIfDue) keeps the same clock as Await: the first resend an
+// interval after Begin, then one per interval, whenever the clock-keeping thread looks.
+TEST(TickBarrier, TheSplitFormResendsOnAwaitsClock) {
+  TickBarrier barrier;
+  FakeNode node({});
+  barrier.Begin(node.start);
+  EXPECT_EQ(barrier.ResendIfDue(node, node.start + milliseconds(10)), node.start + kResendAfter);
+  EXPECT_TRUE(node.resent_at.empty());
+  node.now = node.start + kResendAfter + milliseconds(5);  // the thread woke 5 ms late
+  EXPECT_EQ(barrier.ResendIfDue(node, node.now), node.now + kResendAfter);
+  EXPECT_EQ(node.resent_at.size(), 1u);
+  // A new wait restarts the clock: nothing is due an instant after it.
+  barrier.Begin(node.now);
+  EXPECT_EQ(barrier.ResendIfDue(node, node.now), node.now + kResendAfter);
+  EXPECT_EQ(barrier.Resends(), 1u);
+}
+
 }  // namespace
 }  // namespace swarm::wire
