@@ -22,6 +22,7 @@ Needs root (network namespaces). Bounded: every run has a timeout.
 import argparse
 import json
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -38,8 +39,11 @@ REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 
 def tick_point(bin_dir, k, episodes, tag):
-    """{'p50_us', 'p99_us', 'ticks_per_second', 'packets_per_tick', 'held'} of one 4-robot run,
-    or {'error': ...}."""
+    """{'p50_us', 'p99_us', 'ticks_per_second', 'packets_per_tick', 'wakeups_per_tick',
+    'preemptions_per_tick', 'held'} of one 4-robot run, or {'error': ...}. Wake-ups are the
+    voluntary context switches of every thread of the run (orchestrator, world, agents: each
+    time a thread blocked, to be woken later), preemptions the involuntary ones, both from
+    getrusage(RUSAGE_CHILDREN) around the run (startup and discovery included)."""
     with open(os.path.join(REPO, "configs/scenarios/formation_opposite.yaml")) as f:
         config = yaml.safe_load(f)
     config.setdefault("runtime", {})["network_isolation"] = "off"  # the namespace below is its own
@@ -55,12 +59,14 @@ def tick_point(bin_dir, k, episodes, tag):
                 "--policy", "scripted", "--episodes", str(episodes), "--progress", "off"]
         with loopback_namespace(tag) as ns:
             before = ns.lo_counters()
+            usage = resource.getrusage(resource.RUSAGE_CHILDREN)
             try:
                 r = subprocess.run(ns.command(argv), capture_output=True, text=True,
                                    timeout=300)
             except subprocess.TimeoutExpired:
                 return {"error": "timed out"}
             lo = lo_delta(before, ns.lo_counters())
+            after = resource.getrusage(resource.RUSAGE_CHILDREN)
         if r.returncode != 0:
             return {"error": f"exit {r.returncode}: {r.stderr.strip()[-300:]}"}
         with open(os.path.join(run, "logs", "world_stats.json")) as f:
@@ -68,7 +74,9 @@ def tick_point(bin_dir, k, episodes, tag):
         ticks = s["metrics"]["ticks"]
         return {"p50_us": s["tick_latency_p50_us"], "p99_us": s["tick_latency_p99_us"],
                 "ticks_per_second": s["ticks_per_second"], "held": s["held_commands"],
-                "packets_per_tick": lo["tx_packets"] / ticks}
+                "packets_per_tick": lo["tx_packets"] / ticks,
+                "wakeups_per_tick": (after.ru_nvcsw - usage.ru_nvcsw) / ticks,
+                "preemptions_per_tick": (after.ru_nivcsw - usage.ru_nivcsw) / ticks}
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -99,8 +107,8 @@ def main():
     for rnd in range(a.rounds):
         order = ["old", "new"] if rnd % 2 == 0 else ["new", "old"]
         floor = measure_floor(5, f"r{rnd}")
-        if floor:
-            runs["rtt"].append(floor)
+        runs["rtt"].append(floor or {})
+        runs.setdefault("load", []).append(os.getloadavg()[0])
         print(f"round {rnd}: load {os.getloadavg()[0]:.1f}, ddsperf {floor}", file=sys.stderr)
         for k in (1, 4):
             for b in order:
@@ -124,17 +132,41 @@ def main():
     if a.json:
         with open(a.json, "w") as f:
             json.dump(runs, f, indent=1)
-    rtt = statistics.median(r["rtt_p50_us"] for r in runs["rtt"]) if runs["rtt"] else None
-    print(f"ddsperf round trip p50 (median of {len(runs['rtt'])}): {rtt} us\n")
-    print("| 4-robot tick | build | p50 us | p99 us | p50 / RTT | ticks/s | packets/tick |")
+    rtts = [r["rtt_p50_us"] for r in runs["rtt"] if r]
+    rtt = statistics.median(rtts) if rtts else None
+    print(f"ddsperf round trip p50 (median of {len(rtts)}): {rtt} us\n")
+    print("| round (load, RTT) | K | old p50 / p99 us | new p50 / p99 us | old / new p50 in RTTs "
+          "| old / new packets/tick | old / new wake-ups/tick |")
     print("|---|---|---|---|---|---|---|")
+    for rnd in range(a.rounds):
+        r = runs["rtt"][rnd].get("rtt_p50_us")
+        for k in (1, 4):
+            o, n = runs["tick"][f"old k{k}"][rnd], runs["tick"][f"new k{k}"][rnd]
+            if "error" in o or "error" in n:
+                print(f"| {rnd} | {k} | {o.get('error', '')} | {n.get('error', '')} | | | |")
+                continue
+            ratio = f"{o['p50_us'] / r:.1f} / {n['p50_us'] / r:.1f}" if r else "-"
+            print(f"| {rnd} ({runs['load'][rnd]:.1f}, {r} us) | {k} "
+                  f"| {o['p50_us']:.0f} / {o['p99_us']:.0f} "
+                  f"| {n['p50_us']:.0f} / {n['p99_us']:.0f} "
+                  f"| {ratio} | {o['packets_per_tick']:.1f} / {n['packets_per_tick']:.1f} "
+                  f"| {o['wakeups_per_tick']:.1f} / {n['wakeups_per_tick']:.1f} |")
+    print()
+    print("| 4-robot tick | build | p50 us | p99 us | p50 / RTT | ticks/s | packets/tick "
+          "| wake-ups/tick | preemptions/tick |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for k in (1, 4):
         for b in ("old", "new"):
             pts = runs["tick"][f"{b} k{k}"]
             p50 = median(pts, "p50_us")
-            ratio = f"{p50 / rtt:.1f}" if p50 and rtt else "-"
+            if p50 is None:
+                print(f"| K = {k} | {b} | failed: {pts[0].get('error')} | | | | | | |")
+                continue
+            ratio = f"{p50 / rtt:.1f}" if rtt else "-"
             print(f"| K = {k} | {b} | {p50:.0f} | {median(pts, 'p99_us'):.0f} | {ratio} | "
-                  f"{median(pts, 'ticks_per_second'):.0f} | {median(pts, 'packets_per_tick'):.1f} |")
+                  f"{median(pts, 'ticks_per_second'):.0f} | {median(pts, 'packets_per_tick'):.1f} "
+                  f"| {median(pts, 'wakeups_per_tick'):.1f} "
+                  f"| {median(pts, 'preemptions_per_tick'):.1f} |")
     print("\n| robots | build | DDS ticks/s | in-process ticks/s | DDS / in-process | discovery s "
           "| bytes/tick | packets/tick | held |")
     print("|---|---|---|---|---|---|---|---|---|")

@@ -138,16 +138,38 @@ TEST(SwarmDds, KilledAgentIsRestartedAndRunFinishes) {
   fs::remove_all(out);
 }
 
-// Stalls the main thread of `pid` for `how_long` with a ptrace interrupt (state t), as a loop
-// that stops answering while its process runs: the DDS threads still acknowledge and announce.
-// False if this machine forbids ptrace here.
-bool StallMainThread(pid_t pid, milliseconds how_long) {
-  if (ptrace(PTRACE_SEIZE, pid, nullptr, nullptr) != 0) return false;
-  if (ptrace(PTRACE_INTERRUPT, pid, nullptr, nullptr) != 0) return false;
-  int status = 0;
-  waitpid(pid, &status, __WALL);  // the interrupt stop
-  std::this_thread::sleep_for(how_long);
-  return ptrace(PTRACE_DETACH, pid, nullptr, nullptr) == 0;
+// The threads of `pid` that run an agent's ticks (robot_agent/agent_host_node.hpp, "Where a tick
+// runs"): the loop's (the main thread) and Cyclone's receive thread of user data ("recvUC").
+std::vector<pid_t> TickThreads(pid_t pid) {
+  std::vector<pid_t> out;
+  for (const auto& task : fs::directory_iterator("/proc/" + std::to_string(pid) + "/task")) {
+    const pid_t tid = std::stoi(task.path().filename().string());
+    std::string comm = ReadFile(task.path().string() + "/comm");
+    while (!comm.empty() && comm.back() == '\n') comm.pop_back();
+    if (tid == pid || comm == "recvUC") out.push_back(tid);
+  }
+  return out;
+}
+
+// Stalls the tick threads of `pid` for `how_long` with ptrace interrupts (state t), as a loop
+// that stops answering while its process runs: the other DDS threads (discovery, timed events)
+// still announce it and its lease. False if this machine forbids ptrace here.
+bool StallTickThreads(pid_t pid, milliseconds how_long) {
+  std::vector<pid_t> stopped;
+  bool ok = true;
+  for (pid_t tid : TickThreads(pid)) {
+    if (ptrace(PTRACE_SEIZE, tid, nullptr, nullptr) != 0 ||
+        ptrace(PTRACE_INTERRUPT, tid, nullptr, nullptr) != 0) {
+      ok = false;
+      break;
+    }
+    int status = 0;
+    waitpid(tid, &status, __WALL);  // the interrupt stop
+    stopped.push_back(tid);
+  }
+  if (ok) std::this_thread::sleep_for(how_long);
+  for (pid_t tid : stopped) ok = ptrace(PTRACE_DETACH, tid, nullptr, nullptr) == 0 && ok;
+  return ok && !stopped.empty();
 }
 
 TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
@@ -158,14 +180,14 @@ TEST(SwarmDds, StalledAgentIsCountedInMetricsNotOnlyLogged) {
     ASSERT_LT(std::chrono::steady_clock::now(), deadline) << "world never became ready";
     std::this_thread::sleep_for(milliseconds(50));
   }
-  // The leader (robot 0) is every follower's in-neighbour: stall its loop for 1.5 s. Not with
+  // The leader (robot 0) is every follower's in-neighbour: stall its ticks for 1.5 s. Not with
   // SIGSTOP: a stopped process is replaced within 100 ms (orchestrator/hung_agent_watch.hpp).
   // The ptrace stop is a debugger's (state t), which the no-progress rule leaves alone; it is a
   // hang only once the world has flagged its robot held for 1.5 s, which takes at least 2.5 s
   // here (2 missed ticks of 500 ms first): 1 s of margin.
   const std::vector<pid_t> victims = ChildPids(swarm.pid(), {"swarm-agent", "--robot-id 0 "});
   ASSERT_EQ(victims.size(), 1u);
-  if (!StallMainThread(victims[0], milliseconds(1500))) {
+  if (!StallTickThreads(victims[0], milliseconds(1500))) {
     kill(swarm.pid(), SIGKILL);
     GTEST_SKIP() << "ptrace is not permitted here: " << std::strerror(errno);
   }
