@@ -4,8 +4,10 @@
 /// (the inproc/DDS equivalence test depends on it).
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "core/formation/layout.hpp"
 #include "core/formation/types.hpp"
 #include "idl/run_shape.hpp"
 #include "swarm.h"
@@ -19,12 +21,19 @@ class WorldStateMessage {
   /// Fills the message from `snapshot`, announcing `phase` (swarm_wire_kPhaseTick or
   /// swarm_wire_kPhaseRunEnd).
   void Fill(const core::formation::WorldSnapshot& snapshot, std::uint8_t phase);
-  /// After Fill: flags robot `robot_id` held (the world knows its agent is not answering, so
-  /// nobody waits for it at this tick); out-of-range ids are ignored.
+  /// As Fill, but the message carries only the bodies `shard` names (ascending ids, all in the
+  /// snapshot: core/formation/world_shard.hpp) and the outcomes of the robots among them.
+  void FillShard(const core::formation::WorldSnapshot& snapshot, std::uint8_t phase,
+                 std::span<const int> shard);
+  /// After Fill or FillShard: flags robot `robot_id` held (the world knows its agent is not
+  /// answering, so nobody waits for it at this tick); a robot the message does not carry is
+  /// ignored.
   void MarkHeld(int robot_id);
   const swarm_wire_WorldState& msg() const { return msg_; }
 
  private:
+  void FillHeader(const core::formation::WorldSnapshot& snapshot, std::uint8_t phase);
+
   std::vector<swarm_wire_BodyState> bodies_;
   std::vector<swarm_wire_RobotOutcome> robots_;
   swarm_wire_WorldState msg_{};
@@ -36,6 +45,15 @@ class WorldStateMessage {
 /// id i), non_finite (any body value or reward).
 Checked<core::formation::WorldSnapshot> FromWire(const swarm_wire_WorldState& msg,
                                                  const RunShape& shape);
+/// The snapshot carried by a shard of world_state (WorldStateMessage::FillShard): the message
+/// must carry exactly the bodies `shard` names, in its order, and the outcomes of the robots
+/// among them; the snapshot has the run's every body and robot, those outside the shard as the
+/// placeholders of core/formation/world_shard.hpp. Refused as FromWire above; shape also when
+/// the message does not carry exactly the shard (a body or robot more, less or another).
+Checked<core::formation::WorldSnapshot> FromWireShard(const swarm_wire_WorldState& msg,
+                                                      const RunShape& shape,
+                                                      const core::formation::ScenarioLayout& layout,
+                                                      std::span<const int> shard);
 
 swarm_wire_AgentState ToWire(const core::formation::AgentState& state, std::uint64_t run_id,
                              int episode);

@@ -88,6 +88,8 @@ std::string RobotRole(std::string_view topic, int robot_id) {
   return std::string(topic) + "_" + std::to_string(robot_id);
 }
 
+std::string WorldShardRole(int first_robot) { return RobotRole("world_state", first_robot); }
+
 TrustedRobotWriters::TrustedRobotWriters(const fs::path& identities, std::string_view topic,
                                          int robots) {
   for (int i = 0; i < robots; ++i) writers_.emplace_back(IdentityFile(identities, RobotRole(topic, i)));

@@ -7,7 +7,9 @@
 /// the run's identity folder (`<run>/logs/identities/<role>.guid`, written atomically) before it
 /// writes any sample. Every topic has its roles:
 /// - `run_control`: the orchestrator;
-/// - `world_state`: the world;
+/// - `world_state`: the world's writer of the whole snapshot; `world_state_<i>`: its writer of
+///   the shard of the agent process whose first robot is i (WorldShardRole,
+///   core/formation/world_shard.hpp);
 /// - `command_<i>`, `agent_state_<i>`, `experience_<i>`: robot i's writers, in robot i's agent
 ///   process (RobotRole);
 /// - `policy`: the run's learner (kPolicyRole; also when it serves a checkpoint).
@@ -78,6 +80,9 @@ class TrustedWriter {
 /// The role of robot `robot_id`'s writer of `topic` ("command", "agent_state", "experience"):
 /// "<topic>_<robot_id>".
 std::string RobotRole(std::string_view topic, int robot_id);
+/// The role of the world's writer of the world_state shard of the agent process whose first
+/// robot is `first_robot`: "world_state_<first_robot>".
+std::string WorldShardRole(int first_robot);
 /// The role of the learner's policy writer.
 inline constexpr std::string_view kPolicyRole = "policy";
 

@@ -31,4 +31,15 @@ inline std::vector<std::string> RobotPartitions(int robots) {
 /// The permissions-document pattern (fnmatch) of every robot partition.
 inline constexpr const char* kAnyRobotPartition = "swarm.robot.*";
 
+/// Partition of the world_state shard of the agent process whose first robot is `first_robot`
+/// ("swarm.world.<id>"; core/formation/world_shard.hpp): the world writes each process its
+/// shard there, the process reads only there. The whole snapshot stays in the default partition
+/// (the orchestrator's monitor, the learner, observers, and every process of an unsharded run).
+inline std::string WorldShardPartition(int first_robot) {
+  return "swarm.world." + std::to_string(first_robot);
+}
+
+/// The permissions-document pattern of every world_state shard partition.
+inline constexpr const char* kAnyWorldShardPartition = "swarm.world.*";
+
 }  // namespace swarm::wire

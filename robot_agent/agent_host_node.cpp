@@ -15,6 +15,7 @@
 
 #include "core/formation/layout.hpp"
 #include "core/formation/learning_setup.hpp"
+#include "core/formation/world_shard.hpp"
 #include "idl/cyclone_config.hpp"
 #include "idl/entities.hpp"
 #include "idl/provenance.hpp"
@@ -23,6 +24,7 @@
 #include "idl/readiness.hpp"
 #include "idl/files/agent_progress.hpp"
 #include "idl/tick_barrier.hpp"
+#include "idl/topic_names.hpp"
 #include "idl/world_state_filter.hpp"
 #include "robot_agent/learning_link_node.hpp"
 #include "robot_agent/robot_link_node.hpp"
@@ -56,17 +58,35 @@ std::vector<std::string> HostedPartitions(HostedRobots hosted) {
   return out;
 }
 
+// The world_state a process reads (core/formation/world_shard.hpp): its shard when its robots'
+// policy reads only that, else the whole snapshot.
+std::optional<wire::WorldShardView> ShardOf(const core::config::RunConfig& config,
+                                            const cf::ScenarioLayout& layout,
+                                            HostedRobots hosted) {
+  if (!cf::ReadsFormationShardOnly(config.run.policy)) return std::nullopt;
+  return wire::WorldShardView{&layout, hosted.first,
+                              cf::FormationShard(layout, hosted.first, hosted.count)};
+}
+
+// The partition of the world_state the process reads: its shard's, or the default one.
+std::vector<std::string> WorldStatePartitions(const std::optional<wire::WorldShardView>& shard) {
+  if (!shard) return {};
+  return {wire::WorldShardPartition(shard->first_robot)};
+}
+
 // The process's shared endpoints: what its robots only read, and the writer of their commands.
 struct HostEndpoints {
-  HostEndpoints(const wire::Participant& participant, bool learned, HostedRobots hosted)
+  HostEndpoints(const wire::Participant& participant, bool learned, HostedRobots hosted,
+                const std::optional<wire::WorldShardView>& shard)
       : world_state_topic(wire::WorldStateTopic(participant)),
         run_control_topic(wire::RunControlTopic(participant)),
         command_topic(wire::CommandTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
+        world_state_subscriber(participant, WorldStatePartitions(shard)),
         command_publisher(participant, HostedPartitions(hosted)),
         command(command_publisher, command_topic, wire::CommandQos()),
-        world_state(subscriber, world_state_topic, wire::WorldStateQos()),
+        world_state(world_state_subscriber, world_state_topic, wire::WorldStateQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
         control_waitset(participant),
         neighbour_waitset(participant) {
@@ -81,7 +101,8 @@ struct HostEndpoints {
   wire::Topic<swarm_wire_RunControl> run_control_topic;
   wire::Topic<swarm_wire_Command> command_topic;
   wire::Publisher publisher;    // default partition: the robots' experience writers
-  wire::Subscriber subscriber;  // default partition: world_state, run_control, policy
+  wire::Subscriber subscriber;  // default partition: run_control, policy
+  wire::Subscriber world_state_subscriber;  // the shard's partition, or the default one
   wire::Publisher command_publisher;        // every hosted robot's partition
   wire::Writer<swarm_wire_Command> command;  // every hosted robot's commands
   wire::Reader<swarm_wire_WorldState> world_state;
@@ -101,9 +122,10 @@ class AgentHost {
         layout_(cf::BuildLayout(config.scenario)),
         shape_(wire::MakeRunShape(config)),
         learned_(core::config::IsLearned(config.run.policy)),
-        ep_(participant, learned_, hosted_),
+        shard_(ShardOf(config, layout_, hosted_)),
+        ep_(participant, learned_, hosted_, shard_),
         control_(ep_.run_control, options.run_id, options.identities),
-        world_filter_(shape_, options.run_id, options.identities),
+        world_filter_(shape_, options.run_id, options.identities, shard_),
         async_(config.learning.mode == core::config::LearningMode::kAsync) {
     std::set<std::uint32_t> models;
     for (int i = 0; i < options.robot_count; ++i) {
@@ -459,6 +481,7 @@ class AgentHost {
   const cf::ScenarioLayout layout_;
   const wire::RunShape shape_;  ///< what every sample must fit (idl/run_shape.hpp)
   const bool learned_;
+  const std::optional<wire::WorldShardView> shard_;  ///< the world_state it reads (nullopt: all)
   HostEndpoints ep_;
   wire::RunControlWatch control_;
   wire::WorldStateFilter world_filter_;

@@ -8,8 +8,9 @@
 /// different processes only: within a process the loop hands each robot's agent_state(k) to its
 /// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
-/// and checked once per process, not once per robot), one swarm/run_control reader and, for a
-/// learned policy, one swarm/policy reader.
+/// and checked once per process, not once per robot; with consensus only the process's shard,
+/// core/formation/world_shard.hpp, in its partition wire::WorldShardPartition(first robot)), one
+/// swarm/run_control reader and, for a learned policy, one swarm/policy reader.
 ///
 /// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: each robot announces itself
 /// once its endpoints are matched), then per world_state: close the episodes it ends, take the

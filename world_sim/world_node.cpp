@@ -24,6 +24,7 @@
 #include "world_sim/result_files.hpp"
 #include "world_sim/run_recorder.hpp"
 #include "world_sim/world.hpp"
+#include "world_sim/world_state_writers_node.hpp"
 
 namespace swarm::world_sim {
 
@@ -32,17 +33,19 @@ namespace {
 using Clock = std::chrono::steady_clock;
 namespace cf = core::formation;
 
-// The world's endpoints: one writer, two readers (see world_node.hpp).
+// The world's endpoints: the world_state writers (world_state_writers_node.hpp), two readers
+// (see world_node.hpp).
 struct WorldEndpoints {
-  WorldEndpoints(int domain_id, int robots)
+  WorldEndpoints(int domain_id, const core::config::RunConfig& config,
+                 const cf::ScenarioLayout& layout, const std::filesystem::path& identities)
       : participant(domain_id),
         world_state_topic(wire::WorldStateTopic(participant)),
         command_topic(wire::CommandTopic(participant)),
         run_control_topic(wire::RunControlTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
-        command_subscriber(participant, wire::RobotPartitions(robots)),
-        world_state(publisher, world_state_topic, wire::WorldStateQos()),
+        command_subscriber(participant, wire::RobotPartitions(layout.robot_count)),
+        world_state(participant, publisher, world_state_topic, config, layout, identities),
         commands(command_subscriber, command_topic, wire::CommandQos()),
         run_control(subscriber, run_control_topic, wire::RunControlQos()),
         waitset(participant) {
@@ -56,7 +59,7 @@ struct WorldEndpoints {
   wire::Publisher publisher;
   wire::Subscriber subscriber;
   wire::Subscriber command_subscriber;  // every robot's partition
-  wire::Writer<swarm_wire_WorldState> world_state;
+  WorldStateWriters world_state;
   wire::Reader<swarm_wire_Command> commands;
   wire::Reader<swarm_wire_RunControl> run_control;
   wire::WaitSet waitset;
@@ -190,7 +193,8 @@ struct ReadinessCheck {
   WorldEndpoints& ep;
   Inbox& inbox;
   wire::RunControlWatch& control;
-  std::uint32_t readers;  // one world_state reader per agent process, and the monitor's
+  std::uint32_t whole_readers;  // of the whole snapshot: the monitor's, and every agent
+                                // process's when the run is not sharded
   std::uint32_t writers;  // one command writer per agent process
   bool need_announcements;
 
@@ -198,7 +202,7 @@ struct ReadinessCheck {
     inbox.Drain(ep);
     if (control.StopReceived()) return wire::Readiness::kStopped;
     const bool ready = control.Started() && (inbox.AllReady() || !need_announcements) &&
-                       ep.world_state.Matched() >= readers && ep.commands.Matched() >= writers;
+                       ep.world_state.Matched(whole_readers) && ep.commands.Matched() >= writers;
     return ready ? wire::Readiness::kReady : wire::Readiness::kWaiting;
   }
   void Block(Clock::duration d) { ep.waitset.Wait(d); }
@@ -212,13 +216,12 @@ struct CommandWait {
   Inbox& inbox;
   wire::RunControlWatch& control;
   const std::vector<bool>& live;
-  const wire::WorldStateMessage& msg;
 
   bool Collect() {
     inbox.Drain(ep);
     return inbox.AllReceived(live) || control.StopReceived();
   }
-  void Resend() { ep.world_state.Write(msg.msg()); }
+  void Resend() { ep.world_state.Write(); }
   void Block(Clock::duration d) { ep.waitset.Wait(d); }
   Clock::time_point Now() const { return Clock::now(); }
 };
@@ -236,7 +239,7 @@ class WorldRun {
         first_episode_(Recover()),
         world_(config.scenario, config.run.seed, options.run_id),
         robots_(world_.Layout().robot_count),
-        ep_(options.domain_id, robots_),
+        ep_(options.domain_id, config, world_.Layout(), options.identities),
         inbox_(wire::MakeRunShape(config), options.run_id, options.identities),
         control_(ep_.run_control, options.run_id, options.identities),
         latency_us_(1.0, 1e9, 50),
@@ -248,8 +251,6 @@ class WorldRun {
                config.runtime.mode == core::config::RuntimeMode::kRealtime,
                core::config::IsLearned(config.run.policy) &&
                    config.learning.mode == core::config::LearningMode::kSync} {
-    wire::DeclareIdentity(wire::IdentityFile(options.identities, "world_state"),
-                          ep_.world_state.get());
     if (!stats_.latency_histogram_us.empty()) latency_us_.Restore(stats_.latency_histogram_us);
     if (waits_.realtime) realtime_.emplace(Seconds(1.0 / config.runtime.tick_hz));
     stats_.mode = realtime_ ? "realtime" : "lockstep";
@@ -264,9 +265,10 @@ class WorldRun {
     const auto processes =
         static_cast<std::uint32_t>(core::config::AgentProcessCount(robots_, config_.deployment));
     const auto readers = processes + 1;
+    const auto whole_readers = ep_.world_state.Shards() > 0 ? 1 : readers;
     const auto writers = processes;
     // The agents announced themselves to the world that died; a restarted one needs the matches.
-    ReadinessCheck check{ep_, inbox_, control_, readers, writers,
+    ReadinessCheck check{ep_, inbox_, control_, whole_readers, writers,
                          /*need_announcements=*/!options_.recover};
     const wire::Readiness r =
         wire::AwaitReadiness(check, Clock::now() + Seconds(config_.runtime.discovery_timeout_s));
@@ -275,7 +277,7 @@ class WorldRun {
       spdlog::error(
           "discovery timeout after {} s: world_state readers matched {}/{}, command writers "
           "matched {}/{}, robots not ready: [{}], run_control START {}",
-          config_.runtime.discovery_timeout_s, ep_.world_state.Matched(), readers,
+          config_.runtime.discovery_timeout_s, ep_.world_state.MatchedReaders(), readers,
           ep_.commands.Matched(), writers, JoinIds(inbox_.NotReady()),
           control_.Started() ? "received" : "missing");
       return 3;
@@ -320,8 +322,8 @@ class WorldRun {
   // commands); its rows, its time and the counters are streamed and flushed.
   void CommitEpisode(int episode) {
     NoteMatches();
-    msg_.Fill(world_.Snapshot(), swarm_wire_kPhaseTick);
-    ep_.world_state.Write(msg_.msg());
+    ep_.world_state.Fill(world_.Snapshot(), swarm_wire_kPhaseTick);
+    ep_.world_state.Write();
     UpdateCounters();
     episode_times_->Append(EpisodeTimeRow(episode, stats_.loop_seconds) + '\n');
     runfiles::WriteWorldRunStats(stats_, stats_path_);
@@ -331,8 +333,8 @@ class WorldRun {
   // finished episodes only). Tells the agents, writes the whole-run figures, returns the code.
   int Finish(bool stopped) {
     UpdateCounters();
-    msg_.Fill(world_.Snapshot(), swarm_wire_kPhaseRunEnd);
-    ep_.world_state.Write(msg_.msg());
+    ep_.world_state.Fill(world_.Snapshot(), swarm_wire_kPhaseRunEnd);
+    ep_.world_state.Write();
     ep_.world_state.WaitForAcks(std::chrono::seconds(2));
     stats_.metrics = cf::Aggregate(ReadEpisodesCsv(options_.out_dir / "episodes.csv"));
     stats_.ticks_per_second =
@@ -384,12 +386,12 @@ class WorldRun {
   Clock::time_point PublishTick() {
     const cf::WorldSnapshot& snapshot = world_.Snapshot();
     inbox_.Expect(snapshot.episode, snapshot.tick);
-    msg_.Fill(snapshot, swarm_wire_kPhaseTick);
+    ep_.world_state.Fill(snapshot, swarm_wire_kPhaseTick);
     for (int i = 0; i < robots_; ++i) {
-      if (!live_[static_cast<std::size_t>(i)]) msg_.MarkHeld(i);
+      if (!live_[static_cast<std::size_t>(i)]) ep_.world_state.MarkHeld(i);
     }
     const Clock::time_point published = Clock::now();
-    ep_.world_state.Write(msg_.msg());
+    ep_.world_state.Write();
     return published;
   }
 
@@ -401,7 +403,7 @@ class WorldRun {
     const bool first_after_recovery = options_.recover && ticks_ == 0;
     const Clock::time_point deadline =
         CommandDeadline(waits_, published, slot, tick, first_after_recovery);
-    CommandWait wait{ep_, inbox_, control_, live_, msg_};
+    CommandWait wait{ep_, inbox_, control_, live_};
     barrier_.Await(wait, deadline);
     const Clock::duration took = Clock::now() - published;
     // Tick 0 may wait for a model, a recovered world's first tick for discovery: not typical
@@ -443,7 +445,7 @@ class WorldRun {
 
   void NoteMatches() {
     stats_.peak_world_state_readers =
-        std::max(stats_.peak_world_state_readers, ep_.world_state.Matched());
+        std::max(stats_.peak_world_state_readers, ep_.world_state.MatchedReaders());
     stats_.peak_command_writers = std::max(stats_.peak_command_writers, ep_.commands.Matched());
   }
 
@@ -478,7 +480,6 @@ class WorldRun {
   // Liveness: misses_[i] ticks in a row without robot i's command; live robots are waited for.
   std::vector<int> misses_;
   std::vector<bool> live_;
-  wire::WorldStateMessage msg_;
   wire::TickBarrier barrier_;
   std::optional<wire::RealtimeClock> realtime_;
   const CommandWaits waits_;

@@ -2,8 +2,9 @@
 /// The world process over DDS (exe swarm-world): owns the World, runs the tick protocol of
 /// DESIGN.md section 3 and writes trajectories.csv, episodes.csv and logs/world_stats.json.
 ///
-/// Endpoints (kept few, DDS.md: discovery cost grows with endpoints): one writer
-/// (swarm/world_state) and two readers (swarm/command in every robot's partition,
+/// Endpoints (kept few, DDS.md: discovery cost grows with endpoints): the swarm/world_state
+/// writers (world_sim/world_state_writers_node.hpp: the whole snapshot, and with consensus one
+/// shard writer per agent process) and two readers (swarm/command in every robot's partition,
 /// swarm/run_control in the default partition).
 ///
 /// Phases (RunWorldNode reads top to bottom, world_node.cpp): recover (a restarted world's
@@ -12,9 +13,9 @@
 /// liveness, pace (realtime only), record; commit the episode (its files and counters); finish
 /// (the run-end sample and the whole-run figures).
 ///
-/// Readiness barrier (idl/readiness.hpp): ticking starts only when the world_state writer has
-/// matched every agent process's reader (one per process, robot_agent/agent_host_node.hpp) and
-/// the orchestrator's monitor, the command reader has matched every agent process's writer (one
+/// Readiness barrier (idl/readiness.hpp): ticking starts only when the world_state writers have
+/// matched every agent process's reader (one per process, robot_agent/agent_host_node.hpp; its
+/// shard writer's in a sharded run) and the orchestrator's monitor, the command reader has matched every agent process's writer (one
 /// per process, an instance per robot), every agent
 /// has announced itself with a tick = -1 command (sent once its own endpoints are matched) and
 /// the orchestrator's START has arrived. If that does not happen within

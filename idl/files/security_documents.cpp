@@ -62,7 +62,7 @@ std::vector<ProcessGrant> RunGrants(int robots, bool learner) {
   grants.push_back(orchestrator);
 
   ProcessGrant world = Grant("world");
-  world.publish = {{{kWorldStateTopic}, {}}};
+  world.publish = {{{kWorldStateTopic}, {}}, {{kWorldStateTopic}, {kAnyWorldShardPartition}}};
   world.subscribe = {{{kCommandTopic}, {kAnyRobotPartition}}, {{kRunControlTopic}, {}}};
   grants.push_back(world);
 
@@ -71,7 +71,8 @@ std::vector<ProcessGrant> RunGrants(int robots, bool learner) {
     agent.publish = {{{kCommandTopic, kAgentStateTopic}, {RobotPartition(id)}},
                      {{kExperienceTopic}, {}}};
     agent.subscribe = {{{kWorldStateTopic, kRunControlTopic, kPolicyTopic}, {}},
-                       {{kAgentStateTopic}, {kAnyRobotPartition}}};
+                       {{kAgentStateTopic}, {kAnyRobotPartition}},
+                       {{kWorldStateTopic}, {WorldShardPartition(id)}}};
     grants.push_back(agent);
   }
   if (learner) {

@@ -8,11 +8,12 @@
 ///
 /// Permissions, one grant per process of the run (default DENY):
 ///   orchestrator  writes swarm/run_control;              reads swarm/world_state
-///   world         writes swarm/world_state;              reads swarm/command (every robot's
-///                                                        partition), swarm/run_control
+///   world         writes swarm/world_state (default partition and every shard partition
+///                 swarm.world.*); reads swarm/command (every robot's partition), run_control
 ///   agent_<i>     writes swarm/command and swarm/agent_state in partition swarm.robot.<i> only,
-///                 and swarm/experience; reads swarm/world_state, swarm/run_control,
-///                 swarm/policy and swarm/agent_state (every robot's partition)
+///                 and swarm/experience; reads swarm/world_state (default partition and the
+///                 shard partition swarm.world.<i>, core/formation/world_shard.hpp),
+///                 swarm/run_control, swarm/policy and swarm/agent_state (every robot's partition)
 ///   learner       writes swarm/policy;                   reads swarm/experience, run_control
 /// So an agent's identity cannot command another robot (DDS.md: a rule without partitions
 /// allows only the default partition, which is why the per-robot topics name theirs).

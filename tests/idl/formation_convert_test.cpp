@@ -1,9 +1,11 @@
 // Commands cross the wire field for field, including the counters the world sums, and world
-// and neighbour states that do not fit the run are refused with their reason.
+// and neighbour states that do not fit the run are refused with their reason; a world_state
+// shard must carry exactly its bodies.
 #include "idl/formation_convert.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -127,6 +129,84 @@ TEST(FormationConvertTest, WorldStateMustFitTheRun) {
   bodies[3].vx = std::numeric_limits<double>::infinity();
   bad.bodies._buffer = bodies.data();
   EXPECT_EQ(FromWire(bad, FourRobots()).rejection().reason, DropReason::kNonFinite);
+}
+
+// Robots 0-3 (in formations 0-1 and 2-3, each a complete pair) and one obstacle (body 4).
+core::formation::ScenarioLayout TwoPairsAndAnObstacle() {
+  core::formation::ScenarioLayout layout;
+  layout.robot_count = 4;
+  layout.obstacle_count = 1;
+  for (int i = 0; i < 4; ++i) {
+    core::formation::RobotLayout r;
+    r.id = i;
+    r.in_neighbours.push_back({i ^ 1, 1.0, Eigen::Vector2d::Zero()});
+    layout.robots.push_back(r);
+  }
+  return layout;
+}
+
+TEST(FormationConvertTest, WorldStateShardCarriesExactlyItsBodies) {
+  const core::formation::ScenarioLayout layout = TwoPairsAndAnObstacle();
+  core::formation::WorldSnapshot s;
+  s.episode = 2;
+  s.tick = 7;
+  for (int i = 0; i < 5; ++i) {
+    core::formation::BodyState b;
+    b.id = i;
+    b.kind = i < 4 ? core::formation::BodyKind::kRobot : core::formation::BodyKind::kObstacle;
+    b.p_m = {0.5 * i, -0.25 * i};
+    b.radius_m = 0.2;
+    s.bodies.push_back(b);
+  }
+  for (int i = 0; i < 4; ++i) s.robots.push_back({i, 0.1 * i, false, false, false, false});
+  const std::vector<int> shard = {2, 3};  // robots 2-3: the second pair, no obstacle
+  WorldStateMessage message;
+  message.FillShard(s, swarm_wire_kPhaseTick, shard);
+  message.MarkHeld(3);
+  message.MarkHeld(0);  // not carried: ignored
+  ASSERT_EQ(message.msg().bodies._length, 2u);
+  ASSERT_EQ(message.msg().robots._length, 2u);
+  Checked<core::formation::WorldSnapshot> got =
+      FromWireShard(message.msg(), FourRobots(), layout, shard);
+  ASSERT_TRUE(got.ok()) << got.rejection().detail;
+  const core::formation::WorldSnapshot& v = got.value();
+  ASSERT_EQ(v.bodies.size(), 5u);
+  ASSERT_EQ(v.robots.size(), 4u);
+  EXPECT_EQ(v.tick, 7);
+  EXPECT_EQ(v.bodies[2].p_m, s.bodies[2].p_m);
+  EXPECT_EQ(v.bodies[3].p_m, s.bodies[3].p_m);
+  EXPECT_TRUE(v.robots[3].held);
+  EXPECT_FALSE(v.robots[2].held);
+  EXPECT_EQ(v.robots[2].reward, s.robots[2].reward);
+  // Outside the shard: right ids and kinds, NaN numbers, no flags.
+  for (int i : {0, 1, 4}) {
+    EXPECT_EQ(v.bodies[static_cast<std::size_t>(i)].id, i);
+    EXPECT_TRUE(std::isnan(v.bodies[static_cast<std::size_t>(i)].p_m.x()));
+  }
+  EXPECT_EQ(v.bodies[4].kind, core::formation::BodyKind::kObstacle);
+  EXPECT_TRUE(std::isnan(v.robots[0].reward));
+  EXPECT_FALSE(v.robots[0].held);
+
+  // Another process's shard, the whole snapshot, or a body swapped: refused.
+  EXPECT_EQ(FromWireShard(message.msg(), FourRobots(), layout, std::vector<int>{0, 1})
+                .rejection()
+                .reason,
+            DropReason::kRange);
+  EXPECT_EQ(FromWireShard(message.msg(), FourRobots(), layout, std::vector<int>{1, 2, 3})
+                .rejection()
+                .reason,
+            DropReason::kShape);
+  WorldStateMessage whole;
+  whole.Fill(s, swarm_wire_kPhaseTick);
+  EXPECT_EQ(FromWireShard(whole.msg(), FourRobots(), layout, shard).rejection().reason,
+            DropReason::kShape);
+  EXPECT_EQ(FromWire(message.msg(), FourRobots()).rejection().reason, DropReason::kShape);
+  swarm_wire_WorldState bad = message.msg();
+  std::vector<swarm_wire_BodyState> bodies(bad.bodies._buffer, bad.bodies._buffer + 2);
+  bodies[1].px = std::numeric_limits<double>::quiet_NaN();
+  bad.bodies._buffer = bodies.data();
+  EXPECT_EQ(FromWireShard(bad, FourRobots(), layout, shard).rejection().reason,
+            DropReason::kNonFinite);
 }
 
 }  // namespace

@@ -110,6 +110,11 @@ TEST(SwarmHosts, SixtyFourRobotsInTwoProcessesPlayTheInprocRunByteForByte) {
   }
   const nlohmann::json m = ReadJson(dir + "/dds/metrics.json");
   EXPECT_EQ(m["dds"]["peak_command_writers"], 2);
+  // Consensus is sharded (core/formation/world_shard.hpp): each process read its own shard's
+  // writer (robots 0-31 and 32-63), and the whole snapshot went to the monitor only.
+  EXPECT_TRUE(fs::exists(dir + "/dds/logs/identities/world_state_0.guid"));
+  EXPECT_TRUE(fs::exists(dir + "/dds/logs/identities/world_state_32.guid"));
+  EXPECT_EQ(m["dds"]["peak_world_state_readers"], 3);
   ExpectCleanDdsRun(m, "scale_64");
   ExpectSameResults(dir + "/dds", dir + "/inproc", "scale_64 K=32 vs inproc");
   fs::remove_all(dir);
@@ -168,6 +173,11 @@ TEST(SwarmHosts, LearningWithTwoRobotsPerProcessEqualsInproc) {
     }
   }
   EXPECT_FALSE(ReadFile(dir + "/dds/decisions.csv").empty());
+  // A learned policy reads every body (the observation's k nearest, the safety shield): the
+  // world_state shard is off, every process reads the whole snapshot.
+  EXPECT_TRUE(fs::exists(dir + "/dds/logs/identities/world_state.guid"));
+  EXPECT_FALSE(fs::exists(dir + "/dds/logs/identities/world_state_0.guid"));
+  EXPECT_FALSE(fs::exists(dir + "/dds/logs/identities/world_state_2.guid"));
   ExpectSameResults(dir + "/dds", dir + "/inproc", "bnl-ids K=2 vs inproc");
   EXPECT_TRUE(ReadFile(dir + "/dds/checkpoints/policy.ckpt") ==
               ReadFile(dir + "/inproc/checkpoints/policy.ckpt"));

@@ -41,7 +41,9 @@ TEST(SecurityDocuments, EachRoleWritesOnlyItsOwnTopics) {
   EXPECT_TRUE(PublishPartitions(agent2, "swarm/run_control").empty());
   EXPECT_TRUE(PublishPartitions(agent2, "swarm/policy").empty());
   const ProcessGrant& world = Find(grants, "world");
-  EXPECT_EQ(PublishPartitions(world, "swarm/world_state"), Partitions{{}});
+  // The whole snapshot in the default partition, the shards in theirs
+  // (core/formation/world_shard.hpp).
+  EXPECT_EQ(PublishPartitions(world, "swarm/world_state"), (Partitions{{}, {"swarm.world.*"}}));
   EXPECT_TRUE(PublishPartitions(world, "swarm/command").empty());
   EXPECT_EQ(PublishPartitions(Find(grants, "orchestrator"), "swarm/run_control"),
             Partitions{{}});
