@@ -13,10 +13,13 @@ Per round, in this order:
     discovery, bytes and packets on `lo` per tick (scale_point.py, each run in a namespace of
     its own), and the same config in process (new build) for the DDS / in-process ratio.
 Old and new alternate within a round (the order flips every round). Medians over rounds.
-Needs root (network namespaces). Bounded: every run has a timeout.
+`--parts scale` leaves out the ddsperf floor and the 4-robot tick (the world_state shard
+measurements, issue 23 item 4). Needs root (network namespaces). Bounded: every run has a
+timeout.
 
   /usr/bin/python3 bench/swarm/transport_ab.py --old /tmp/base/bin --new build/bin \\
-      [--rounds 3] [--tick-episodes 100] [--scale-episodes 3] [--robots 64,256,1024]
+      [--rounds 3] [--tick-episodes 100] [--scale-episodes 3] [--robots 64,256,1024] \\
+      [--parts tick,scale]
 """
 
 import argparse
@@ -92,17 +95,23 @@ def main():
     ap.add_argument("--scale-episodes", type=int, default=3)
     ap.add_argument("--robots", default="64,256,1024", help="scale points, comma-separated")
     ap.add_argument("--json", help="write every run's figures here")
+    ap.add_argument("--parts", default="tick,scale",
+                    help="what to measure, comma-separated: tick (the ddsperf floor and the "
+                         "4-robot tick), scale (the scale points)")
     a = ap.parse_args()
+    parts = set(a.parts.split(","))
+    if not parts or not parts <= {"tick", "scale"}:
+        ap.error(f"--parts: {a.parts!r} is not a list of tick, scale")
     builds = {"old": os.path.abspath(a.old), "new": os.path.abspath(a.new)}
-    sizes = [int(x) for x in a.robots.split(",") if x]
+    sizes = [int(x) for x in a.robots.split(",") if x] if "scale" in parts else []
     runs = {"rtt": [], "tick": {}, "scale": {}, "inproc": {}}
     for rnd in range(a.rounds):
         order = ["old", "new"] if rnd % 2 == 0 else ["new", "old"]
-        floor = measure_floor(5, f"r{rnd}")
+        floor = measure_floor(5, f"r{rnd}") if "tick" in parts else None
         if floor:
             runs["rtt"].append(floor)
         print(f"round {rnd}: load {os.getloadavg()[0]:.1f}, ddsperf {floor}", file=sys.stderr)
-        for k in (1, 4):
+        for k in (1, 4) if "tick" in parts else ():
             for b in order:
                 p = tick_point(os.path.join(builds[b]), k, a.tick_episodes, f"t{rnd}{b}{k}")
                 runs["tick"].setdefault(f"{b} k{k}", []).append(p)
@@ -114,6 +123,7 @@ def main():
                 p = measure_point(os.path.join(builds[b], "swarm"), config, "dds", k,
                                   a.scale_episodes, 10**6, 900, 0.5, f"s{rnd}{b}{n}")
                 runs["scale"].setdefault(f"{b} {n}", []).append(p)
+                p["load"] = os.getloadavg()[0]
                 print(f"  scale {n} {b}: " + json.dumps({key: p.get(key) for key in (
                     "ticks_per_second", "discovery_s", "bytes_per_tick", "packets_per_tick",
                     "held_commands", "error")}), file=sys.stderr)
@@ -125,10 +135,11 @@ def main():
         with open(a.json, "w") as f:
             json.dump(runs, f, indent=1)
     rtt = statistics.median(r["rtt_p50_us"] for r in runs["rtt"]) if runs["rtt"] else None
-    print(f"ddsperf round trip p50 (median of {len(runs['rtt'])}): {rtt} us\n")
-    print("| 4-robot tick | build | p50 us | p99 us | p50 / RTT | ticks/s | packets/tick |")
-    print("|---|---|---|---|---|---|---|")
-    for k in (1, 4):
+    if "tick" in parts:
+        print(f"ddsperf round trip p50 (median of {len(runs['rtt'])}): {rtt} us\n")
+        print("| 4-robot tick | build | p50 us | p99 us | p50 / RTT | ticks/s | packets/tick |")
+        print("|---|---|---|---|---|---|---|")
+    for k in (1, 4) if "tick" in parts else ():
         for b in ("old", "new"):
             pts = runs["tick"][f"{b} k{k}"]
             p50 = median(pts, "p50_us")
@@ -136,8 +147,8 @@ def main():
             print(f"| K = {k} | {b} | {p50:.0f} | {median(pts, 'p99_us'):.0f} | {ratio} | "
                   f"{median(pts, 'ticks_per_second'):.0f} | {median(pts, 'packets_per_tick'):.1f} |")
     print("\n| robots | build | DDS ticks/s | in-process ticks/s | DDS / in-process | discovery s "
-          "| bytes/tick | packets/tick | held |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| median per-round share | bytes/tick | packets/tick | held | load |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for n in sizes:
         inproc = median(runs["inproc"][str(n)], "ticks_per_second")
         for b in ("old", "new"):
@@ -146,9 +157,16 @@ def main():
             if tps is None:
                 print(f"| {n} | {b} | failed: {pts[0].get('error')} | | | | | | |")
                 continue
+            # Each round's DDS run over that round's in-process run.
+            shares = [d["ticks_per_second"] / i["ticks_per_second"]
+                      for d, i in zip(pts, runs["inproc"][str(n)])
+                      if "error" not in d and "error" not in i and i.get("ticks_per_second")]
+            share = f"{100 * statistics.median(shares):.1f} %" if shares else "-"
             print(f"| {n} | {b} | {tps:.1f} | {inproc:.0f} | {100 * tps / inproc:.1f} % | "
-                  f"{median(pts, 'discovery_s'):.2f} | {median(pts, 'bytes_per_tick'):.0f} | "
-                  f"{median(pts, 'packets_per_tick'):.0f} | {median(pts, 'held_commands'):.0f} |")
+                  f"{median(pts, 'discovery_s'):.2f} | {share} | "
+                  f"{median(pts, 'bytes_per_tick'):.0f} | "
+                  f"{median(pts, 'packets_per_tick'):.0f} | {median(pts, 'held_commands'):.0f} | "
+                  f"{median(pts, 'load'):.1f} |")
 
 
 if __name__ == "__main__":
