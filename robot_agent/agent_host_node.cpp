@@ -63,7 +63,7 @@ std::vector<std::string> HostedPartitions(HostedRobots hosted) {
 std::optional<wire::WorldShardView> ShardOf(const core::config::RunConfig& config,
                                             const cf::ScenarioLayout& layout,
                                             HostedRobots hosted) {
-  if (!cf::ReadsFormationShardOnly(config.run.policy)) return std::nullopt;
+  if (!cf::ShardsWorldState(config)) return std::nullopt;
   return wire::WorldShardView{&layout, hosted.first,
                               cf::FormationShard(layout, hosted.first, hosted.count)};
 }

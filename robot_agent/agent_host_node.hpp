@@ -8,7 +8,7 @@
 /// different processes only: within a process the loop hands each robot's agent_state(k) to its
 /// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
-/// and checked once per process, not once per robot; with consensus only the process's shard,
+/// and checked once per process, not once per robot; in a sharded run only the process's shard,
 /// core/formation/world_shard.hpp, in its partition wire::WorldShardPartition(first robot)), one
 /// swarm/run_control reader and, for a learned policy, one swarm/policy reader.
 ///

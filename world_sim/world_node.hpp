@@ -3,7 +3,7 @@
 /// DESIGN.md section 3 and writes trajectories.csv, episodes.csv and logs/world_stats.json.
 ///
 /// Endpoints (kept few, DDS.md: discovery cost grows with endpoints): the swarm/world_state
-/// writers (world_sim/world_state_writers_node.hpp: the whole snapshot, and with consensus one
+/// writers (world_sim/world_state_writers_node.hpp: the whole snapshot, and in a sharded run one
 /// shard writer per agent process) and two readers (swarm/command in every robot's partition,
 /// swarm/run_control in the default partition).
 ///

@@ -28,7 +28,7 @@ WorldStateWriters::WorldStateWriters(const wire::Participant& participant,
                                      const std::filesystem::path& identities)
     : whole_(publisher, topic, wire::WorldStateQos()) {
   wire::DeclareIdentity(wire::IdentityFile(identities, "world_state"), whole_.get());
-  if (!cf::ReadsFormationShardOnly(config.run.policy)) return;
+  if (!cf::ShardsWorldState(config)) return;
   // The agent processes of core::config::DeploymentConfig: K consecutive robots each.
   const int k = config.deployment.robots_per_process;
   for (int first = 0; first < layout.robot_count; first += k) {

@@ -2,9 +2,9 @@
 /// The world's swarm/world_state writers (world_node.hpp; issue 23, the shard):
 /// - the whole snapshot, in the default partition: the orchestrator's monitor, the learner,
 ///   observers (`swarm topics echo`) and, in a run that is not sharded, every agent process;
-/// - in a run whose policy reads only the formation shard (core/formation/world_shard.hpp,
-///   consensus), one writer per agent process in its partition (wire::WorldShardPartition of its
-///   first robot), each carrying that process's FormationShard: its robots and their
+/// - in a sharded run (core/formation/world_shard.hpp, ShardsWorldState: consensus, several
+///   robots per process), one writer per agent process in its partition
+///   (wire::WorldShardPartition of its first robot), each carrying that process's FormationShard: its robots and their
 ///   in-neighbours. An agent process of 128 robots in 16 formations of 8 at 1024 robots gets
 ///   128 of the 1152 bodies instead of all of them.
 /// Each writer declares its role (idl/provenance.hpp: `world_state`, `world_state_<i>`).

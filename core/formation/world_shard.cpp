@@ -21,6 +21,10 @@ bool ReadsFormationShardOnly(config::PolicyKind kind) {
   return false;
 }
 
+bool ShardsWorldState(const config::RunConfig& config) {
+  return ReadsFormationShardOnly(config.run.policy) && config.deployment.robots_per_process > 1;
+}
+
 std::vector<int> FormationShard(const ScenarioLayout& layout, int first_robot, int robot_count) {
   if (robot_count < 1 || first_robot < 0 || first_robot + robot_count > layout.robot_count) {
     throw std::invalid_argument("FormationShard: robots " + std::to_string(first_robot) + " .. " +

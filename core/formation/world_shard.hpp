@@ -16,7 +16,11 @@
 /// - learned: the observation's k nearest bodies (core/formation/observation.hpp, no distance
 ///   bound), and the safety shield and threat gate over every body
 ///   (core/formation/safety_shield.hpp, core/formation/threat_gate.hpp).
-/// Only consensus is sharded; for the others every process gets the whole snapshot, as before.
+/// Only consensus is sharded, and only when a process hosts several robots
+/// (deployment.robots_per_process > 1): with one robot per process the world would write one
+/// sample per robot a tick instead of one, which costs more than the bytes it saves at the sizes
+/// that run so (formation_no_obstacles with --secure, K = 1: 288 ticks/s sharded against 332
+/// whole, one run each). Otherwise every process gets the whole snapshot, as before.
 ///
 /// Outside the shard an agent's snapshot holds placeholders (BodyOutsideShard,
 /// RobotOutsideShard): the right ids and kinds (so the snapshot keeps its shape), every number
@@ -38,6 +42,10 @@ namespace swarm::core::formation {
 /// True when policy `kind` reads only what FormationShard holds (consensus); false for the
 /// policies that scan every body (see the file comment).
 bool ReadsFormationShardOnly(config::PolicyKind kind);
+
+/// True when run `config` is sharded: its policy reads only the formation shard and its
+/// deployment packs several robots per agent process (see the file comment).
+bool ShardsWorldState(const config::RunConfig& config);
 
 /// Body ids, ascending, that robots first_robot .. first_robot + robot_count - 1 read under a
 /// formation-shard policy: themselves and their in-neighbours. All are formation robots, so

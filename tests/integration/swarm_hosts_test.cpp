@@ -74,6 +74,10 @@ TEST(SwarmHosts, EveryRobotsPerProcessPlaysTheInprocRunByteForByte) {
     ExpectCleanDdsRun(m, name);
     ExpectSameResults(dir + "/" + name, dir + "/inproc", name + " vs inproc");
   }
+  // The world_state shard (core/formation/world_shard.hpp) is on for consensus with several
+  // robots per process only: K = 4 read its shard, K = 1 the whole snapshot.
+  EXPECT_TRUE(fs::exists(dir + "/k4/logs/identities/world_state_0.guid"));
+  EXPECT_FALSE(fs::exists(dir + "/k1/logs/identities/world_state_0.guid"));
   EXPECT_TRUE(fs::exists(dir + "/k3/logs/agents_0-2.log"));
   EXPECT_TRUE(fs::exists(dir + "/k3/logs/agent_3.log"));
   EXPECT_TRUE(fs::exists(dir + "/k4/logs/agents_0-3.log"));

@@ -193,6 +193,15 @@ TEST(WorldShardReads, OnlyConsensusIsSharded) {
                        PolicyKind::kBnlTs, PolicyKind::kDqn}) {
     EXPECT_FALSE(cf::ReadsFormationShardOnly(k)) << core::config::PolicyKindName(k);
   }
+  // Sharded runs: consensus with several robots per process.
+  core::config::RunConfig run;
+  run.run.policy = PolicyKind::kConsensus;
+  run.deployment.robots_per_process = 1;
+  EXPECT_FALSE(cf::ShardsWorldState(run));
+  run.deployment.robots_per_process = 2;
+  EXPECT_TRUE(cf::ShardsWorldState(run));
+  run.run.policy = PolicyKind::kBnlIds;
+  EXPECT_FALSE(cf::ShardsWorldState(run));
 }
 
 }  // namespace
