@@ -70,21 +70,26 @@ Checked<learning::QPolicySnapshot> FromWire(const swarm_wire_Policy& m, const Ru
   return s;
 }
 
-void ExperienceMessage::Fill(const core::formation::ExperienceBatch& b, std::uint64_t run_id) {
-  const std::size_t n = b.transitions.size();
-  obs_.resize(n);
-  next_obs_.resize(n);
-  transitions_.resize(n);
+dds_sequence_swarm_wire_Transition ExperienceMessage::TransitionBuffers::Fill(
+    const std::vector<learning::Transition>& from) {
+  const std::size_t n = from.size();
+  obs.resize(n);
+  next_obs.resize(n);
+  transitions.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    const learning::Transition& t = b.transitions[i];
-    obs_[i].assign(t.obs.data(), t.obs.data() + t.obs.size());
-    next_obs_[i].assign(t.next_obs.data(), t.next_obs.data() + t.next_obs.size());
-    transitions_[i].obs = View<dds_sequence_float>(obs_[i]);
-    transitions_[i].action = t.action;
-    transitions_[i].reward = t.reward;
-    transitions_[i].next_obs = View<dds_sequence_float>(next_obs_[i]);
-    transitions_[i].terminal = t.terminal;
+    const learning::Transition& t = from[i];
+    obs[i].assign(t.obs.data(), t.obs.data() + t.obs.size());
+    next_obs[i].assign(t.next_obs.data(), t.next_obs.data() + t.next_obs.size());
+    transitions[i].obs = View<dds_sequence_float>(obs[i]);
+    transitions[i].action = t.action;
+    transitions[i].reward = t.reward;
+    transitions[i].next_obs = View<dds_sequence_float>(next_obs[i]);
+    transitions[i].terminal = t.terminal;
   }
+  return View<dds_sequence_swarm_wire_Transition>(transitions);
+}
+
+void ExperienceMessage::Fill(const core::formation::ExperienceBatch& b, std::uint64_t run_id) {
   msg_.robot_id = static_cast<uint32_t>(b.robot_id);
   msg_.run_id = run_id;
   msg_.episode = b.episode;
@@ -92,8 +97,53 @@ void ExperienceMessage::Fill(const core::formation::ExperienceBatch& b, std::uin
   msg_.source = b.source;
   msg_.last_of_episode = b.last_of_episode;
   msg_.policy_version = b.policy_version;
-  msg_.transitions = View<dds_sequence_swarm_wire_Transition>(transitions_);
+  msg_.transitions = transitions_.Fill(b.transitions);
+  msg_.counterfactuals = counterfactuals_.Fill(b.counterfactuals);
 }
+
+namespace {
+
+// The first problem of a wire sequence of transitions (`kind` names them in the message).
+std::optional<Rejection> CheckTransitions(const dds_sequence_swarm_wire_Transition& seq,
+                                          const RunShape& shape, const std::string& kind) {
+  const auto obs_size = static_cast<std::uint32_t>(shape.observation_size);
+  for (uint32_t i = 0; i < seq._length; ++i) {
+    const swarm_wire_Transition& w = seq._buffer[i];
+    const std::string which = kind + " " + std::to_string(i);
+    if (w.obs._length != obs_size || w.next_obs._length != obs_size) {
+      return Refuse(DropReason::kShape,
+                    which + " has observations of " + std::to_string(w.obs._length) + "/" +
+                        std::to_string(w.next_obs._length) + " values, the run's have " +
+                        std::to_string(obs_size));
+    }
+    if (w.action < 0 || w.action >= shape.num_actions) {
+      return Refuse(DropReason::kRange, which + " has action " + std::to_string(w.action) +
+                                            ", the run has " + std::to_string(shape.num_actions));
+    }
+    if (!AllFinite(w.obs) || !AllFinite(w.next_obs) || !std::isfinite(w.reward)) {
+      return Refuse(DropReason::kNonFinite, "non-finite value in " + which);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<learning::Transition> Transitions(const dds_sequence_swarm_wire_Transition& seq) {
+  std::vector<learning::Transition> out;
+  out.reserve(seq._length);
+  for (uint32_t i = 0; i < seq._length; ++i) {
+    const swarm_wire_Transition& w = seq._buffer[i];
+    learning::Transition t;
+    t.obs = Eigen::Map<const Eigen::VectorXf>(w.obs._buffer, w.obs._length);
+    t.next_obs = Eigen::Map<const Eigen::VectorXf>(w.next_obs._buffer, w.next_obs._length);
+    t.action = w.action;
+    t.reward = w.reward;
+    t.terminal = w.terminal;
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace
 
 Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& m,
                                                    const RunShape& shape) {
@@ -105,23 +155,11 @@ Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& 
                                           std::to_string(shape.robots) + " robots and " +
                                           std::to_string(shape.episodes) + " episodes");
   }
-  const auto obs_size = static_cast<std::uint32_t>(shape.observation_size);
-  for (uint32_t i = 0; i < m.transitions._length; ++i) {
-    const swarm_wire_Transition& w = m.transitions._buffer[i];
-    if (w.obs._length != obs_size || w.next_obs._length != obs_size) {
-      return Refuse(DropReason::kShape,
-                    "transition " + std::to_string(i) + " has observations of " +
-                        std::to_string(w.obs._length) + "/" + std::to_string(w.next_obs._length) +
-                        " values, the run's have " + std::to_string(obs_size));
-    }
-    if (w.action < 0 || w.action >= shape.num_actions) {
-      return Refuse(DropReason::kRange, "transition " + std::to_string(i) + " has action " +
-                                            std::to_string(w.action) + ", the run has " +
-                                            std::to_string(shape.num_actions));
-    }
-    if (!AllFinite(w.obs) || !AllFinite(w.next_obs) || !std::isfinite(w.reward)) {
-      return Refuse(DropReason::kNonFinite, "non-finite value in transition " + std::to_string(i));
-    }
+  if (std::optional<Rejection> r = CheckTransitions(m.transitions, shape, "transition")) {
+    return std::move(*r);
+  }
+  if (std::optional<Rejection> r = CheckTransitions(m.counterfactuals, shape, "counterfactual")) {
+    return std::move(*r);
   }
   core::formation::ExperienceBatch b;
   b.robot_id = static_cast<int>(m.robot_id);
@@ -130,16 +168,8 @@ Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& 
   b.source = m.source;
   b.last_of_episode = m.last_of_episode;
   b.policy_version = m.policy_version;
-  for (uint32_t i = 0; i < m.transitions._length; ++i) {
-    const swarm_wire_Transition& w = m.transitions._buffer[i];
-    learning::Transition t;
-    t.obs = Eigen::Map<const Eigen::VectorXf>(w.obs._buffer, w.obs._length);
-    t.next_obs = Eigen::Map<const Eigen::VectorXf>(w.next_obs._buffer, w.next_obs._length);
-    t.action = w.action;
-    t.reward = w.reward;
-    t.terminal = w.terminal;
-    b.transitions.push_back(std::move(t));
-  }
+  b.transitions = Transitions(m.transitions);
+  b.counterfactuals = Transitions(m.counterfactuals);
   return b;
 }
 

@@ -53,9 +53,15 @@ class ExperienceMessage {
   const swarm_wire_Experience& msg() const { return msg_; }
 
  private:
-  std::vector<std::vector<float>> obs_;
-  std::vector<std::vector<float>> next_obs_;
-  std::vector<swarm_wire_Transition> transitions_;
+  // The buffers one wire sequence of transitions points into.
+  struct TransitionBuffers {
+    std::vector<std::vector<float>> obs;
+    std::vector<std::vector<float>> next_obs;
+    std::vector<swarm_wire_Transition> transitions;
+    dds_sequence_swarm_wire_Transition Fill(const std::vector<core::learning::Transition>& from);
+  };
+  TransitionBuffers transitions_;
+  TransitionBuffers counterfactuals_;
   swarm_wire_Experience msg_{};
 };
 
@@ -64,6 +70,7 @@ class ExperienceMessage {
 /// - range: a robot id, episode (outside 0..episodes-1) or negative batch index, an action
 ///   outside 0..num_actions-1;
 /// - non_finite: a NaN or infinite observation value or reward.
+/// The same for its counterfactuals.
 Checked<core::formation::ExperienceBatch> FromWire(const swarm_wire_Experience& msg,
                                                    const RunShape& shape);
 

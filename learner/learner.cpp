@@ -85,10 +85,10 @@ void Learner::Receive(cf::ExperienceBatch batch) {
   }
   // Checked here, before the batch is queued: a sync batch is ingested only when its episode is
   // processed, far from this call, where a bad transition could not be refused any more.
-  for (const learning::Transition& t : batch.transitions) {
+  const auto check = [&](const learning::Transition& t, const char* kind) {
     if (t.obs.size() != obs_dim_ || t.next_obs.size() != obs_dim_ || t.action < 0 ||
         t.action >= actions_) {
-      throw std::invalid_argument("Learner: a transition of robot " +
+      throw std::invalid_argument("Learner: a " + std::string(kind) + " of robot " +
                                   std::to_string(batch.robot_id) + " has observations of " +
                                   std::to_string(t.obs.size()) + "/" +
                                   std::to_string(t.next_obs.size()) + " values (expected " +
@@ -96,7 +96,9 @@ void Learner::Receive(cf::ExperienceBatch batch) {
                                   std::to_string(t.action) + " (expected < " +
                                   std::to_string(actions_) + ")");
     }
-  }
+  };
+  for (const learning::Transition& t : batch.transitions) check(t, "transition");
+  for (const learning::Transition& t : batch.counterfactuals) check(t, "counterfactual");
   if (config_.learning.mode == core::config::LearningMode::kAsync) {
     Ingest(batch);
     // Episodes are counted by robot 0's ends: there is no episode assembly in async mode.
@@ -122,6 +124,9 @@ void Learner::Ingest(const cf::ExperienceBatch& batch) {
   for (const learning::Transition& t : batch.transitions) n_step.Push(t, &ready);
   if (batch.last_of_episode) n_step.Flush(&ready);
   for (const learning::Transition& t : ready) model.Add(t);
+  // Counterfactuals of vetoed actions: one-step and terminal already, outside the stream; they
+  // add no train budget (the robot took no step for them).
+  for (const learning::Transition& t : batch.counterfactuals) model.Add(t);
   if (config_.learning.local_posterior_updates) {
     std::vector<learning::Transition>& actor =
         actors_[static_cast<std::size_t>(batch.robot_id)].transitions;

@@ -4,7 +4,9 @@
 /// code as `bnl-bench mdp`) and publishes numbered model versions.
 ///
 /// Each robot's one-step transitions become n-step ones (learning.n_step) within an episode
-/// before they reach the replay buffer (core/learning/n_step.hpp).
+/// before they reach the replay buffer (core/learning/n_step.hpp). The counterfactuals of vetoed
+/// actions (core/formation/experience_batch.hpp) go to the replay buffer as they are, after the
+/// batch's transitions, and add nothing to the train budget.
 ///
 /// Sync mode (reproducible): batches may arrive in any order; episode e is processed only when
 /// every robot's experience of e is complete (one of its sources sent batches 0..L, the last

@@ -22,7 +22,8 @@ namespace {
 void HandOver(robot_agent::RobotAgent& agent, int episode, robot_agent::ExperienceOutbox* outbox,
               learner::Learner* learner) {
   const std::uint32_t version = agent.Learned()->Version();
-  outbox->Add(episode, version, agent.Learned()->TakeExperience());
+  outbox->Add(episode, version, agent.Learned()->TakeExperience(),
+              agent.Learned()->TakeCounterfactuals());
   outbox->CloseEpisode(episode, version);
   for (; !outbox->Empty(); outbox->Pop()) learner->Receive(outbox->Front());
 }

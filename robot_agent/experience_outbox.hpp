@@ -20,10 +20,13 @@ class ExperienceOutbox {
   /// source: ExperienceBatch::source of every batch this outbox makes.
   ExperienceOutbox(int robot_id, int batch_size, std::uint32_t source = 0);
 
-  /// Transitions of `episode` collected with model `version`. A new episode first closes the
-  /// open one (its last batch may then be empty: a restarted or stalled agent still completes
-  /// it). Full batches become ready at once.
-  void Add(int episode, std::uint32_t version, std::vector<core::learning::Transition> transitions);
+  /// Transitions of `episode` collected with model `version`, and the counterfactuals of its
+  /// vetoed actions (core/formation/experience_batch.hpp), which ride in the same batches, at
+  /// most batch_size of each kind per batch. A new episode first closes the open one (its last
+  /// batch may then be empty: a restarted or stalled agent still completes it). Full batches
+  /// become ready at once.
+  void Add(int episode, std::uint32_t version, std::vector<core::learning::Transition> transitions,
+           std::vector<core::learning::Transition> counterfactuals = {});
   /// Closes `episode` (if open): the rest goes out as its last batch.
   void CloseEpisode(int episode, std::uint32_t version);
 
@@ -42,6 +45,7 @@ class ExperienceOutbox {
   int episode_{-1};  ///< open episode, -1 if none
   int sequence_{0};
   std::vector<core::learning::Transition> pending_;
+  std::vector<core::learning::Transition> pending_counterfactuals_;
   std::deque<core::formation::ExperienceBatch> ready_;
 };
 

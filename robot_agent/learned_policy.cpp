@@ -38,6 +38,7 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       epistemic_gate_(config.learning.epistemic_gate),
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
+      veto_counterfactuals_(!frozen && config.learning.veto_counterfactuals),
       local_updates_(!frozen && config.learning.local_posterior_updates),
       actor_(RuleFor(config, kind, frozen)),
       n_step_(config.learning.n_step, config.learning.discount) {
@@ -149,7 +150,10 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
         cf::ShieldAction(safety_shield_, s, input.robot_id, input.scenario.unicycle,
                          input.consensus, actions_, actor_.LastDecision().value, chosen,
                          forecast ? &*forecast : nullptr);
-    if (shielded.vetoed) ++stats_.shield_vetoes;
+    if (shielded.vetoed) {
+      ++stats_.shield_vetoes;
+      if (veto_counterfactuals_) RecordCounterfactual(chosen);
+    }
     d.action_index = shielded.action;
     d.correction = actions_.Correction(d.action_index);
     // Before Complete() of the next tick updates the posterior: zeta as the decision saw it.
@@ -213,6 +217,21 @@ void LearnedPolicy::Absorb(const std::vector<learning::Transition>& n_step_trans
 
 std::vector<learning::Transition> LearnedPolicy::TakeExperience() {
   return std::exchange(outbox_, {});
+}
+
+std::vector<learning::Transition> LearnedPolicy::TakeCounterfactuals() {
+  return std::exchange(counterfactuals_, {});
+}
+
+void LearnedPolicy::RecordCounterfactual(int vetoed_action) {
+  learning::Transition t;
+  t.obs = obs_;
+  t.action = vetoed_action;
+  t.reward = collision_reward_;
+  t.next_obs = obs_;  // terminal: never bootstrapped from, kept at the observation size
+  t.terminal = true;
+  counterfactuals_.push_back(std::move(t));
+  ++stats_.counterfactuals;
 }
 
 }  // namespace swarm::robot_agent

@@ -41,7 +41,11 @@
 /// Safety shield (learning.safety_shield, core/formation/safety_shield.hpp), the same in training
 /// and evaluation: when the model's choice is predicted to collide within the shield's horizon,
 /// the robot takes the best-valued action that is not. The transition records the action taken,
-/// so the learner learns the values of the shielded behaviour.
+/// so the learner learns the values of the shielded behaviour. With learning.veto_counterfactuals
+/// a training policy also records, for each veto, the counterfactual (x, a_vetoed,
+/// learning.collision_reward, terminal) (TakeCounterfactuals; "shielding with punishment",
+/// Alshiekh et al. 2018): the vetoed action never runs, so without it the model never learns its
+/// consequence and relies on the shield for it (docs/results/formation.md).
 ///
 /// Epistemic gate (learning.epistemic_gate, issue 20), frozen policies only: once the shield has
 /// chosen, if zeta of the action to take is above the gate's zeta_threshold the robot hands this
@@ -80,6 +84,7 @@ struct LearnedPolicyStats {
   std::uint64_t neutral_without_model{0};  ///< decisions before any model was installed
   std::uint64_t gate_closed{0};  ///< steps the threat gate left to the consensus command
   std::uint64_t shield_vetoes{0};  ///< decisions the safety shield replaced
+  std::uint64_t counterfactuals{0};  ///< counterfactual transitions of vetoed actions recorded
   std::uint64_t epistemic_handovers{0};  ///< decisions the epistemic gate handed over
 };
 
@@ -102,6 +107,9 @@ class LearnedPolicy {
 
   /// Moves out the transitions recorded since the last call, in time order.
   std::vector<core::learning::Transition> TakeExperience();
+  /// Moves out the counterfactual transitions of vetoed actions since the last call (file
+  /// comment), in time order; always empty without learning.veto_counterfactuals.
+  std::vector<core::learning::Transition> TakeCounterfactuals();
 
   /// Rank-one updates of the installed model's posteriors with n-step transitions, in order (if
   /// local updates are on). A resumed agent absorbs those it had absorbed into the same model
@@ -116,6 +124,8 @@ class LearnedPolicy {
   void Complete(const PolicyInput& input);
   // Ends the n-step stream (episode end) and absorbs its last windows.
   void FlushNStep();
+  // Records the counterfactual of the vetoed action at the current observation (file comment).
+  void RecordCounterfactual(int vetoed_action);
 
   // The epistemic gate is closed: the fallback's correction replaces *d's (file comment).
   void HandOver(const PolicyInput& input, const core::formation::BodyForecast& forecast,
@@ -144,6 +154,7 @@ class LearnedPolicy {
   OrcaPolicy orca_;
   double v_max_mps_;
   bool frozen_;
+  bool veto_counterfactuals_;
   bool local_updates_;
   core::learning::QActor actor_;
   /// The learner's n-step windows of this robot's stream (learner/learner.hpp), for the rank-one
@@ -155,6 +166,7 @@ class LearnedPolicy {
   int pending_tick_{-1};
   int episode_{-1};
   std::vector<core::learning::Transition> outbox_;
+  std::vector<core::learning::Transition> counterfactuals_;
   LearnedPolicyStats stats_;
   Eigen::VectorXf obs_;
 };

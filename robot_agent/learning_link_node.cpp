@@ -150,7 +150,8 @@ void LearningLink::SyncTimedOut(int episode, std::uint32_t version) {
 
 void LearningLink::Collect(int episode, bool episode_over) {
   if (frozen_) return;
-  outbox_.Add(episode, policy_->Version(), policy_->TakeExperience());
+  outbox_.Add(episode, policy_->Version(), policy_->TakeExperience(),
+              policy_->TakeCounterfactuals());
   if (episode_over) outbox_.CloseEpisode(episode, policy_->Version());
   Flush();
 }

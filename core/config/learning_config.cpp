@@ -42,6 +42,9 @@ ConfigIssues Validate(const LearningConfig& c) {
   if (c.epsilon_end > c.epsilon_start) {
     issues.push_back({"learning.epsilon_end", "must be <= epsilon_start"});
   }
+  if (c.veto_counterfactuals && !c.safety_shield.enabled) {
+    issues.push_back({"learning.veto_counterfactuals", "needs learning.safety_shield.enabled"});
+  }
   return issues;
 }
 

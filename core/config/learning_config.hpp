@@ -117,6 +117,10 @@ struct LearningConfig {
   ThreatGateConfig threat_gate;
   // Which of the model's actions may be taken.
   SafetyShieldConfig safety_shield;
+  /// Training with the shield ("shielding with punishment", Alshiekh et al. 2018): each vetoed
+  /// action a at observation x also yields the one-step transition (x, a, collision_reward,
+  /// terminal), so the model's value of a learns what the shield knows. Needs the shield.
+  bool veto_counterfactuals{false};
   // When a frozen policy hands over to a safe controller.
   EpistemicGateConfig epistemic_gate;
   // Exploration (the MDP defaults of core/learning/mdp_exploration_defaults.hpp).

@@ -136,6 +136,10 @@ void VisitFields(S& l, V& v) {
   v.Struct(l.safety_shield, Plain("safety_shield",
                                   "which of the model's actions may be taken "
                                   "(core/formation/safety_shield.hpp); off by default"));
+  v.Field(l.veto_counterfactuals,
+          Plain("veto_counterfactuals",
+                "training with the shield: each vetoed action also yields the transition "
+                "(observation, vetoed action, collision_reward, terminal)"));
   v.Struct(l.epistemic_gate, Plain("epistemic_gate",
                                    "when a frozen policy hands over to a safe controller "
                                    "(robot_agent/learned_policy.hpp); off by default"));

@@ -144,6 +144,10 @@ core::formation::ExperienceBatch GoodBatch() {
   t.reward = -0.0123;
   t.terminal = true;
   b.transitions = {t, t};
+  t.obs[0] = 0.5f;
+  t.action = 2;
+  t.reward = -2.0;
+  b.counterfactuals = {t};
   return b;
 }
 
@@ -164,6 +168,11 @@ TEST(LearningConvertTest, ExperienceRoundTripIsExact) {
   EXPECT_EQ(back.transitions[1].next_obs, b.transitions[1].next_obs);
   EXPECT_EQ(back.transitions[1].reward, b.transitions[1].reward);
   EXPECT_TRUE(back.transitions[1].terminal);
+  ASSERT_EQ(back.counterfactuals.size(), 1u);
+  EXPECT_EQ(back.counterfactuals[0].obs, b.counterfactuals[0].obs);
+  EXPECT_EQ(back.counterfactuals[0].action, 2);
+  EXPECT_EQ(back.counterfactuals[0].reward, -2.0);
+  EXPECT_TRUE(back.counterfactuals[0].terminal);
 }
 
 TEST(LearningConvertTest, EveryMalformedExperienceIsRefusedWithItsReason) {
@@ -187,6 +196,12 @@ TEST(LearningConvertTest, EveryMalformedExperienceIsRefusedWithItsReason) {
        }},
       {"action 999", DropReason::kRange,
        [](core::formation::ExperienceBatch* b) { b->transitions[0].action = 999; }},
+      {"counterfactual's action 999", DropReason::kRange,
+       [](core::formation::ExperienceBatch* b) { b->counterfactuals[0].action = 999; }},
+      {"NaN counterfactual observation", DropReason::kNonFinite,
+       [](core::formation::ExperienceBatch* b) {
+         b->counterfactuals[0].obs[1] = std::numeric_limits<float>::quiet_NaN();
+       }},
       {"negative action", DropReason::kRange,
        [](core::formation::ExperienceBatch* b) { b->transitions[0].action = -1; }},
       {"episode 2^31-1", DropReason::kRange,

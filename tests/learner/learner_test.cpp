@@ -114,6 +114,53 @@ TEST(LearnerTest, ReceiveRefusesABadBatchBeforeQueueingIt) {
   EXPECT_EQ(learner.Stats().incomplete_episodes, 0);
 }
 
+// The counterfactuals of vetoed actions (learning.veto_counterfactuals) reach the replay buffer
+// as they were sent, one-step and terminal, after the batch's n-step transitions, and add no
+// train steps (the robots took no step for them); a malformed one is refused like a transition.
+TEST(LearnerTest, StoresCounterfactualsAsTheyAreWithoutTrainBudget) {
+  core::config::RunConfig c = SmallRun();
+  c.learning.n_step = 3;
+  auto run = [&](int counterfactuals) {
+    Learner learner(c);
+    for (int robot = 0; robot < 2; ++robot) {
+      cf::ExperienceBatch b = Batch(c, robot, 0, 0, true, 4);
+      for (int k = 0; k < counterfactuals; ++k) {
+        core::learning::Transition t;
+        t.obs = Eigen::VectorXf::Constant(ObsDim(c), 7.0f + static_cast<float>(k));
+        t.next_obs = t.obs;
+        t.action = 3 + k;
+        t.reward = -2.0;
+        t.terminal = true;
+        b.counterfactuals.push_back(t);
+      }
+      learner.Receive(b);
+    }
+    bool published = false;
+    EXPECT_EQ(learner.ProcessCompleteEpisodes(&published), 1);
+    return learner;
+  };
+  const Learner without = run(0);
+  const Learner with = run(2);
+  const core::learning::ReplayBuffer& replay = with.Learning(0).Replay();
+  EXPECT_EQ(replay.TotalAdded(), without.Learning(0).Replay().TotalAdded() + 4);
+  EXPECT_EQ(with.Stats().train_steps, without.Stats().train_steps);
+  EXPECT_EQ(with.Stats().transitions, without.Stats().transitions);
+  // Robot 1's batch was ingested last: its two counterfactuals are the newest entries.
+  for (int age = 0; age < 2; ++age) {
+    const int slot = replay.SlotOfAge(age);
+    EXPECT_EQ(replay.Action(slot), 4 - age);
+    EXPECT_EQ(replay.Obs(slot)[0], 8.0f - static_cast<float>(age));
+    EXPECT_EQ(replay.Reward(slot), -2.0);
+    EXPECT_TRUE(replay.Terminal(slot));
+    EXPECT_EQ(replay.Steps(slot), 1);
+  }
+  Learner learner(c);
+  cf::ExperienceBatch bad = Batch(c, 0, 0, 0, true, 2);
+  bad.counterfactuals.push_back(bad.transitions[0]);
+  bad.counterfactuals[0].action = 999;
+  EXPECT_THROW(learner.Receive(bad), std::invalid_argument);
+}
+
 TEST(LearnerTest, ARestartedAgentsStreamCompletesTheEpisode) {
   const core::config::RunConfig c = SmallRun();
   Learner learner(c);

@@ -270,6 +270,72 @@ TEST(LearnedPolicyTest, SafetyShieldTakesOnlyActionsPredictedNotToCollide) {
   EXPECT_EQ(plain.Learned()->Stats().shield_vetoes, 0u);
 }
 
+// Shielding with punishment (learning.veto_counterfactuals): a training policy records, for each
+// action the shield vetoes, the one-step terminal transition (x, a_vetoed, collision_reward) at
+// the observation of that decision, beside the transition of the action it took; without the
+// option the same decisions are taken and nothing more is recorded. Scene: one robot with the
+// obstacle standing 1 m ahead on its line and a 0.7 m margin, so every command that moves the
+// robot is vetoed (SafetyShieldTakesOnlyActionsPredictedNotToCollide).
+TEST(LearnedPolicyTest, AVetoedActionYieldsItsCounterfactualTransition) {
+  core::config::RunConfig off = TwoRobots();
+  off.scenario.formations[0].robots = {off.scenario.formations[0].robots[0]};
+  off.learning.observation_bodies = 1;
+  off.learning.safety_shield = {true, 1e6, 0.7};
+  core::config::RunConfig on = off;
+  on.learning.veto_counterfactuals = true;
+  auto scene = [](int tick) {
+    cf::WorldSnapshot s = Snap(0, tick, -0.01, false, false);
+    s.bodies.erase(s.bodies.begin() + 1);  // robot 1 is not in this scenario
+    s.bodies[1].id = 1;
+    s.robots.pop_back();
+    s.bodies[1].p_m = s.bodies[0].p_m + Eigen::Vector2d(1.0, 0.0);
+    s.bodies[1].v_mps.setZero();
+    return s;
+  };
+  RobotAgent plain(off.scenario, 0, MakePolicy(off.run.policy, off), 1);
+  RobotAgent punished(on.scenario, 0, MakePolicy(on.run.policy, on), 1);
+  plain.Learned()->Install(Model(off));
+  punished.Learned()->Install(Model(on));
+  std::vector<int> vetoed_ticks;
+  for (int tick = 1; tick <= 12; ++tick) {
+    const std::uint64_t before = punished.Learned()->Stats().shield_vetoes;
+    const cf::Command a = plain.Act(scene(tick), {});
+    const cf::Command b = punished.Act(scene(tick), {});
+    EXPECT_EQ(a.action_index, b.action_index) << "tick " << tick;
+    if (punished.Learned()->Stats().shield_vetoes > before) vetoed_ticks.push_back(tick);
+  }
+  punished.EndEpisode(scene(13));
+  plain.EndEpisode(scene(13));
+  // IDS explores with a random model: some of its 12 choices move the robot and are vetoed.
+  ASSERT_FALSE(vetoed_ticks.empty());
+  EXPECT_EQ(punished.Learned()->Stats().counterfactuals, vetoed_ticks.size());
+  EXPECT_TRUE(plain.Learned()->TakeCounterfactuals().empty());
+  EXPECT_EQ(plain.Learned()->Stats().counterfactuals, 0u);
+
+  const std::vector<core::learning::Transition> taken = punished.Learned()->TakeExperience();
+  const std::vector<core::learning::Transition> counterfactuals =
+      punished.Learned()->TakeCounterfactuals();
+  ASSERT_EQ(taken.size(), 12u);  // ticks 1-12, the last completed by the final snapshot
+  ASSERT_EQ(counterfactuals.size(), vetoed_ticks.size());
+  for (std::size_t k = 0; k < counterfactuals.size(); ++k) {
+    const core::learning::Transition& cfx = counterfactuals[k];
+    const core::learning::Transition& t = taken[static_cast<std::size_t>(vetoed_ticks[k] - 1)];
+    EXPECT_EQ(cfx.obs, t.obs) << "veto " << k;
+    EXPECT_NE(cfx.action, t.action) << "veto " << k;
+    EXPECT_EQ(cfx.reward, on.learning.collision_reward);
+    EXPECT_TRUE(cfx.terminal);
+    EXPECT_EQ(cfx.steps, 1);
+    EXPECT_EQ(cfx.next_obs.size(), cfx.obs.size());
+    EXPECT_FALSE(t.terminal);  // the step actually taken goes on
+  }
+  EXPECT_TRUE(punished.Learned()->TakeCounterfactuals().empty());  // moved out
+  // The option asks for the shield.
+  core::config::RunConfig unshielded = on;
+  unshielded.learning.safety_shield.enabled = false;
+  EXPECT_FALSE(core::config::Validate(unshielded.learning).empty());
+  EXPECT_TRUE(core::config::Validate(on.learning).empty());
+}
+
 // The epistemic gate: a frozen policy whose zeta is above the threshold hands the tick over to
 // its fallback (ORCA: action -1 and ORCA's correction; conservative: the shield's most
 // conservative action) and says so; below it the policy's own action stands; a training policy
@@ -367,6 +433,32 @@ TEST(ExperienceOutboxTest, NumbersBatchesAndFlagsTheLastOnePerEpisode) {
   EXPECT_TRUE(outbox.Front().last_of_episode);
   EXPECT_TRUE(outbox.Front().transitions.empty());
   EXPECT_THROW(ExperienceOutbox(0, 0), std::invalid_argument);
+}
+
+// Counterfactuals ride in the episode's batches beside its transitions, at most batch_size of
+// each per batch, and the last batch comes only once both are out.
+TEST(ExperienceOutboxTest, CounterfactualsRideInTheEpisodesBatches) {
+  ExperienceOutbox outbox(1, 2);
+  auto some = [](int n, float value) {
+    std::vector<core::learning::Transition> v(static_cast<std::size_t>(n));
+    for (auto& t : v) {
+      t.obs = Eigen::VectorXf::Constant(1, value);
+      t.next_obs = t.obs;
+    }
+    return v;
+  };
+  outbox.Add(0, 1, some(1, 0.0f), some(5, 1.0f));
+  outbox.CloseEpisode(0, 1);
+  std::vector<std::size_t> transitions;
+  std::vector<std::size_t> counterfactuals;
+  for (; !outbox.Empty(); outbox.Pop()) {
+    transitions.push_back(outbox.Front().transitions.size());
+    counterfactuals.push_back(outbox.Front().counterfactuals.size());
+    EXPECT_EQ(outbox.Front().last_of_episode, outbox.Ready() == 1);
+    for (const auto& t : outbox.Front().counterfactuals) EXPECT_EQ(t.obs[0], 1.0f);
+  }
+  EXPECT_EQ(transitions, (std::vector<std::size_t>{1, 0, 0}));
+  EXPECT_EQ(counterfactuals, (std::vector<std::size_t>{2, 2, 1}));
 }
 
 TEST(PolicyTest, OrcaIsAPolicyVariant) {
