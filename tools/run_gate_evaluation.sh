@@ -7,21 +7,29 @@
 # Prints one markdown table: success, collisions, and the share of learned decisions on which
 # the gate closed (decisions.csv column gate).
 # Usage: tools/run_gate_evaluation.sh [--checkpoint CKPT] [--episodes N] [--out DIR]
+#                                     [--quantile Q] [--gated-only]
 #   --checkpoint CKPT  policy checkpoint (default models/bnl_ids_formation.ckpt)
 #   --episodes N       episodes per scene and policy (default 100)
 #   --out DIR          folder of the runs (default runs/gate_evaluation; overwritten)
+#   --quantile Q       zeta quantile of the gate's threshold (default 0.99, swarm calibrate-gate's)
+#   --gated-only       run only the gated checkpoint (the other columns print "-"): the ungated,
+#                      ORCA and scripted runs do not depend on the threshold
 # Exit 2 on bad arguments.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 ckpt=$root/models/bnl_ids_formation.ckpt
 episodes=100
 out=$root/runs/gate_evaluation
+quantile=0.99
+gated_only=0
 while [ $# -gt 0 ]; do
   case $1 in
     --checkpoint) ckpt=${2:?--checkpoint needs a file}; shift 2 ;;
     --episodes) episodes=${2:?--episodes needs a number}; shift 2 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --quantile) quantile=${2:?--quantile needs a number in (0, 1]}; shift 2 ;;
+    --gated-only) gated_only=1; shift ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_gate_evaluation: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -32,7 +40,8 @@ quiet=(--transport inproc --progress off --force)
 
 "$swarm" eval "$root/configs/experiments/formation_learn_stage3.yaml" --checkpoint "$ckpt" \
     --out "$out/calibration" --no-gate --seed 4001 --episodes 200 "${quiet[@]}" > /dev/null
-"$swarm" calibrate-gate "$ckpt" "$out/calibration" --out "$out/gated.ckpt" --force
+"$swarm" calibrate-gate "$ckpt" "$out/calibration" --out "$out/gated.ckpt" \
+    --quantile "$quantile" --force
 
 scenes=()
 for s in formation_opposite formation_side formation_spread; do
@@ -46,6 +55,7 @@ for entry in "${scenes[@]}"; do
   name=$(basename "$config" .yaml)
   "$swarm" eval "$config" --checkpoint "$out/gated.ckpt" --out "$out/$name/gated" \
       --seed "$seed" --episodes "$episodes" "${quiet[@]}" > /dev/null
+  [ "$gated_only" = 1 ] && continue
   "$swarm" eval "$config" --checkpoint "$out/gated.ckpt" --out "$out/$name/ungated" --no-gate \
       --seed "$seed" --episodes "$episodes" "${quiet[@]}" > /dev/null
   for policy in orca scripted; do
@@ -58,6 +68,8 @@ python3 - "$out" "${scenes[@]}" <<'PY'
 import csv, json, os, sys
 out, scenes = sys.argv[1], sys.argv[2:]
 def cell(run):
+    if not os.path.exists(os.path.join(run, "metrics.json")):
+        return "-"
     m = json.load(open(os.path.join(run, "metrics.json")))
     return f"{100 * m['success_rate']:.0f} / {100 * m['collision_rate']:.0f}"
 def gate_share(run):

@@ -145,7 +145,7 @@ core::formation::ExperienceBatch GoodBatch() {
   t.terminal = true;
   b.transitions = {t, t};
   t.obs[0] = 0.5f;
-  t.action = 2;
+  t.action = 0;
   t.reward = -2.0;
   b.counterfactuals = {t};
   return b;
@@ -170,7 +170,7 @@ TEST(LearningConvertTest, ExperienceRoundTripIsExact) {
   EXPECT_TRUE(back.transitions[1].terminal);
   ASSERT_EQ(back.counterfactuals.size(), 1u);
   EXPECT_EQ(back.counterfactuals[0].obs, b.counterfactuals[0].obs);
-  EXPECT_EQ(back.counterfactuals[0].action, 2);
+  EXPECT_EQ(back.counterfactuals[0].action, 0);
   EXPECT_EQ(back.counterfactuals[0].reward, -2.0);
   EXPECT_TRUE(back.counterfactuals[0].terminal);
 }
