@@ -71,6 +71,7 @@ Learner::Learner(const core::config::RunConfig& config)
   n_step_.assign(static_cast<std::size_t>(robots_),
                  learning::NStepAccumulator(config.learning.n_step, config.learning.discount));
   actors_.resize(static_cast<std::size_t>(robots_));
+  counterfactuals_.resize(static_cast<std::size_t>(robots_));
 }
 
 int Learner::ModelOf(int robot_id) const { return cf::ModelOf(config_.learning, robot_id); }
@@ -125,8 +126,15 @@ void Learner::Ingest(const cf::ExperienceBatch& batch) {
   if (batch.last_of_episode) n_step.Flush(&ready);
   for (const learning::Transition& t : ready) model.Add(t);
   // Counterfactuals of vetoed actions: one-step and terminal already, outside the stream; they
-  // add no train budget (the robot took no step for them).
-  for (const learning::Transition& t : batch.counterfactuals) model.Add(t);
+  // wait for the robot's episode to end, so the replay's order does not depend on how the agent
+  // grouped them into batches, and add no train budget (the robot took no step for them).
+  std::vector<learning::Transition>& waiting =
+      counterfactuals_[static_cast<std::size_t>(batch.robot_id)];
+  waiting.insert(waiting.end(), batch.counterfactuals.begin(), batch.counterfactuals.end());
+  if (batch.last_of_episode) {
+    for (const learning::Transition& t : waiting) model.Add(t);
+    waiting.clear();
+  }
   if (config_.learning.local_posterior_updates) {
     std::vector<learning::Transition>& actor =
         actors_[static_cast<std::size_t>(batch.robot_id)].transitions;
@@ -288,6 +296,7 @@ void Learner::Restore(const std::vector<learning::QLearnerState>& models,
   progress_ = progress;
   progress_.train_rng.clear();
   queue_.clear();
+  for (std::vector<learning::Transition>& waiting : counterfactuals_) waiting.clear();
   actors_ = actors.empty() ? std::vector<ActorUpdates>(static_cast<std::size_t>(robots_)) : actors;
 }
 

@@ -6,7 +6,8 @@
 /// Each robot's one-step transitions become n-step ones (learning.n_step) within an episode
 /// before they reach the replay buffer (core/learning/n_step.hpp). The counterfactuals of vetoed
 /// actions (core/formation/experience_batch.hpp) go to the replay buffer as they are, after the
-/// batch's transitions, and add nothing to the train budget.
+/// robot's n-step transitions of the episode (whatever the batches' grouping, so a DDS run and
+/// its in-process twin store the same replay), and add nothing to the train budget.
 ///
 /// Sync mode (reproducible): batches may arrive in any order; episode e is processed only when
 /// every robot's experience of e is complete (one of its sources sent batches 0..L, the last
@@ -140,6 +141,8 @@ class Learner {
   std::vector<core::math::Rng> train_rngs_;
   std::vector<core::learning::NStepAccumulator> n_step_;  ///< per robot
   std::vector<ActorUpdates> actors_;                      ///< per robot
+  /// Per robot: counterfactuals of its open episode, stored when its stream ends.
+  std::vector<std::vector<core::learning::Transition>> counterfactuals_;
   LearnerProgress progress_;
   // Sync queue: episode -> robot -> source -> sequence -> batch.
   using Stream = std::map<int, core::formation::ExperienceBatch>;

@@ -115,8 +115,9 @@ TEST(LearnerTest, ReceiveRefusesABadBatchBeforeQueueingIt) {
 }
 
 // The counterfactuals of vetoed actions (learning.veto_counterfactuals) reach the replay buffer
-// as they were sent, one-step and terminal, after the batch's n-step transitions, and add no
-// train steps (the robots took no step for them); a malformed one is refused like a transition.
+// as they were sent, one-step and terminal, after the robot's n-step transitions of the episode
+// whatever the batches' grouping, and add no train steps (the robots took no step for them); a
+// malformed one is refused like a transition.
 TEST(LearnerTest, StoresCounterfactualsAsTheyAreWithoutTrainBudget) {
   core::config::RunConfig c = SmallRun();
   c.learning.n_step = 3;
@@ -154,6 +155,41 @@ TEST(LearnerTest, StoresCounterfactualsAsTheyAreWithoutTrainBudget) {
     EXPECT_TRUE(replay.Terminal(slot));
     EXPECT_EQ(replay.Steps(slot), 1);
   }
+  // The same experience grouped into two batches per robot (as a DDS agent may send it, tick by
+  // tick) stores the same replay: a counterfactual waits for its robot's episode to end.
+  Learner regrouped(c);
+  for (int robot = 0; robot < 2; ++robot) {
+    cf::ExperienceBatch all = Batch(c, robot, 0, 0, true, 4);
+    cf::ExperienceBatch first = all;
+    cf::ExperienceBatch second = all;
+    first.last_of_episode = false;
+    first.transitions.resize(1);
+    second.sequence = 1;
+    second.transitions.erase(second.transitions.begin());
+    for (int k = 0; k < 2; ++k) {
+      core::learning::Transition t;
+      t.obs = Eigen::VectorXf::Constant(ObsDim(c), 7.0f + static_cast<float>(k));
+      t.next_obs = t.obs;
+      t.action = 3 + k;
+      t.reward = -2.0;
+      t.terminal = true;
+      (k == 0 ? first : second).counterfactuals.push_back(t);
+    }
+    regrouped.Receive(second);
+    regrouped.Receive(first);
+  }
+  bool published = false;
+  ASSERT_EQ(regrouped.ProcessCompleteEpisodes(&published), 1);
+  const core::learning::ReplayBuffer& again = regrouped.Learning(0).Replay();
+  ASSERT_EQ(again.TotalAdded(), replay.TotalAdded());
+  for (int age = 0; age < replay.Size(); ++age) {
+    const int a = replay.SlotOfAge(age);
+    const int b = again.SlotOfAge(age);
+    EXPECT_EQ(again.Obs(b), replay.Obs(a)) << "age " << age;
+    EXPECT_EQ(again.Action(b), replay.Action(a)) << "age " << age;
+    EXPECT_EQ(again.Reward(b), replay.Reward(a)) << "age " << age;
+  }
+
   Learner learner(c);
   cf::ExperienceBatch bad = Batch(c, 0, 0, 0, true, 2);
   bad.counterfactuals.push_back(bad.transitions[0]);
