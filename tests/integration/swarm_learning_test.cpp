@@ -108,6 +108,36 @@ TEST(SwarmLearning, SyncModeOverDdsEqualsInprocAndTheLoopTurns) {
   fs::remove_all(dir);
 }
 
+// Shielding with punishment over DDS (issue 20): the counterfactuals of vetoed actions travel
+// in the experience samples, grouped by the agents tick by tick, and the learner still ends with
+// the in-process twin's models byte for byte (it stores them when each robot's episode ends).
+TEST(SwarmLearning, VetoCounterfactualsOverDdsEqualInproc) {
+  const std::string dir = MakeTempDir("learn-veto");
+  const std::string config = LearningConfig(
+      dir, "bnl-ids",
+      "  safety_shield: {enabled: true, horizon_s: 1.0, margin_m: 0.0}\n"
+      "  veto_counterfactuals: true\n");
+  const ProcessResult dds = Swarm({"run", config, "--out", dir + "/dds", "--episodes", "4"});
+  ASSERT_EQ(dds.exit_code, 0) << dds.output;
+  const ProcessResult inproc = Swarm(
+      {"run", config, "--out", dir + "/inproc", "--episodes", "4", "--transport", "inproc"});
+  ASSERT_EQ(inproc.exit_code, 0) << inproc.output;
+  // Some veto happened (each one is a counterfactual): the agents' logs count them.
+  std::uint64_t vetoes = 0;
+  for (int i = 0; i < 4; ++i) {
+    const std::string log = ReadFile(dir + "/dds/logs/agent_" + std::to_string(i) + ".log");
+    const std::size_t at = log.find(" of them vetoed");
+    ASSERT_NE(at, std::string::npos) << "agent " << i;
+    const std::size_t start = log.rfind(", ", at) + 2;
+    vetoes += std::stoull(log.substr(start, at - start));
+  }
+  EXPECT_GT(vetoes, 0u);
+  EXPECT_EQ(ReadFile(dir + "/dds/episodes.csv"), ReadFile(dir + "/inproc/episodes.csv"));
+  EXPECT_TRUE(ReadFile(dir + "/dds/checkpoints/policy.ckpt") ==
+              ReadFile(dir + "/inproc/checkpoints/policy.ckpt"));
+  fs::remove_all(dir);
+}
+
 TEST(SwarmLearning, RestartedAgentGetsTheLatestVersionAtOnce) {
   const std::string dir = MakeTempDir("learn-agent");
   const std::string out = dir + "/out";
