@@ -79,6 +79,12 @@ out=$(cd "$out" && pwd)
 build=${BNL_BUILD_DIR:-$root/build}
 swarm=$build/bin/swarm
 [[ -x $swarm ]] || die "$swarm is missing: build first (tools/build.sh)"
+# The runs use a copy of swarm outside the source tree: it finds no tools/plot_*.py, so no run folder
+# draws plots (logs/plot.log says so; each draw starts matplotlib, about a minute at nice 19 on a
+# busy machine, for hundreds of run folders). The report step draws what the comparison needs.
+runner=$out/noplot/bin/swarm
+mkdir -p "$(dirname "$runner")"
+cp "$swarm" "$runner.new" && mv -f "$runner.new" "$runner"   # a new inode: a running copy is left alone
 quiet=(--transport inproc --progress off --force)
 # The held-out scenes and their seeds (1001: the reported Fig. 7 seed; 3001: the unseen suite's).
 scenes=()
@@ -117,33 +123,144 @@ timed() {  # timed TIME_FILE COMMAND...: COMMAND at nice 19, wall and CPU second
 rm -f "$failed"
 
 # ---- train ----
-train_one() {  # train_one ALGO SEED
-  local algo=$1 seed=$2 dir=$out/train/$1_seed$2
-  rm -rf "$dir"
-  mkdir -p "$dir.kept"
-  local first=1
-  for n in $keep $episodes; do
-    echo "$(date -u +%T) $algo seed $seed: to episode $n (load $(cut -d' ' -f1-3 /proc/loadavg))"
-    if (( first )); then
-      timed "$dir.kept/time_$n.txt" "$swarm" run "$config" --policy "$algo" --seed "$seed" \
-          --episodes "$n" --out "$dir" "${quiet[@]}"
-      first=0
-    else
-      timed "$dir.kept/time_$n.txt" "$swarm" run --resume "$dir" --episodes "$n" \
-          --transport inproc --progress off
+# One job per leg (a run to one kept point), all runs' first legs before any second leg, so a cut
+# budget leaves every run at the same episode. A leg already done is skipped, and a longer
+# --episodes continues the runs, so the stage can be re-run.
+leg_done() {  # leg_done DIR N: the run in DIR finished episode N (metrics.json of that leg)
+  /usr/bin/python3 -c 'import json, sys
+m = json.load(open(sys.argv[1]))
+sys.exit(0 if m["episodes"] == int(sys.argv[2]) and not m["interrupted"] else 1)' \
+      "$1/metrics.json" "$2" 2> /dev/null
+}
+train_leg() {  # train_leg ALGO SEED N PREV: the run ALGO_seedSEED from episode PREV to N
+  local algo=$1 seed=$2 n=$3 prev=$4 dir=$out/train/$1_seed$2
+  local previous_log=$out/logs/train_$1_seed$2_$4.log
+  if [[ -f $dir/kept/policy_$n.ckpt ]]; then echo "$algo seed $seed: episode $n done before"; return 0; fi
+  while (( prev > 0 )) && [[ ! -f $dir/kept/policy_$prev.ckpt ]]; do
+    if grep -qxF "$previous_log" "$failed" 2> /dev/null; then
+      echo "$algo seed $seed: the leg to episode $prev failed ($previous_log)" >&2; return 1
     fi
-    cp "$dir/checkpoints/policy.ckpt" "$dir.kept/policy_$n.ckpt"
+    sleep 10
   done
-  mv "$dir.kept" "$dir/kept"
-  echo "$(date -u +%T) $algo seed $seed: done"
+  echo "$(date -u +%T) $algo seed $seed: to episode $n (load $(cut -d' ' -f1-3 /proc/loadavg))"
+  local time_file=$dir/kept/time_${n}_$(date +%s).txt
+  if (( prev == 0 )); then
+    rm -rf "$dir"
+    mkdir -p "$dir/kept"
+    timed "$time_file" "$runner" run "$config" --policy "$algo" --seed "$seed" --episodes "$n" \
+        --out "$dir" "${quiet[@]}"
+  elif ! leg_done "$dir" "$n"; then
+    timed "$time_file" "$runner" run --resume "$dir" --episodes "$n" --transport inproc \
+        --progress off
+  fi
+  cp "$dir/checkpoints/policy.ckpt" "$dir/kept/policy_$n.ckpt"
+  echo "$(date -u +%T) $algo seed $seed: episode $n reached"
 }
 if [[ $stage == all || $stage == train ]]; then
-  for seed in $seeds; do
-    for algo in $algos; do
-      rm -rf "$out/train/${algo}_seed$seed.kept"
-      echo "== training $algo, seed $seed, $episodes episodes (log $out/logs/train_${algo}_seed$seed.log)"
-      submit "$out/logs/train_${algo}_seed$seed.log" train_one "$algo" "$seed"
+  prev=0
+  for n in $keep $episodes; do
+    for seed in $seeds; do
+      for algo in $algos; do
+        submit "$out/logs/train_${algo}_seed${seed}_$n.log" train_leg "$algo" "$seed" "$n" "$prev"
+      done
     done
+    prev=$n
   done
   drain
+fi
+
+# ---- eval ----
+shield_block=$'learning:\n  safety_shield: {enabled: true, horizon_s: 1.0, margin_m: 0.0}   # as the shipped policy\n'
+scene_config() {  # scene_config ENTRY SHIELD(0|1): the config file of a held-out scene
+  local config=${1%:*}
+  if (( $2 )); then echo "$out/scenes/shield/$(basename "$config")"; else echo "$config"; fi
+}
+write_shield_scenes() {  # each held-out scene with the shipped shield's learning block
+  mkdir -p "$out/scenes/shield"
+  local entry config
+  for entry in "${scenes[@]}"; do
+    config=${entry%:*}
+    if grep -q '^learning:' "$config"; then
+      die "$config has a learning section already; cannot add the shield to it"
+    fi
+    { cat "$config"; printf '%s' "$shield_block"; } > "$out/scenes/shield/$(basename "$config")"
+  done
+}
+eval_settings() {  # the settings of ALGO: alone, shield, and for BNL policies gate, shield_gate
+  if [[ $1 == dqn ]]; then echo "alone shield"; else echo "alone shield gate shield_gate"; fi
+}
+eval_one() {  # eval_one ALGO SEED: calibration, the held-out scenes, the kept checkpoints
+  local algo=$1 seed=$2 train=$out/train/$1_seed$2 dir=$out/eval/$1_seed$2
+  local final=$train/kept/policy_$episodes.ckpt
+  [[ -f $final ]] || { echo "no trained policy $final (run --stage train first)" >&2; return 1; }
+  rm -rf "$dir"
+  mkdir -p "$dir"
+  local start=$SECONDS ckpt=$final
+  if [[ $algo != dqn ]]; then
+    echo "$(date -u +%T) $algo seed $seed: gate calibration"
+    nice -n 19 "$runner" eval "$config" --checkpoint "$final" --no-gate --seed 4001 \
+        --episodes "$calibration_episodes" --out "$dir/calibration" "${quiet[@]}"
+    nice -n 19 "$runner" calibrate-gate "$final" "$dir/calibration" --out "$dir/gated.ckpt" \
+        --quantile 0.99 --fallback orca --force
+    ckpt=$dir/gated.ckpt
+  fi
+  local entry setting name gate shield
+  for entry in "${scenes[@]}"; do
+    name=$(basename "${entry%:*}" .yaml)
+    for setting in $(eval_settings "$algo"); do
+      shield=0; gate=(--no-gate)
+      [[ $setting == shield* ]] && shield=1
+      [[ $setting == *gate ]] && gate=()
+      echo "$(date -u +%T) $algo seed $seed: $name, $setting (load $(cut -d' ' -f1 /proc/loadavg))"
+      nice -n 19 "$runner" eval "$(scene_config "$entry" "$shield")" --checkpoint "$ckpt" \
+          "${gate[@]}" --seed "${entry##*:}" --episodes "$eval_episodes" \
+          --out "$dir/$name/$setting" "${quiet[@]}" > /dev/null
+    done
+  done
+  if (( curve_episodes > 0 )); then
+    local k
+    for k in $keep; do
+      for entry in "${scenes[@]:0:3}"; do
+        name=$(basename "${entry%:*}" .yaml)
+        echo "$(date -u +%T) $algo seed $seed: checkpoint $k on $name"
+        nice -n 19 "$runner" eval "${entry%:*}" --checkpoint "$train/kept/policy_$k.ckpt" \
+            --no-gate --seed "${entry##*:}" --episodes "$curve_episodes" \
+            --out "$dir/curve/$k/$name" "${quiet[@]}" > /dev/null
+      done
+    done
+  fi
+  echo "$((SECONDS - start))" > "$dir/wall_seconds.txt"
+  echo "$(date -u +%T) $algo seed $seed: evaluated in $((SECONDS - start)) s"
+}
+eval_baselines() {  # ORCA and scripted on every held-out scene
+  local entry name policy
+  for entry in "${scenes[@]}"; do
+    name=$(basename "${entry%:*}" .yaml)
+    for policy in orca scripted; do
+      echo "$(date -u +%T) $policy: $name"
+      nice -n 19 "$runner" run "${entry%:*}" --policy "$policy" --seed "${entry##*:}" \
+          --episodes "$eval_episodes" --out "$out/eval/baselines/$name/$policy" "${quiet[@]}" \
+          > /dev/null
+    done
+  done
+  touch "$out/eval/baselines/done"
+}
+if [[ $stage == all || $stage == eval ]]; then
+  write_shield_scenes
+  for seed in $seeds; do
+    for algo in $algos; do
+      echo "== evaluating $algo, seed $seed (log $out/logs/eval_${algo}_seed$seed.log)"
+      submit "$out/logs/eval_${algo}_seed$seed.log" eval_one "$algo" "$seed"
+    done
+  done
+  if [[ ! -f $out/eval/baselines/done ]]; then
+    echo "== ORCA and scripted (log $out/logs/eval_baselines.log)"
+    submit "$out/logs/eval_baselines.log" eval_baselines
+  fi
+  drain
+fi
+
+# ---- report ----
+if [[ $stage == all || $stage == report ]]; then
+  /usr/bin/python3 "$root/tools/plot_formation_comparison.py" "$out" --episodes "$episodes"
 fi
