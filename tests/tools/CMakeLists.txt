@@ -5,3 +5,8 @@ add_test(NAME tools.plot_formation
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tools.plot_formation PROPERTIES LABELS tools TIMEOUT 60
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME tools.plot_formation_comparison
+  COMMAND /usr/bin/python3 -m unittest plot_formation_comparison_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools.plot_formation_comparison PROPERTIES LABELS tools TIMEOUT 60
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
