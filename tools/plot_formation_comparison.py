@@ -122,6 +122,35 @@ def non_greedy_shares(run_dir):
     return float(rows[0]["non_greedy_share"]), float(rows[-1]["non_greedy_share"])
 
 
+def decision_habits(rows):
+    """(non-greedy share, switch share) of decisions.csv rows (dicts): the share of learned
+    decisions the exploration rule moved off the greedy action, and the share of a robot's
+    decisions on consecutive ticks of one episode that change the action (a policy that holds a
+    course switches rarely; uniform random choice among 20 actions switches 95 % of the time)."""
+    explored = [r["explored"] == "1" for r in rows if r["explored"] != ""]
+    last, switches, pairs = {}, 0, 0
+    for r in rows:
+        key, tick = (r["episode"], r["robot_id"]), int(r["tick"])
+        if key in last and last[key][0] == tick - 1:
+            pairs += 1
+            switches += last[key][1] != r["action"]
+        last[key] = (tick, r["action"])
+    return (sum(explored) / len(explored) if explored else None,
+            switches / pairs if pairs else None)
+
+
+def last_episodes_habits(run_dir, episodes):
+    """decision_habits of the last `episodes` training episodes in RUN_DIR/decisions.csv."""
+    path = os.path.join(run_dir, "decisions.csv")
+    if not os.path.isfile(path):
+        return None, None
+    rows = list(csv.DictReader(open(path)))
+    if not rows:
+        return None, None
+    first = max(int(r["episode"]) for r in rows) - episodes + 1
+    return decision_habits([r for r in rows if int(r["episode"]) >= first])
+
+
 def fmt_mean(values, scale=100.0, digits=0):
     xs = [scale * v for v in values if v is not None]
     if not xs:
@@ -146,8 +175,9 @@ def training_section(exp, runs, window, episodes):
     plot_formation.draw_training(curves, window, "Formation, Fig. 7 patterns mixed, in process", out)
     lines = [f"| method | seed | episodes | wall [s] | CPU [s] | episode time [s] | "
              f"first 50 % (trailing {window}) | first 80 % | training success, last 100 | "
-             "non-greedy decisions, first / last 100 episodes |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "non-greedy decisions, first / last window | last 100 episodes: non-greedy, "
+             "action switches |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for algo, seed_curves in curves.items():
         for seed, c in seed_curves:
             d = runs[algo][seed]
@@ -159,10 +189,12 @@ def training_section(exp, runs, window, episodes):
             shares = "-" if first is None else f"{100 * first:.0f} / {100 * final:.0f} %"
             seconds = c["seconds"][-1] if c["seconds"] else float("nan")
             hit = [first_reaching(c, t) for t in (0.5, 0.8)]
+            habits = " / ".join("-" if h is None else f"{100 * h:.0f} %"
+                                for h in last_episodes_habits(d, 100))
             lines.append(f"| {NAMES.get(algo, algo)} | {seed} | {len(rows)} | {cost['wall_s']:.0f} | "
                          f"{cost['cpu_s']:.0f} | {seconds:.0f} | "
                          + " | ".join("-" if h is None else str(h) for h in hit)
-                         + f" | {100 * success:.0f} % | {shares} |")
+                         + f" | {100 * success:.0f} % | {shares} | {habits} |")
     return "\n".join(lines)
 
 

@@ -75,5 +75,25 @@ class FirstReachingTest(unittest.TestCase):
         self.assertIsNone(report.first_reaching(curve, 0.9))
 
 
+def decision(episode, tick, robot, action, explored):
+    return {"episode": str(episode), "tick": str(tick), "robot_id": str(robot),
+            "action": str(action), "explored": explored}
+
+
+class DecisionHabitsTest(unittest.TestCase):
+    def test_switches_count_consecutive_ticks_of_one_robot_in_one_episode(self):
+        rows = [decision(0, 0, 0, 3, "0"), decision(0, 0, 1, 5, "1"),
+                decision(0, 1, 0, 3, "0"), decision(0, 1, 1, 6, "1"),  # robot 1 switches
+                decision(0, 2, 0, 4, "1"),                              # robot 0 switches
+                decision(0, 4, 0, 9, "0"),   # tick 3 missing: no pair
+                decision(1, 0, 0, 1, "")]    # a new episode: no pair, no learned decision
+        non_greedy, switches = report.decision_habits(rows)
+        self.assertAlmostEqual(non_greedy, 3 / 6, places=12)
+        self.assertAlmostEqual(switches, 2 / 3, places=12)
+
+    def test_no_rows_give_nothing(self):
+        self.assertEqual(report.decision_habits([]), (None, None))
+
+
 if __name__ == "__main__":
     unittest.main()
