@@ -14,12 +14,12 @@
 #           the kept checkpoints on the Fig. 7 scenes alone (no shield, no gate, --curve-episodes)
 #   report  tools/plot_formation_comparison.py: curves and tables into OUT/report/
 # Usage: tools/run_formation_comparison.sh [--out DIR] [--config YAML] [--stage all|train|eval|report]
-#          [--algos "bnl-ids bnl-ts dqn"] [--seeds "1 2 3"] [--episodes N] [--keep "300 600 900"]
+#          [--algos "bnl-ids bnl-ts dqn"] [--seeds "1 2 3"] [--episodes N] [--keep "300"]
 #          [--eval-episodes N] [--curve-episodes N] [--calibration-episodes N] [--jobs N] [--quick]
 #   --out DIR       results (default runs/formation_comparison); a stage overwrites its own folders
 #   --config YAML   training config (default configs/experiments/formation_learn.yaml)
-#   --episodes N    training episodes per run (default 1200)
-#   --keep LIST     earlier episode counts whose policy checkpoints are kept (default "300 600 900")
+#   --episodes N    training episodes per run (default 600)
+#   --keep LIST     earlier episode counts whose policy checkpoints are kept (default 300)
 #   --eval-episodes N  episodes per scene and setting (default 100)
 #   --curve-episodes N episodes per Fig. 7 scene for each kept checkpoint (default 50; 0: none)
 #   --calibration-episodes N  gate calibration episodes (default 200)
@@ -34,8 +34,8 @@ config=$root/configs/experiments/formation_learn.yaml
 stage=all
 algos="bnl-ids bnl-ts dqn"
 seeds="1 2 3"
-episodes=1200
-keep="300 600 900"
+episodes=600
+keep=300
 eval_episodes=100
 curve_episodes=50
 calibration_episodes=200
@@ -79,6 +79,7 @@ out=$(cd "$out" && pwd)
 build=${BNL_BUILD_DIR:-$root/build}
 swarm=$build/bin/swarm
 [[ -x $swarm ]] || die "$swarm is missing: build first (tools/build.sh)"
+[[ -x /usr/bin/time ]] || die "/usr/bin/time is missing (Debian package time)"
 # The runs use a copy of swarm outside the source tree: it finds no tools/plot_*.py, so no run folder
 # draws plots (logs/plot.log says so; each draw starts matplotlib, about a minute at nice 19 on a
 # busy machine, for hundreds of run folders). The report step draws what the comparison needs.
@@ -161,6 +162,7 @@ if [[ $stage == all || $stage == train ]]; then
   for n in $keep $episodes; do
     for seed in $seeds; do
       for algo in $algos; do
+        echo "== training $algo, seed $seed, to episode $n (log $out/logs/train_${algo}_seed${seed}_$n.log)"
         submit "$out/logs/train_${algo}_seed${seed}_$n.log" train_leg "$algo" "$seed" "$n" "$prev"
       done
     done
