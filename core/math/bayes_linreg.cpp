@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/math/inverse_factor.hpp"
 #include "core/math/sampling.hpp"
 
 namespace swarm::core::math {
@@ -30,80 +31,6 @@ void CheckFeature(const Eigen::Ref<const Eigen::VectorXd>& phi, int dim, const c
   }
 }
 
-// The triangular solves below take the reciprocals of L's diagonal (inv_diag, cached with the
-// factor) and handle two unknowns per pass over the vector: each unknown then waits for one
-// multiply instead of a division (the solve is a chain of d dependent steps, so latency is its
-// cost), and the vector is read half as often. At d = 64 a solve went from 0.44 to ~0.2 us.
-
-// Solves L_g v_g = b_g in place for G independent systems at once (forward substitution,
-// column-oriented: every pass is a contiguous axpy over two columns of each L_g). The G chains
-// advance together, so one system's latency hides behind the others' work; each system gets
-// exactly the arithmetic a solve of its own would.
-template <int G>
-void SolveLowerGroup(const double* const (&l)[G], const double* const (&inv)[G],
-                     double* const (&x)[G], Eigen::Index d) {
-  Eigen::Index j = 0;
-  for (; j + 1 < d; j += 2) {
-    double v0[G];
-    double v1[G];
-    for (int g = 0; g < G; ++g) {
-      const double* c0 = l[g] + j * d;
-      v0[g] = x[g][j] * inv[g][j];
-      v1[g] = (x[g][j + 1] - v0[g] * c0[j + 1]) * inv[g][j + 1];
-      x[g][j] = v0[g];
-      x[g][j + 1] = v1[g];
-    }
-    for (int g = 0; g < G; ++g) {
-      const double* c0 = l[g] + j * d;
-      const double* c1 = c0 + d;
-      double* xg = x[g];
-      for (Eigen::Index i = j + 2; i < d; ++i) xg[i] = xg[i] - v0[g] * c0[i] - v1[g] * c1[i];
-    }
-  }
-  if (j < d) {
-    for (int g = 0; g < G; ++g) x[g][j] *= inv[g][j];
-  }
-}
-
-// Solves L v = b in place: the group kernel for one system.
-void SolveLowerInPlace(const Eigen::MatrixXd& l, const Eigen::VectorXd& inv_diag,
-                       Eigen::VectorXd& v) {
-  const double* const factor[1] = {l.data()};
-  const double* const inv[1] = {inv_diag.data()};
-  double* const x[1] = {v.data()};
-  SolveLowerGroup<1>(factor, inv, x, l.rows());
-}
-
-// Solves L' v = b in place (back substitution); row j of L' is column j of L, so every step is
-// a contiguous dot product, two of them (independent) per pass.
-void SolveLowerTransposeInPlace(const Eigen::MatrixXd& l, const Eigen::VectorXd& inv_diag,
-                                Eigen::VectorXd& v) {
-  const Eigen::Index d = l.rows();
-  const double* L = l.data();
-  const double* inv = inv_diag.data();
-  double* x = v.data();
-  Eigen::Index j = d - 1;
-  for (; j >= 1; j -= 2) {
-    const double* c1 = L + j * d;        // column j
-    const double* c0 = L + (j - 1) * d;  // column j - 1
-    double dot1 = 0.0;
-    double dot0 = 0.0;
-    for (Eigen::Index i = j + 1; i < d; ++i) {
-      dot1 += c1[i] * x[i];
-      dot0 += c0[i] * x[i];
-    }
-    const double v1 = (x[j] - dot1) * inv[j];
-    const double v0 = (x[j - 1] - dot0 - c0[j] * v1) * inv[j - 1];
-    x[j] = v1;
-    x[j - 1] = v0;
-  }
-  if (j == 0) {
-    double dot = 0.0;
-    for (Eigen::Index i = 1; i < d; ++i) dot += L[i] * x[i];
-    x[0] = (x[0] - dot) * inv[0];
-  }
-}
-
 }  // namespace
 
 BayesLinReg::BayesLinReg(const BayesLinRegConfig& config) : config_(config) {
@@ -119,12 +46,18 @@ BayesLinReg::BayesLinReg(const BayesLinRegConfig& config) : config_(config) {
 
 void BayesLinReg::Reset() {
   const int d = config_.dim;
+  const Eigen::Index ld = PaddedRows(d);
   chol_ = Eigen::MatrixXd::Identity(d, d) * std::sqrt(config_.lambda_prior);
+  PackUpper(Eigen::MatrixXd::Identity(d, d) / std::sqrt(config_.lambda_prior), &upper_inv_);
   phi_y_ = Eigen::VectorXd::Zero(d);
   mu_ = Eigen::VectorXd::Zero(d);
+  padded_ = Eigen::VectorXd::Zero(ld);
   scratch_ = Eigen::VectorXd::Zero(d);
   column_sum_ = Eigen::VectorXd::Zero(d);
+  sums_ = Eigen::VectorXd::Zero(d);
+  sums_before_ = Eigen::VectorXd::Zero(d);
   diag_scale_ = Eigen::VectorXd::Zero(d);
+  inv_diag_scale_ = Eigen::VectorXd::Zero(d);
   shear_ = Eigen::VectorXd::Zero(d);
   yy_ = 0.0;
   count_ = 0;
@@ -136,25 +69,27 @@ void BayesLinReg::Update(const Eigen::Ref<const Eigen::VectorXd>& phi, double y)
   if (!std::isfinite(y) || !phi.allFinite()) {
     throw std::invalid_argument("BayesLinReg::Update: non-finite phi or y");
   }
-  // Rank-one Cholesky update L L' + phi phi' = L (I + p p') L' with p = L^-1 phi (Gill, Golub,
-  // Murray & Saunders 1974, method C1; stable for an added term). The factor of I + p p' is
-  // M with M_jj = delta_j = sqrt(t_j / t_{j-1}) and M_ij = p_i beta_j below the diagonal,
+  // Rank-one Cholesky update L L' + phi phi' = L (I + p p') L' with p = L^-1 phi = U' phi (Gill,
+  // Golub, Murray & Saunders 1974, method C1; stable for an added term). The factor of I + p p'
+  // is M with M_jj = delta_j = sqrt(t_j / t_{j-1}) and M_ij = p_i beta_j below the diagonal,
   // beta_j = p_j / sqrt(t_j t_{j-1}), t_j = 1 + p_1^2 + ... + p_j^2, so the new factor is
   //   column j of L M = delta_j L_j + beta_j w_j,  w_j = sum_{i > j} p_i L_i  (old columns),
-  // built from the last column to the first. Only the solve for p is a chain of dependent
-  // steps; the Givens form it replaces chained a square root and two divisions per column
-  // (2.8 -> ~1 us at d = 64). Every loop runs down contiguous columns.
+  // built from the last column to the first, and the inverse factor becomes U M^-T
+  // (inverse_factor.hpp). p is a product with U, not a solve: nothing in the update is a chain
+  // of d dependent steps but the running sums t_j (one add each).
   const int d = config_.dim;
-  scratch_ = phi;
-  SolveLowerInPlace(chol_, inv_diag_, scratch_);
+  padded_.head(d) = phi;
+  UpperTransposeTimes(upper_inv_.data(), d, padded_.data(), scratch_.data());
   const double* p = scratch_.data();
   double t_prev = 1.0;
   for (int j = 0; j < d; ++j) {
-    const double t = t_prev + p[j] * p[j];
-    diag_scale_[j] = std::sqrt(t / t_prev);
-    shear_[j] = p[j] / std::sqrt(t * t_prev);
-    t_prev = t;
+    sums_before_[j] = t_prev;
+    t_prev += p[j] * p[j];
+    sums_[j] = t_prev;
   }
+  diag_scale_ = (sums_.array() / sums_before_.array()).sqrt();
+  inv_diag_scale_ = (sums_before_.array() / sums_.array()).sqrt();
+  shear_ = scratch_.array() / (sums_.array() * sums_before_.array()).sqrt();
   column_sum_.setZero();
   double* w = column_sum_.data();
   for (int j = d - 1; j >= 0; --j) {
@@ -168,6 +103,7 @@ void BayesLinReg::Update(const Eigen::Ref<const Eigen::VectorXd>& phi, double y)
       w[i] += p_j * old;
     }
   }
+  UpperRankOneUpdate(p, inv_diag_scale_.data(), shear_.data(), d, upper_inv_.data());
   phi_y_.noalias() += y * phi;
   yy_ += y * y;
   ++count_;
@@ -212,19 +148,31 @@ void BayesLinReg::Refit(const Eigen::Ref<const Eigen::MatrixXd>& phi,
     throw std::invalid_argument(
         "BayesLinReg::Refit: precision is not positive definite (or overflows)");
   }
+  InvertFactor(chol, &refit_upper_inv_);
+  if (!refit_upper_inv_.allFinite()) {
+    throw std::invalid_argument("BayesLinReg::Refit: the precision's inverse factor overflows");
+  }
   chol_.swap(chol);
+  upper_inv_.swap(refit_upper_inv_);
   phi_y_.noalias() = phi * y;
   yy_ = y.squaredNorm();
   count_ = static_cast<std::int64_t>(y.size());
   RefreshDerived();
 }
 
+void BayesLinReg::InvertFactor(const Eigen::MatrixXd& l, Eigen::VectorXd* u) {
+  // U = L^-T: L' U = I by Eigen's blocked triangular solve, O(d^3) (imports and refits only).
+  Eigen::MatrixXd square = Eigen::MatrixXd::Identity(l.rows(), l.cols());
+  l.triangularView<Eigen::Lower>().transpose().solveInPlace(square);
+  PackUpper(square, u);
+}
+
 void BayesLinReg::RefreshDerived() {
-  // mu = Lambda^-1 r by two triangular solves, O(d^2).
-  inv_diag_ = chol_.diagonal().cwiseInverse();
-  mu_ = phi_y_;
-  SolveLowerInPlace(chol_, inv_diag_, mu_);
-  SolveLowerTransposeInPlace(chol_, inv_diag_, mu_);
+  // mu = Lambda^-1 r = U (U' r): two triangular products, O(d^2).
+  const int d = config_.dim;
+  padded_.head(d) = phi_y_;
+  UpperTransposeTimes(upper_inv_.data(), d, padded_.data(), mu_.data());
+  UpperTimes(upper_inv_.data(), d, mu_.data(), mu_.data());
   a_ = config_.a0 + 0.5 * static_cast<double>(count_);
   // b = b0 + (y'y - mu' Lambda mu)/2 with Lambda mu = r (mu0 = 0). The bracket equals the
   // residual sum of squares plus mu' Lambda0 mu, so it is >= 0; rounding can make it slightly
@@ -256,12 +204,18 @@ double BayesLinReg::EpistemicVariance(const Eigen::Ref<const Eigen::VectorXd>& p
 void BayesLinReg::Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, double* mean, double* zeta2,
                           Eigen::VectorXd* workspace) const {
   CheckFeature(phi, config_.dim, "BayesLinReg::Predict");
-  // phi' Lambda^-1 phi = |L^-1 phi|^2: one forward substitution, Sigma never formed.
-  Eigen::VectorXd& v = *workspace;
-  v = phi;
-  SolveLowerInPlace(chol_, inv_diag_, v);
+  // phi' Lambda^-1 phi = |U' phi|^2: one triangular product, Sigma never formed.
+  Eigen::VectorXd& padded = *workspace;
+  PadInto(phi, &padded);
   *mean = mu_.dot(phi);
-  *zeta2 = v.squaredNorm();
+  *zeta2 = UpperTransposeSquaredNorm(upper_inv_.data(), config_.dim, padded.data());
+}
+
+void BayesLinReg::PadInto(const Eigen::Ref<const Eigen::VectorXd>& phi, Eigen::VectorXd* padded) {
+  const Eigen::Index ld = PaddedRows(phi.size());
+  if (padded->size() != ld) padded->resize(ld);
+  padded->head(phi.size()) = phi;
+  padded->tail(ld - phi.size()).setZero();
 }
 
 void BayesLinReg::Predict(const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale,
@@ -282,35 +236,17 @@ void BayesLinReg::PredictEach(std::span<const BayesLinReg> models,
   }
   const int d = models.front().Dim();
   for (const BayesLinReg& m : models) CheckFeature(phi, m.Dim(), "BayesLinReg::PredictEach");
-  if (workspace->rows() != d || workspace->cols() != n) workspace->resize(d, n);
+  const Eigen::Index ld = PaddedRows(d);
+  if (workspace->rows() != ld || workspace->cols() != 1) workspace->resize(ld, 1);
   zeta2->resize(n);
   if (mean != nullptr) mean->resize(n);
-  workspace->colwise() = phi;
-  constexpr int kGroup = 4;
-  Eigen::Index a = 0;
-  for (; a + kGroup <= n; a += kGroup) {
-    const double* factor[kGroup];
-    const double* inv[kGroup];
-    double* x[kGroup];
-    for (int g = 0; g < kGroup; ++g) {
-      const BayesLinReg& m = models[static_cast<std::size_t>(a + g)];
-      factor[g] = m.chol_.data();
-      inv[g] = m.inv_diag_.data();
-      x[g] = workspace->col(a + g).data();
-    }
-    SolveLowerGroup<kGroup>(factor, inv, x, d);
-  }
-  for (; a < n; ++a) {
-    const BayesLinReg& m = models[static_cast<std::size_t>(a)];
-    const double* const factor[1] = {m.chol_.data()};
-    const double* const inv[1] = {m.inv_diag_.data()};
-    double* const x[1] = {workspace->col(a).data()};
-    SolveLowerGroup<1>(factor, inv, x, d);
-  }
+  workspace->topRows(d) = phi;
+  workspace->bottomRows(ld - d).setZero();
+  const double* padded = workspace->data();
   for (Eigen::Index k = 0; k < n; ++k) {
     const BayesLinReg& m = models[static_cast<std::size_t>(k)];
     if (mean != nullptr) (*mean)[k] = m.mu_.dot(phi);
-    (*zeta2)[k] = workspace->col(k).squaredNorm();
+    (*zeta2)[k] = UpperTransposeSquaredNorm(m.upper_inv_.data(), d, padded);
     if (scale == PosteriorScale::kNoiseScaled) (*zeta2)[k] *= m.NoiseVariance();
   }
 }
@@ -318,10 +254,10 @@ void BayesLinReg::PredictEach(std::span<const BayesLinReg> models,
 double BayesLinReg::SampleWeights(Rng& rng, PosteriorScale scale, Eigen::VectorXd* w) const {
   const double sigma2 =
       scale == PosteriorScale::kNoiseScaled ? SampleInverseGamma(a_, b_, rng) : 1.0;
-  // w = mu + sigma L^-T z has covariance sigma^2 L^-T L^-1 = sigma^2 Lambda^-1.
+  // w = mu + sigma U z has covariance sigma^2 U U' = sigma^2 Lambda^-1 (U = L^-T).
   w->resize(config_.dim);
   FillStandardNormal(rng, *w);
-  SolveLowerTransposeInPlace(chol_, inv_diag_, *w);
+  UpperTimes(upper_inv_.data(), config_.dim, w->data(), w->data());
   *w = mu_ + std::sqrt(sigma2) * (*w);
   return sigma2;
 }
@@ -357,8 +293,13 @@ void BayesLinReg::SetState(const BayesLinRegState& state) {
   if (!state.phi_y.allFinite() || !std::isfinite(state.yy) || state.yy < 0.0 || state.count < 0) {
     throw std::invalid_argument("BayesLinReg::SetState: phi_y, yy or count is invalid");
   }
+  InvertFactor(state.precision_cholesky, &refit_upper_inv_);
+  if (!refit_upper_inv_.allFinite()) {
+    throw std::invalid_argument("BayesLinReg::SetState: the factor's inverse overflows");
+  }
   chol_ = state.precision_cholesky;
   chol_.triangularView<Eigen::StrictlyUpper>().setZero();
+  upper_inv_.swap(refit_upper_inv_);
   phi_y_ = state.phi_y;
   yy_ = state.yy;
   count_ = state.count;

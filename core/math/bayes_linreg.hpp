@@ -9,14 +9,17 @@
 ///   a      = a0 + n / 2
 ///   b      = b0 + (y'y + mu0' Lambda0 mu0 - mu' Lambda mu) / 2.
 ///
-/// Representation: the precision is kept only as its lower Cholesky factor L (Lambda = L L'), in
-/// double precision, together with the sufficient statistics r = Lambda0 mu0 + Phi y, y'y and n.
-/// Sigma = Lambda^-1 is never formed; every variance is one triangular solve with L. An
-/// observation is absorbed by an O(d^2) Cholesky rank-one update (Sherman-Morrison on Sigma
-/// drifts out of positive definiteness, DESIGN.md §6; the update is GGMS method C1, see
-/// Update). The posterior mean mu and the reciprocals of L's diagonal are cached after each
-/// Update/Refit, so predictions cost O(d^2) (variance) and O(d) (mean). Thompson draws reuse
-/// the same factor (one back substitution per draw, nothing refactorised).
+/// Representation: the precision is kept as its lower Cholesky factor L (Lambda = L L', the
+/// exported state) and its inverse transpose U = L^-T (Sigma = Lambda^-1 = U U', upper
+/// triangular; inverse_factor.hpp), in double precision, together with the sufficient
+/// statistics r = Lambda0 mu0 + Phi y, y'y and n. Sigma is never formed; every variance is one
+/// triangular product |U' phi|^2, which unlike a solve with L has no chain of d dependent steps.
+/// An observation is absorbed by an O(d^2) rank-one update of both factors (Sherman-Morrison on
+/// Sigma drifts out of positive definiteness, DESIGN.md §6; the update is GGMS method C1 on L
+/// and its inverse on U, see Update). U is rebuilt from L (O(d^3)) only by Refit and SetState.
+/// The posterior mean mu = U U' r is cached after each Update/Refit, so predictions cost
+/// O(d^2) (variance) and O(d) (mean). Thompson draws reuse the same factor (one product U z
+/// per draw, nothing refactorised).
 ///
 /// Thread safety: const methods may run concurrently; they only write caller-owned workspaces.
 
@@ -121,8 +124,9 @@ class BayesLinReg {
   double PredictMean(const Eigen::Ref<const Eigen::VectorXd>& phi) const;
 
   /// Epistemic variance zeta^2 = phi' Lambda^-1 phi (Eq. 7, with Sigma = Lambda^-1), i.e. the
-  /// variance of w' phi per unit noise variance. One forward triangular solve, O(d^2).
-  /// workspace: resized to d if needed (allocates only then); its content is overwritten.
+  /// variance of w' phi per unit noise variance. One triangular product |U' phi|^2, O(d^2).
+  /// workspace: resized to PaddedRows(d) if needed (allocates only then); its content is
+  /// overwritten.
   double EpistemicVariance(const Eigen::Ref<const Eigen::VectorXd>& phi,
                            Eigen::VectorXd* workspace) const;
 
@@ -138,16 +142,15 @@ class BayesLinReg {
                double* zeta2, Eigen::VectorXd* workspace) const;
 
   /// Predict(phi, scale, ...) for every posterior of `models` (all of dimension d) at one phi:
-  /// (*mean)[a] and (*zeta2)[a] (both resized to models.size(); mean may be null). The
-  /// triangular solves of four posteriors run interleaved, so each hides the others' latency:
-  /// the numbers of one Predict per posterior, at under half the time (an IDS decision over 15
-  /// actions, d = 64). workspace: resized to d x models.size() if needed. Throws as Predict.
+  /// (*mean)[a] and (*zeta2)[a] (both resized to models.size(); mean may be null), the numbers
+  /// of one Predict per posterior, with phi padded once for all of them (the kernel of an IDS
+  /// decision). workspace: resized to PaddedRows(d) x 1 if needed. Throws as Predict.
   static void PredictEach(std::span<const BayesLinReg> models,
                           const Eigen::Ref<const Eigen::VectorXd>& phi, PosteriorScale scale,
                           Eigen::VectorXd* mean, Eigen::VectorXd* zeta2,
                           Eigen::MatrixXd* workspace);
 
-  /// Thompson sample (§IV-A) of w, computed as mu + sigma L^-T z with z ~ N(0, I):
+  /// Thompson sample (§IV-A) of w, computed as mu + sigma U z (U = L^-T) with z ~ N(0, I):
   ///  - kNoiseScaled: sigma^2 ~ IG(a, b), so w ~ N(mu, sigma^2 Lambda^-1); marginally w is
   ///    Student-t with mean mu and covariance b/(a-1) Lambda^-1;
   ///  - kUnit: sigma^2 = 1, so w ~ N(mu, Lambda^-1) (the Sigma of Eq. 7), nothing drawn for it.
@@ -159,7 +162,7 @@ class BayesLinReg {
   }
 
   /// Thompson sample of the value w' phi at one feature vector, without storing w's full
-  /// distribution: draws w as SampleWeights and returns w' phi. workspace as in Predict.
+  /// distribution: draws w as SampleWeights and returns w' phi. workspace: resized to d.
   double SampleValue(const Eigen::Ref<const Eigen::VectorXd>& phi, Rng& rng,
                      Eigen::VectorXd* workspace) const;
 
@@ -172,19 +175,28 @@ class BayesLinReg {
   void SetState(const BayesLinRegState& state);
 
  private:
-  /// mu = L^-T L^-1 r and b = b0 + (y'y - mu' r)/2 (Lambda mu = r); a = a0 + n/2.
+  /// mu = U U' r and b = b0 + (y'y - mu' r)/2 (Lambda mu = r); a = a0 + n/2.
   void RefreshDerived();
+  /// *u = L^-T in packed upper storage (inverse_factor.hpp), from the lower triangle of l.
+  static void InvertFactor(const Eigen::MatrixXd& l, Eigen::VectorXd* u);
+  /// *padded = phi followed by zeros up to PaddedRows(d) (resized only if needed).
+  static void PadInto(const Eigen::Ref<const Eigen::VectorXd>& phi, Eigen::VectorXd* padded);
 
   BayesLinRegConfig config_;
-  Eigen::MatrixXd chol_;     // L, lower triangular, d x d
-  Eigen::VectorXd phi_y_;    // r = Phi y, d x 1
-  Eigen::VectorXd mu_;       // cached posterior mean, d x 1
-  Eigen::VectorXd inv_diag_;  // 1 / diag(L), d x 1, refreshed with mu (the solves multiply)
-  Eigen::VectorXd scratch_;  // rank-one update: p = L^-1 phi, d x 1
+  Eigen::MatrixXd chol_;       // L, lower triangular, d x d
+  Eigen::VectorXd upper_inv_;  // U = L^-T, packed upper (inverse_factor.hpp)
+  Eigen::VectorXd phi_y_;      // r = Phi y, d x 1
+  Eigen::VectorXd mu_;         // cached posterior mean, d x 1
+  Eigen::VectorXd padded_;     // phi or r with a zero tail, ld x 1
+  Eigen::VectorXd scratch_;    // rank-one update: p = L^-1 phi, d x 1
   Eigen::VectorXd column_sum_;  // rank-one update: w_j = sum_{i > j} p_i L_i, d x 1
-  Eigen::VectorXd diag_scale_;  // rank-one update: delta_j, d x 1
-  Eigen::VectorXd shear_;       // rank-one update: beta_j, d x 1
+  Eigen::VectorXd sums_;        // rank-one update: t_j, d x 1
+  Eigen::VectorXd sums_before_;  // rank-one update: t_{j-1}, d x 1
+  Eigen::VectorXd diag_scale_;   // rank-one update: delta_j, d x 1
+  Eigen::VectorXd inv_diag_scale_;  // rank-one update: 1 / delta_j, d x 1
+  Eigen::VectorXd shear_;           // rank-one update: beta_j, d x 1
   Eigen::MatrixXd refit_chol_;  // Refit's factor under construction, d x d (swapped into chol_)
+  Eigen::VectorXd refit_upper_inv_;  // Refit's/SetState's U under construction (swapped in)
   double yy_{0.0};
   std::int64_t count_{0};
   double a_{0.0};

@@ -210,6 +210,28 @@ TEST(BayesLinReg, MillionRankOneUpdatesStayPositiveDefiniteAndAccurate) {
   EXPECT_LT(RelErr(Precision(m), precision), 1e-9);
   const Eigen::VectorXd mu_ref = precision.llt().solve(phi_y);
   EXPECT_LT(RelErr(m.Mean(), mu_ref), 1e-6);
+  // The inverse factor, updated alongside L by its own recursion, still gives the closed-form
+  // epistemic variance phi' Lambda^-1 phi (to 1e-6, as the mean) at the unit vectors, the least
+  // observed direction of the collinear pair (phi_1 - 0.01 phi_0 has variance 1e-4 in the
+  // data) and the best observed one.
+  Eigen::VectorXd ws;
+  const Eigen::LLT<Eigen::MatrixXd> precision_llt(Eigen::MatrixXd{precision});
+  Eigen::VectorXd probe(kDim);
+  for (int k = 0; k < kDim + 2; ++k) {
+    probe.setZero();
+    if (k < kDim) {
+      probe(k) = 1.0;
+    } else if (k == kDim) {
+      probe << -0.01, 1.0, 0, 0, 0, 0, 0, 0;
+    } else {
+      probe << 1.0, 0.01, 0, 0, 0, 0, 0, 0;
+    }
+    const Eigen::VectorXd q = precision_llt.solve(probe);
+    double mean = 0.0;
+    double zeta2 = 0.0;
+    m.Predict(probe, &mean, &zeta2, &ws);
+    EXPECT_NEAR(zeta2, probe.dot(q), 1e-6 * probe.dot(q)) << "probe " << k;
+  }
   // The regression itself converged to the generating weights.
   EXPECT_NEAR(m.Mean()(0), 0.3, 1e-2);
   EXPECT_NEAR(m.Mean()(2), -1.0, 1e-2);
