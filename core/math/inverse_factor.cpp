@@ -54,6 +54,21 @@ void ForEachColumnBlock(const double* u, Eigen::Index d, const double* x, F&& f)
   if (c0 < d) f(c0, ColumnBlockDots<true>(u, c0, d - c0, x));
 }
 
+// Calls f(j, offset of column j, j is the second of its pair) for the columns j = first..d-1,
+// unrolled by two so that f can keep the even and odd columns' accumulators in registers.
+template <typename F>
+void ForEachColumnPair(Eigen::Index first, Eigen::Index d, F&& f) {
+  Eigen::Index offset = PackedColumnOffset(first);
+  Eigen::Index j = first;
+  for (; j + 1 < d; j += 2) {
+    f(j, offset, false);
+    offset += BlockRows(j / kWidth);
+    f(j + 1, offset, true);
+    offset += BlockRows((j + 1) / kWidth);
+  }
+  if (j < d) f(j, offset, false);
+}
+
 // Stores the first n (<= kWidth) lanes of v at out.
 void StoreHead(const Packet& v, Eigen::Index n, double* out) {
   if (n == kWidth) {
@@ -99,48 +114,67 @@ double UpperTransposeSquaredNorm(const double* u, Eigen::Index d, const double* 
 
 void UpperTimes(const double* u, Eigen::Index d, const double* z, double* out) {
   // Row blocks rb0.. rb0 + kGroup - 1 accumulate sum_j z_j U[block, j] over the columns j from
-  // the group's first row (column j stores the blocks 0..j / kWidth). Each group reads z_j only
-  // for j at or after its own rows and writes its rows last, so out may be z.
+  // the group's first row (column j stores the blocks 0..j / kWidth), even and odd columns in
+  // two accumulators (half the FMA chain). Each group reads z_j only for j at or after its own
+  // rows and writes its rows last, so out may be z.
   for (Eigen::Index rb0 = 0; rb0 * kWidth < d; rb0 += kGroup) {
-    Packet acc[kGroup];
-    for (Eigen::Index g = 0; g < kGroup; ++g) acc[g] = ei::pset1<Packet>(0.0);
-    for (Eigen::Index j = rb0 * kWidth; j < d; ++j) {
+    Packet even[kGroup];
+    Packet odd[kGroup];
+    for (Eigen::Index g = 0; g < kGroup; ++g) even[g] = odd[g] = ei::pset1<Packet>(0.0);
+    auto step = [&](Eigen::Index j, Eigen::Index offset, Packet(&acc)[kGroup]) {
       const Packet zj = ei::pset1<Packet>(z[j]);
-      const double* col = u + PackedColumnOffset(j) + rb0 * kWidth;
+      const double* col = u + offset + rb0 * kWidth;
       const Eigen::Index blocks = std::min(kGroup, j / kWidth - rb0 + 1);
       for (Eigen::Index g = 0; g < kGroup; ++g) {
         if (g >= blocks) break;
         acc[g] = ei::pmadd(ei::ploadu<Packet>(col + g * kWidth), zj, acc[g]);
       }
-    }
+    };
+    ForEachColumnPair(rb0 * kWidth, d, [&](Eigen::Index j, Eigen::Index offset, bool second) {
+      if (second) {
+        step(j, offset, odd);
+      } else {
+        step(j, offset, even);
+      }
+    });
     for (Eigen::Index g = 0; g < kGroup; ++g) {
       const Eigen::Index row = (rb0 + g) * kWidth;
-      if (row < d) StoreHead(acc[g], std::min(kWidth, d - row), out + row);
+      if (row < d) StoreHead(ei::padd(even[g], odd[g]), std::min(kWidth, d - row), out + row);
     }
   }
 }
 
 void UpperRankOneUpdate(const double* p, const double* inv_delta, const double* beta,
                         Eigen::Index d, double* u) {
-  // Row blocks in groups, as UpperTimes: each block's running S is one register, so the only
-  // chain is one FMA per column and block. Blocks below a column's diagonal hold zeros there,
-  // and stay exactly zero: (+0) inv_delta - beta (+0) = +0 and p (+0) + (+0) = +0.
+  // Row blocks in groups, as UpperTimes: each block's running S is two registers (even and odd
+  // columns), so the only chain is one FMA per two columns and block. Blocks below a column's
+  // diagonal hold zeros there, and stay exactly zero: (+0) inv_delta - beta (+0) = +0 and
+  // p (+0) + (+0) = +0.
   for (Eigen::Index rb0 = 0; rb0 * kWidth < d; rb0 += kGroup) {
-    Packet sum[kGroup];
-    for (Eigen::Index g = 0; g < kGroup; ++g) sum[g] = ei::pset1<Packet>(0.0);
-    for (Eigen::Index j = rb0 * kWidth; j < d; ++j) {
+    Packet even[kGroup];
+    Packet odd[kGroup];
+    for (Eigen::Index g = 0; g < kGroup; ++g) even[g] = odd[g] = ei::pset1<Packet>(0.0);
+    auto step = [&](Eigen::Index j, Eigen::Index offset, Packet(&sum)[kGroup]) {
       const Packet pj = ei::pset1<Packet>(p[j]);
       const Packet scale = ei::pset1<Packet>(inv_delta[j]);
       const Packet minus_shear = ei::pset1<Packet>(-beta[j]);
-      double* col = u + PackedColumnOffset(j) + rb0 * kWidth;
+      double* col = u + offset + rb0 * kWidth;
       const Eigen::Index blocks = std::min(kGroup, j / kWidth - rb0 + 1);
       for (Eigen::Index g = 0; g < kGroup; ++g) {
         if (g >= blocks) break;
         const Packet old = ei::ploadu<Packet>(col + g * kWidth);
-        ei::pstoreu(col + g * kWidth, ei::pmadd(minus_shear, sum[g], ei::pmul(old, scale)));
+        const Packet s = ei::padd(even[g], odd[g]);
+        ei::pstoreu(col + g * kWidth, ei::pmadd(minus_shear, s, ei::pmul(old, scale)));
         sum[g] = ei::pmadd(pj, old, sum[g]);
       }
-    }
+    };
+    ForEachColumnPair(rb0 * kWidth, d, [&](Eigen::Index j, Eigen::Index offset, bool second) {
+      if (second) {
+        step(j, offset, odd);
+      } else {
+        step(j, offset, even);
+      }
+    });
   }
 }
 
