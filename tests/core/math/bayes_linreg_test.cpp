@@ -144,8 +144,8 @@ TEST(BayesLinReg, PredictionsMatchExplicitSigma) {
   }
 }
 
-// PredictEach over several posteriors (more than one group of four, and a remainder) gives
-// each posterior's own Predict, which the test above ties to the explicit Sigma.
+// PredictEach over several posteriors (d = 9: a partial SIMD block) gives each posterior's own
+// Predict, which the test above ties to the explicit Sigma.
 TEST(BayesLinReg, PredictEachEqualsOnePredictPerPosterior) {
   const int d = 9;
   std::vector<BayesLinReg> models;
@@ -164,8 +164,8 @@ TEST(BayesLinReg, PredictEachEqualsOnePredictPerPosterior) {
       double one_mean = 0.0;
       double one_zeta2 = 0.0;
       models[static_cast<std::size_t>(a)].Predict(phi, scale, &one_mean, &one_zeta2, &ws);
-      // The same arithmetic per posterior; 4 ulp leaves room for a compiler that contracts
-      // the grouped loop into FMAs differently from the single one.
+      // The same kernel on the same padded phi: equal bits, asserted to 4 ulp so that the
+      // test states the contract (one Predict's numbers), not an instruction schedule.
       EXPECT_DOUBLE_EQ(mean[a], one_mean);
       EXPECT_DOUBLE_EQ(zeta2[a], one_zeta2);
     }
