@@ -152,12 +152,8 @@ def last_episodes_habits(run_dir, episodes):
 
 
 def fmt_mean(values, scale=100.0, digits=0):
-    xs = [scale * v for v in values if v is not None]
-    if not xs:
-        return "-"
-    if len(xs) == 1:
-        return f"{xs[0]:.{digits}f}"
-    return f"{statistics.fmean(xs):.{digits}f} ± {statistics.stdev(xs):.{digits}f}"
+    """Percent mean (+- std over training seeds) of the non-null values: plot_formation's rule."""
+    return plot_formation.fmt(values, scale=scale, digits=digits)
 
 
 def scenes_of(exp):
