@@ -1,6 +1,5 @@
 #include "orchestrator/launch_plan.hpp"
 
-#include <algorithm>
 #include <string>
 
 #include "learner/checkpoint.hpp"
@@ -28,13 +27,13 @@ ProcessSpec Child(const LaunchParams& p, const std::string& name, const char* ex
 }  // namespace
 
 std::vector<AgentProcess> AgentProcesses(const core::config::RunConfig& config) {
-  const int robots = core::config::RobotCount(config.scenario);
-  const int k = config.deployment.robots_per_process;
   std::vector<AgentProcess> out;
-  for (int first = 0; first < robots; first += k) {
+  for (const core::config::RobotRange& range : core::config::AgentProcessRanges(
+           core::config::RobotCount(config.scenario), config.deployment)) {
     AgentProcess p;
-    p.first_robot = first;
-    p.robot_count = std::min(k, robots - first);
+    p.first_robot = range.first_robot;
+    p.robot_count = range.robot_count;
+    const int first = range.first_robot;
     p.name = p.robot_count == 1 ? "agent_" + std::to_string(first)
                                 : "agents_" + std::to_string(first) + "-" +
                                       std::to_string(first + p.robot_count - 1);

@@ -29,13 +29,12 @@ WorldStateWriters::WorldStateWriters(const wire::Participant& participant,
     : whole_(publisher, topic, wire::WorldStateQos()) {
   wire::DeclareIdentity(wire::IdentityFile(identities, "world_state"), whole_.get());
   if (!cf::ShardsWorldState(config)) return;
-  // The agent processes of core::config::DeploymentConfig: K consecutive robots each.
-  const int k = config.deployment.robots_per_process;
-  for (int first = 0; first < layout.robot_count; first += k) {
-    const int count = std::min(k, layout.robot_count - first);
-    shards_.push_back(std::make_unique<Shard>(participant, topic, first,
-                                              cf::FormationShard(layout, first, count)));
-    wire::DeclareIdentity(wire::IdentityFile(identities, wire::WorldShardRole(first)),
+  for (const core::config::RobotRange& range :
+       core::config::AgentProcessRanges(layout.robot_count, config.deployment)) {
+    shards_.push_back(std::make_unique<Shard>(
+        participant, topic, range.first_robot,
+        cf::FormationShard(layout, range.first_robot, range.robot_count)));
+    wire::DeclareIdentity(wire::IdentityFile(identities, wire::WorldShardRole(range.first_robot)),
                           shards_.back()->writer.get());
   }
 }

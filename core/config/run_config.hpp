@@ -4,10 +4,12 @@
 /// `run`, `learning` (optional), `runtime`, `security` (optional), `deployment` (optional) and
 /// `hosts` (optional: a run on several hosts, core/config/hosts_config.hpp).
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/config/config_issue.hpp"
 #include "core/config/hosts_config.hpp"
@@ -95,6 +97,23 @@ inline constexpr int kMaxRobotsPerProcess = 100'000;
 inline int AgentProcessCount(int robots, const DeploymentConfig& deployment) {
   const int k = deployment.robots_per_process;
   return (robots + k - 1) / k;
+}
+
+/// The robots of one agent process: ids first_robot .. first_robot + robot_count - 1.
+struct RobotRange {
+  int first_robot{0};
+  int robot_count{0};
+};
+
+/// Every agent process's robots, in process order: the packing rule of DeploymentConfig, which
+/// the orchestrator's launch plan and the world's world_state shards share.
+inline std::vector<RobotRange> AgentProcessRanges(int robots, const DeploymentConfig& deployment) {
+  const int k = deployment.robots_per_process;
+  std::vector<RobotRange> out;
+  for (int first = 0; first < robots; first += k) {
+    out.push_back({first, std::min(k, robots - first)});
+  }
+  return out;
 }
 
 /// Participants a run needs: world + one per agent process + orchestrator + learner + 2 spare.

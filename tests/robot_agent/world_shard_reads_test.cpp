@@ -111,9 +111,12 @@ TEST(WorldShardReads, EveryRobotReadsOnlyItsShardOverRandomScenes) {
     const cf::ScenarioLayout layout = cf::BuildLayout(scenario);
     const wire::RunShape shape = ShapeOf(layout);
     const cf::WorldSnapshot whole = RandomSnapshot(layout, rng);
-    const int k = std::uniform_int_distribution<int>(1, layout.robot_count)(rng);
-    for (int first = 0; first < layout.robot_count; first += k) {
-      const int count = std::min(k, layout.robot_count - first);
+    const core::config::DeploymentConfig deployment{
+        std::uniform_int_distribution<int>(1, layout.robot_count)(rng)};
+    for (const core::config::RobotRange& range :
+         core::config::AgentProcessRanges(layout.robot_count, deployment)) {
+      const int first = range.first_robot;
+      const int count = range.robot_count;
       const cf::WorldSnapshot mine = ThroughShard(whole, layout, shape, first, count);
       ASSERT_EQ(mine.bodies.size(), whole.bodies.size());
       for (int i = first; i < first + count; ++i) {
