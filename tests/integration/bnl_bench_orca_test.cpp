@@ -30,7 +30,8 @@ ProcessResult Orca(const std::vector<std::string>& args) {
 }
 
 TEST(BnlBenchOrca, ShortCircleRunWritesTrajectoriesAndSummary) {
-  const fs::path out = fs::path(MakeTempDir("orca_ok")) / "run";
+  const TempDir out_dir("orca_ok");
+  const fs::path out = fs::path(out_dir.path()) / "run";
   const ProcessResult r = Orca({"--scenario", "circle", "--agents", "6", "--circle-radius", "15",
                                 "--perturb", "0.1", "--seed", "3", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -76,7 +77,8 @@ TEST(BnlBenchOrca, ShortCircleRunWritesTrajectoriesAndSummary) {
         << "agent " << id;
   }
 
-  const fs::path plain = fs::path(MakeTempDir("orca_plain")) / "run";
+  const TempDir plain_dir("orca_plain");
+  const fs::path plain = fs::path(plain_dir.path()) / "run";
   const ProcessResult rp =
       Orca({"--scenario", "crossing", "--plain", "--steps", "500", "--out", plain.string()});
   ASSERT_EQ(rp.exit_code, 0) << rp.output;

@@ -116,6 +116,11 @@ std::string MakeTempDir(const std::string& tag) {
   return tmpl;
 }
 
+TempDir::~TempDir() {
+  std::error_code ignored;  // a destructor must not throw; a leftover is only untidy
+  std::filesystem::remove_all(path_, ignored);
+}
+
 void WaitForText(const std::string& file, const std::string& text,
                  std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;

@@ -45,8 +45,23 @@ std::string ReadFile(const std::string& path);
 /// A JSON file parsed (a failed expectation and null if missing or empty).
 nlohmann::json ReadJson(const std::string& path);
 
-/// A fresh empty directory under the system temp dir.
+/// A fresh empty directory under the system temp dir, named bnl-<tag>-XXXXXX. The caller removes
+/// it; TempDir below does that itself.
 std::string MakeTempDir(const std::string& tag);
+
+/// A fresh empty directory (MakeTempDir) that is removed with all it holds when the object goes,
+/// so a test that keeps nothing after it ends leaves nothing in /tmp, passed or failed.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag) : path_(MakeTempDir(tag)) {}
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
 
 /// Waits until `file` holds `text`; a failed assertion after `timeout`.
 void WaitForText(const std::string& file, const std::string& text,

@@ -68,7 +68,8 @@ TEST(CliMessages, UnknownCommandIsNamedWithTheClosestOne) {
 }
 
 TEST(CliMessages, MisspeltOptionIsNamedWithTheClosestOneAndNothingIsCreated) {
-  const std::string out = MakeTempDir("cli-typo") + "/run";
+  const TempDir dir("cli-typo");
+  const std::string out = dir.path() + "/run";
   const ProcessResult r = Exec("swarm", {"run", kSmall, "--out", out, "--episdoes", "3"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_EQ(Lines(r), 1) << r.output;
@@ -95,7 +96,8 @@ TEST(CliMessages, ChoicesReadAsWordsInHelpAndErrors) {
   EXPECT_TRUE(Has(help, "(default: dds)")) << help.output;
   EXPECT_TRUE(Has(help, "--progress auto | on | off")) << help.output;
   EXPECT_TRUE(Has(help, "consensus | scripted | orca | bnl-ids | bnl-ts | dqn")) << help.output;
-  const std::string out = MakeTempDir("cli-choice") + "/run";
+  const TempDir dir("cli-choice");
+  const std::string out = dir.path() + "/run";
   const ProcessResult bad = Exec("swarm", {"run", kSmall, "--out", out, "--transport", "foo"});
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_EQ(Lines(bad), 1) << bad.output;
@@ -158,7 +160,8 @@ TEST(CliMessages, EveryExecutableHasTheOneVersion) {
 }
 
 TEST(CliMessages, BooleanLikeOptionsRefuseOtherWords) {
-  const std::string out = MakeTempDir("cli-bool") + "/out";
+  const TempDir dir("cli-bool");
+  const std::string out = dir.path() + "/out";
   const std::string dataset = std::string(BNL_SOURCE_DIR) + "/data/mushroom/agaricus-lepiota.data";
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"bnl-bench",
