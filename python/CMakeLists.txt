@@ -55,7 +55,3 @@ add_custom_target(bnl_swarm_python ALL DEPENDS ${bnl_python_copies} bnl_swarm_co
 install(TARGETS bnl_swarm_core LIBRARY DESTINATION ${BNL_PYTHON_INSTALL_DIR} COMPONENT runtime)
 install(FILES ${bnl_python_modules} DESTINATION ${BNL_PYTHON_INSTALL_DIR} COMPONENT runtime)
 
-# The build tree's package knows its source tree (bnl_swarm.data_path finds configs/ and models/
-# there); the installed one finds them in share/bnl-swarm instead, so this file is not installed.
-file(WRITE ${BNL_PYTHON_PACKAGE_DIR}/_build_tree.py
-  "# Written by python/CMakeLists.txt: this build tree's source folder.\nSOURCE_DIR = \"${PROJECT_SOURCE_DIR}\"\n")

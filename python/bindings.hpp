@@ -18,5 +18,6 @@ void BindGymEnv(py::module_& m);       ///< gym_env.cpp
 void BindCartPoleVec(py::module_& m);  ///< cartpole_vec.cpp
 void BindEnvVec(py::module_& m);       ///< env_vec.cpp
 void BindFormationEnv(py::module_& m);  ///< formation_env.cpp
+void BindDataPath(py::module_& m);      ///< data_path.cpp: cli/data_path.hpp
 
 }  // namespace swarm::python

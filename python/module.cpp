@@ -11,4 +11,5 @@ PYBIND11_MODULE(_core, m) {
   swarm::python::BindCartPoleVec(m);
   swarm::python::BindEnvVec(m);
   swarm::python::BindFormationEnv(m);
+  swarm::python::BindDataPath(m);
 }

@@ -9,15 +9,16 @@ import os
 import shutil
 from pathlib import Path
 
+from . import _core
+
 _PACKAGE = Path(__file__).resolve().parent
 
 
-def _build_tree_source():
-    try:
-        from ._build_tree import SOURCE_DIR  # written by python/CMakeLists.txt, never installed
-    except ImportError:
-        return None
-    return Path(SOURCE_DIR)
+def _programs_folder():
+    """The folder the C++ programs of this package run from: <build>/bin in a build tree,
+    <prefix>/bin installed. The data-path rule starts from it."""
+    build_tree = _PACKAGE.parent.parent / "bin"
+    return build_tree if (build_tree / "swarm").exists() else _PACKAGE.parents[3] / "bin"
 
 
 def swarm_program():
@@ -40,16 +41,12 @@ def swarm_program():
 
 def data_path(relative):
     """``relative`` (e.g. "configs/scenarios/formation_side.yaml") as given when it exists, else
-    under the installed share/bnl-swarm or the source tree of this build."""
+    where the C++ programs find it (cli/data_path.hpp: the install prefix's share/bnl-swarm, then
+    the source tree holding the build folder); FileNotFoundError naming the places tried."""
     p = Path(relative)
-    if p.exists() or p.is_absolute():
-        return p
-    roots = [_PACKAGE.parents[3] / "share" / "bnl-swarm", Path("/usr/share/bnl-swarm")]
-    source = _build_tree_source()
-    if source is not None:
-        roots.insert(0, source)
-    for root in roots:
-        if (root / p).exists():
-            return root / p
+    found = Path(_core.resolve_data_path(p, _programs_folder()))
+    if found.exists() or found.is_absolute():
+        return found
+    roots = _core.project_data_folders(_programs_folder())
     raise FileNotFoundError(f"{relative}: not in the current folder nor in "
                             + ", ".join(str(r) for r in roots))

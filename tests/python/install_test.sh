@@ -15,7 +15,6 @@ cmake --install "$build" --prefix "$tmp/prefix" --component runtime >"$tmp/insta
 site=$tmp/prefix/lib/python3/dist-packages
 compgen -G "$site/bnl_swarm/_core*.so" >/dev/null || fail "no extension module in $site/bnl_swarm"
 [[ -f $site/bnl_swarm/__init__.py ]] || fail "no __init__.py in $site/bnl_swarm"
-[[ ! -e $site/bnl_swarm/_build_tree.py ]] || fail "the build tree's _build_tree.py was installed"
 
 cd "$tmp"  # any folder: not the source or build tree
 env -u BNL_SWARM_BIN -u BNL_SOURCE_DIR PYTHONPATH="$site" "$python" - "$tmp/prefix" <<'PY' ||
