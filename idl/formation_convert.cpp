@@ -13,8 +13,9 @@ namespace swarm::wire {
 namespace cf = core::formation;
 using runfiles::DropReason;
 
-static_assert(std::size(swarm_wire_Command{}.dropped_by_reason) == runfiles::kDropReasonCount,
-              "swarm.idl's Command.dropped_by_reason has one count per DropReason");
+static_assert(std::size(swarm_wire_CommandBatch{}.dropped_by_reason) ==
+                  runfiles::kDropReasonCount,
+              "swarm.idl's CommandBatch.dropped_by_reason has one count per DropReason");
 
 namespace {
 
@@ -239,71 +240,97 @@ Checked<cf::AgentState> FromWire(const swarm_wire_AgentState& msg, const RunShap
   return s;
 }
 
-swarm_wire_Command ToWire(const cf::Command& command, std::uint64_t run_id, int episode) {
-  return swarm_wire_Command{static_cast<uint32_t>(command.robot_id),
-                            run_id,
-                            episode,
-                            command.tick,
-                            command.speed_mps,
-                            command.heading_change_rad,
-                            command.action_index,
-                            command.policy_version,
-                            command.missing_neighbours,
-                            command.dropped_samples,
-                            command.zeta,
-                            static_cast<int16_t>(command.explored),
-                            command.rho2,
-                            command.noise_variance,
-                            command.ratio,
-                            {},
-                            static_cast<int16_t>(command.epistemic_gate)};
+void CommandBatchMessage::Begin(int first_robot, std::uint64_t run_id, int episode, int tick) {
+  commands_.clear();
+  msg_.first_robot = static_cast<uint32_t>(first_robot);
+  msg_.run_id = run_id;
+  msg_.episode = episode;
+  msg_.tick = tick;
+  SetDrops({});
+  Point();
 }
 
-Checked<cf::Command> FromWire(const swarm_wire_Command& msg, const RunShape& shape) {
-  if (msg.robot_id >= static_cast<std::uint32_t>(shape.robots) || msg.tick < -1) {
-    return Rejection{DropReason::kRange, "robot " + std::to_string(msg.robot_id) + " or tick " +
+void CommandBatchMessage::Add(const cf::Command& command) {
+  commands_.push_back(swarm_wire_RobotCommand{static_cast<uint32_t>(command.robot_id),
+                                              command.speed_mps,
+                                              command.heading_change_rad,
+                                              command.action_index,
+                                              command.policy_version,
+                                              command.missing_neighbours,
+                                              command.zeta,
+                                              static_cast<int16_t>(command.explored),
+                                              command.rho2,
+                                              command.noise_variance,
+                                              command.ratio,
+                                              static_cast<int16_t>(command.epistemic_gate)});
+  Point();
+}
+
+void CommandBatchMessage::SetDrops(const runfiles::DropCounts& drops) {
+  for (std::size_t r = 0; r < runfiles::kDropReasonCount; ++r) {
+    msg_.dropped_by_reason[r] = static_cast<std::uint32_t>(drops.by_reason[r]);
+  }
+  msg_.dropped_samples = static_cast<std::uint32_t>(drops.Total());
+}
+
+void CommandBatchMessage::Point() {
+  // The buffer stays owned here: _release = false tells Cyclone never to free it.
+  msg_.commands = {static_cast<uint32_t>(commands_.size()),
+                   static_cast<uint32_t>(commands_.size()), commands_.data(), false};
+}
+
+Checked<CommandBatch> FromWire(const swarm_wire_CommandBatch& msg, const RunShape& shape) {
+  const auto robots = static_cast<std::uint32_t>(shape.robots);
+  if (msg.first_robot >= robots || msg.tick < -1) {
+    return Rejection{DropReason::kRange, "batch of first robot " +
+                                             std::to_string(msg.first_robot) + " or tick " +
                                              std::to_string(msg.tick) + " out of range"};
   }
-  if (!Finite({msg.speed, msg.heading_change})) {
-    return Rejection{DropReason::kNonFinite,
-                     "non-finite command of robot " + std::to_string(msg.robot_id)};
-  }
-  if (msg.epistemic_gate < -1 || msg.epistemic_gate > 1) {
-    return Rejection{DropReason::kRange, "epistemic_gate " + std::to_string(msg.epistemic_gate) +
-                                             " of robot " + std::to_string(msg.robot_id) +
-                                             " is not -1, 0 or 1"};
-  }
-  cf::Command c;
-  c.robot_id = static_cast<int>(msg.robot_id);
-  c.tick = msg.tick;
-  c.speed_mps = msg.speed;
-  c.heading_change_rad = msg.heading_change;
-  c.action_index = msg.action_index;
-  c.policy_version = msg.policy_version;
-  c.missing_neighbours = msg.missing_neighbours;
-  c.dropped_samples = msg.dropped_samples;
-  c.zeta = msg.zeta;
-  c.explored = msg.explored;
-  c.rho2 = msg.rho2;
-  c.noise_variance = msg.noise_variance;
-  c.ratio = msg.ratio;
-  c.epistemic_gate = msg.epistemic_gate;
-  return c;
-}
-
-void SetDrops(const runfiles::DropCounts& drops, swarm_wire_Command* msg) {
+  CommandBatch batch;
+  batch.first_robot = static_cast<int>(msg.first_robot);
+  batch.episode = msg.episode;
+  batch.tick = msg.tick;
   for (std::size_t r = 0; r < runfiles::kDropReasonCount; ++r) {
-    msg->dropped_by_reason[r] = static_cast<std::uint32_t>(drops.by_reason[r]);
+    batch.drops.by_reason[r] = msg.dropped_by_reason[r];
   }
-  msg->dropped_samples = static_cast<std::uint32_t>(drops.Total());
-}
-
-runfiles::DropCounts DropsOf(const swarm_wire_Command& msg) {
-  runfiles::DropCounts drops;
-  for (std::size_t r = 0; r < runfiles::kDropReasonCount; ++r) {
-    drops.by_reason[r] = msg.dropped_by_reason[r];
+  // Range before finiteness (idl/run_shape.hpp: the first check failed names the reason).
+  for (std::uint32_t i = 0; i < msg.commands._length; ++i) {
+    const swarm_wire_RobotCommand& m = msg.commands._buffer[i];
+    // Ascending ids: none twice, so a batch cannot make a robot count more than once.
+    if (m.robot_id >= robots || (i > 0 && m.robot_id <= msg.commands._buffer[i - 1].robot_id)) {
+      return Rejection{DropReason::kRange, "robot " + std::to_string(m.robot_id) +
+                                               " out of range or not after the robot before it"};
+    }
+    if (m.epistemic_gate < -1 || m.epistemic_gate > 1) {
+      return Rejection{DropReason::kRange, "epistemic_gate " + std::to_string(m.epistemic_gate) +
+                                               " of robot " + std::to_string(m.robot_id) +
+                                               " is not -1, 0 or 1"};
+    }
   }
-  return drops;
+  batch.commands.reserve(msg.commands._length);
+  for (std::uint32_t i = 0; i < msg.commands._length; ++i) {
+    const swarm_wire_RobotCommand& m = msg.commands._buffer[i];
+    if (!Finite({m.speed, m.heading_change})) {
+      return Rejection{DropReason::kNonFinite,
+                       "non-finite command of robot " + std::to_string(m.robot_id)};
+    }
+    cf::Command c;
+    c.robot_id = static_cast<int>(m.robot_id);
+    c.tick = msg.tick;
+    c.speed_mps = m.speed;
+    c.heading_change_rad = m.heading_change;
+    c.action_index = m.action_index;
+    c.policy_version = m.policy_version;
+    c.missing_neighbours = m.missing_neighbours;
+    c.zeta = m.zeta;
+    c.explored = m.explored;
+    c.rho2 = m.rho2;
+    c.noise_variance = m.noise_variance;
+    c.ratio = m.ratio;
+    c.epistemic_gate = m.epistemic_gate;
+    batch.commands.push_back(c);
+  }
+  return batch;
 }
 
 }  // namespace swarm::wire

@@ -64,16 +64,42 @@ swarm_wire_AgentState ToWire(const core::formation::AgentState& state, std::uint
 Checked<core::formation::AgentState> FromWire(const swarm_wire_AgentState& msg,
                                               const RunShape& shape);
 
-swarm_wire_Command ToWire(const core::formation::Command& command, std::uint64_t run_id,
-                          int episode);
-/// The command carried by a wire Command, if it fits the run. Refused: range (a robot id outside
-/// the run's, a tick below -1, the readiness announcement's), non_finite (speed or heading change).
-Checked<core::formation::Command> FromWire(const swarm_wire_Command& msg, const RunShape& shape);
+/// A swarm/command sample being built: the commands of one agent process for one tick (or its
+/// readiness announcement, tick -1), in a buffer it owns (msg() is valid while this object
+/// lives and is not modified).
+class CommandBatchMessage {
+ public:
+  /// Starts the batch of the process whose first robot is `first_robot`, for tick `tick` of
+  /// `episode` of run `run_id`: no command and no drops yet.
+  void Begin(int first_robot, std::uint64_t run_id, int episode, int tick);
+  /// Appends a robot's command (robots in ascending id order; its tick is the batch's).
+  void Add(const core::formation::Command& command);
+  /// Sets the per-reason drop counts (and their total, `dropped_samples`): the samples the
+  /// process refused since its last batch, which the world sums into metrics.json.
+  void SetDrops(const runfiles::DropCounts& drops);
+  const swarm_wire_CommandBatch& msg() const { return msg_; }
 
-/// Sets the command's per-reason drop counts (and their total, `dropped_samples`): the samples
-/// its process refused since its last command, which the world sums into metrics.json.
-void SetDrops(const runfiles::DropCounts& drops, swarm_wire_Command* msg);
-/// The per-reason drop counts a command reports.
-runfiles::DropCounts DropsOf(const swarm_wire_Command& msg);
+ private:
+  void Point();
+
+  std::vector<swarm_wire_RobotCommand> commands_;
+  swarm_wire_CommandBatch msg_{};
+};
+
+/// What a swarm/command sample carries: one agent process's commands of a tick.
+struct CommandBatch {
+  int first_robot{0};  ///< the key: the process's first robot
+  int episode{0};
+  int tick{0};  ///< -1: the readiness announcement of the robots named
+  std::vector<core::formation::Command> commands;  ///< ascending robot ids; tick as above
+  runfiles::DropCounts drops;  ///< what the process refused since its last batch
+};
+
+/// The commands carried by a wire CommandBatch, if it fits the run. Refused: range (a first
+/// robot or a robot id outside the run's, robot ids not strictly ascending, a tick below -1, an
+/// epistemic gate other than -1, 0, 1), non_finite (speed or heading change). Whether the
+/// process may speak for the robots it names is provenance's (idl/provenance.hpp,
+/// TrustedProcessWriters).
+Checked<CommandBatch> FromWire(const swarm_wire_CommandBatch& msg, const RunShape& shape);
 
 }  // namespace swarm::wire

@@ -2,6 +2,7 @@
 
 #include "idl/files/file_write.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -88,6 +89,10 @@ std::string RobotRole(std::string_view topic, int robot_id) {
   return std::string(topic) + "_" + std::to_string(robot_id);
 }
 
+std::string ProcessRole(std::string_view topic, int first_robot) {
+  return RobotRole(topic, first_robot);
+}
+
 std::string WorldShardRole(int first_robot) { return RobotRole("world_state", first_robot); }
 
 TrustedRobotWriters::TrustedRobotWriters(const fs::path& identities, std::string_view topic,
@@ -98,6 +103,51 @@ TrustedRobotWriters::TrustedRobotWriters(const fs::path& identities, std::string
 bool TrustedRobotWriters::Accept(dds_entity_t reader, std::uint32_t robot_id,
                                  dds_instance_handle_t writer) {
   return robot_id < writers_.size() && writers_[robot_id].Accept(reader, writer);
+}
+
+TrustedCommandWriters::TrustedCommandWriters(
+    const fs::path& identities, const std::vector<core::config::RobotRange>& processes) {
+  int robots = 0;
+  for (const core::config::RobotRange& r : processes) {
+    robots = std::max(robots, r.first_robot + r.robot_count);
+  }
+  process_at_.assign(static_cast<std::size_t>(robots), -1);
+  for (const core::config::RobotRange& r : processes) {
+    process_at_[static_cast<std::size_t>(r.first_robot)] = static_cast<int>(processes_.size());
+    processes_.push_back(
+        {r, TrustedWriter(IdentityFile(identities, ProcessRole("command", r.first_robot)))});
+  }
+}
+
+std::optional<Rejection> TrustedCommandWriters::Check(dds_entity_t reader,
+                                                      const CommandBatch& batch,
+                                                      dds_instance_handle_t writer) {
+  const auto key = static_cast<std::size_t>(batch.first_robot);
+  if (batch.first_robot < 0 || key >= process_at_.size() || process_at_[key] < 0) {
+    return Rejection{runfiles::DropReason::kForeign,
+                     "no agent process starts at robot " + std::to_string(batch.first_robot)};
+  }
+  Process& p = processes_[static_cast<std::size_t>(process_at_[key])];
+  const std::string role = ProcessRole("command", batch.first_robot);
+  if (!p.writer.Accept(reader, writer)) {
+    return Rejection{runfiles::DropReason::kForeign,
+                     "its writer is not the one named in the run's " + role + " identity file"};
+  }
+  // Ids ascend (FromWire): the first and the last bound them all.
+  if (!batch.commands.empty()) {
+    const int lowest = batch.commands.front().robot_id;
+    const int highest = batch.commands.back().robot_id;
+    const int end = p.robots.first_robot + p.robots.robot_count;
+    if (lowest < p.robots.first_robot || highest >= end) {
+      const int outside = lowest < p.robots.first_robot ? lowest : highest;
+      return Rejection{runfiles::DropReason::kForeign,
+                       "the batch of " + role + " (robots " +
+                           std::to_string(p.robots.first_robot) + ".." + std::to_string(end - 1) +
+                           ") names robot " + std::to_string(outside) +
+                           ", which another agent process holds"};
+    }
+  }
+  return std::nullopt;
 }
 
 void RunControlWatch::Poll() {

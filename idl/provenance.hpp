@@ -10,8 +10,11 @@
 /// - `world_state`: the world's writer of the whole snapshot; `world_state_<i>`: its writer of
 ///   the shard of the agent process whose first robot is i (WorldShardRole,
 ///   core/formation/world_shard.hpp);
-/// - `command_<i>`, `agent_state_<i>`, `experience_<i>`: robot i's writers, in robot i's agent
-///   process (RobotRole);
+/// - `command_<i>`: the command writer of the agent process whose first robot is i
+///   (ProcessRole; one swarm/command sample per process and tick carries its robots' commands,
+///   and it may name only that process's robots: TrustedCommandWriters);
+/// - `agent_state_<i>`, `experience_<i>`: robot i's writers, in robot i's agent process
+///   (RobotRole);
 /// - `policy`: the run's learner (kPolicyRole; also when it serves a checkpoint).
 /// A reader accepts a sample only when the GUID of the writer behind it (from the
 /// discovery data Cyclone holds for its matched writers) is the one in the role's file. A
@@ -38,7 +41,10 @@
 #include <string_view>
 #include <vector>
 
+#include "core/config/run_config.hpp"
 #include "idl/entities.hpp"
+#include "idl/formation_convert.hpp"
+#include "idl/run_shape.hpp"
 #include "swarm.h"
 
 namespace swarm::wire {
@@ -80,6 +86,10 @@ class TrustedWriter {
 /// The role of robot `robot_id`'s writer of `topic` ("command", "agent_state", "experience"):
 /// "<topic>_<robot_id>".
 std::string RobotRole(std::string_view topic, int robot_id);
+/// The role of the writer of `topic` of the agent process whose first robot is `first_robot`
+/// (swarm/command: one writer per process): "<topic>_<first_robot>", for a process of one robot
+/// its robot's RobotRole.
+std::string ProcessRole(std::string_view topic, int first_robot);
 /// The role of the world's writer of the world_state shard of the agent process whose first
 /// robot is `first_robot`: "world_state_<first_robot>".
 std::string WorldShardRole(int first_robot);
@@ -96,6 +106,31 @@ class TrustedRobotWriters {
 
  private:
   std::vector<TrustedWriter> writers_;
+};
+
+/// swarm/command batches (idl/formation_convert.hpp, CommandBatch), accepted only from the
+/// writer in ProcessRole("command", first)'s file of the agent process whose first robot is the
+/// batch's key, and only when every robot the batch names is that process's
+/// (core::config::AgentProcessRanges): a command for robot i comes only from the process that
+/// owns i.
+class TrustedCommandWriters {
+ public:
+  TrustedCommandWriters(const std::filesystem::path& identities,
+                        const std::vector<core::config::RobotRange>& processes);
+  /// nullopt when `batch` (well formed: robot ids ascending), which `reader` received from
+  /// `writer`, may be taken; else its refusal (reason foreign) saying why: no agent process
+  /// starts at its key, its writer does not hold the process's role, or it names a robot of
+  /// another process.
+  std::optional<Rejection> Check(dds_entity_t reader, const CommandBatch& batch,
+                                 dds_instance_handle_t writer);
+
+ private:
+  struct Process {
+    core::config::RobotRange robots;
+    TrustedWriter writer;
+  };
+  std::vector<Process> processes_;
+  std::vector<int> process_at_;  ///< by robot id: the process it is the first robot of, or -1
 };
 
 /// This run's run_control, from the orchestrator only: START and STOP, once seen, stay seen.

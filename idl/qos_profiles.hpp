@@ -24,7 +24,8 @@ Qos WorldStateQos();
 Qos WorldStateMonitorQos();
 /// swarm/agent_state: reliable, volatile, keep-last 2 per robot instance.
 Qos AgentStateQos();
-/// swarm/command: reliable, volatile, keep-last 2 per robot instance.
+/// swarm/command: reliable, volatile, keep-last 2 per agent-process instance (a tick's batch
+/// and the next).
 Qos CommandQos();
 /// swarm/experience: reliable, keep-all (the learner must see every transition), and a writer
 /// that never blocks: when its history is full of unacknowledged batches, dds_write fails at once
@@ -46,8 +47,8 @@ inline Topic<swarm_wire_WorldState> WorldStateTopic(const Participant& participa
 inline Topic<swarm_wire_AgentState> AgentStateTopic(const Participant& participant) {
   return {participant, kAgentStateTopic, &swarm_wire_AgentState_desc, AgentStateQos()};
 }
-inline Topic<swarm_wire_Command> CommandTopic(const Participant& participant) {
-  return {participant, kCommandTopic, &swarm_wire_Command_desc, CommandQos()};
+inline Topic<swarm_wire_CommandBatch> CommandTopic(const Participant& participant) {
+  return {participant, kCommandTopic, &swarm_wire_CommandBatch_desc, CommandQos()};
 }
 inline Topic<swarm_wire_Experience> ExperienceTopic(const Participant& participant) {
   return {participant, kExperienceTopic, &swarm_wire_Experience_desc, ExperienceQos()};

@@ -103,16 +103,27 @@ json ToJson(const swarm_wire_AgentState& m, std::optional<int>) {
           {"vy", m.vy}};
 }
 
-json ToJson(const swarm_wire_Command& m, std::optional<int>) {
+json ToJson(const swarm_wire_RobotCommand& c) {
+  return {{"robot_id", c.robot_id}, {"speed", c.speed}, {"heading_change", c.heading_change},
+          {"action_index", c.action_index}, {"policy_version", c.policy_version},
+          {"missing_neighbours", c.missing_neighbours}, {"zeta", c.zeta},
+          {"explored", c.explored}, {"rho2", c.rho2}, {"noise_variance", c.noise_variance},
+          {"ratio", c.ratio}, {"epistemic_gate", c.epistemic_gate}};
+}
+
+// One agent process's batch; with --robot, its commands of that robot only.
+json ToJson(const swarm_wire_CommandBatch& m, std::optional<int> robot) {
   json drops = json::array();
   for (std::uint32_t d : m.dropped_by_reason) drops.push_back(d);
-  return {{"robot_id", m.robot_id}, {"run_id", std::to_string(m.run_id)},
-          {"episode", m.episode}, {"tick", m.tick}, {"speed", m.speed},
-          {"heading_change", m.heading_change}, {"action_index", m.action_index},
-          {"policy_version", m.policy_version}, {"missing_neighbours", m.missing_neighbours},
-          {"dropped_samples", m.dropped_samples}, {"zeta", m.zeta}, {"explored", m.explored},
-          {"rho2", m.rho2}, {"noise_variance", m.noise_variance}, {"ratio", m.ratio},
-          {"dropped_by_reason", drops}};
+  json commands = json::array();
+  for (std::uint32_t i = 0; i < m.commands._length; ++i) {
+    if (!robot || static_cast<int>(m.commands._buffer[i].robot_id) == *robot) {
+      commands.push_back(ToJson(m.commands._buffer[i]));
+    }
+  }
+  return {{"first_robot", m.first_robot}, {"run_id", std::to_string(m.run_id)},
+          {"episode", m.episode}, {"tick", m.tick}, {"dropped_samples", m.dropped_samples},
+          {"dropped_by_reason", drops}, {"commands", commands}};
 }
 
 json ToJson(const swarm_wire_Experience& m, std::optional<int>) {
@@ -184,7 +195,7 @@ int ListTopics(const std::filesystem::path& run_dir, bool secure, std::ostream& 
   }
   const wire::Reader<swarm_wire_WorldState> r0(subscribers[0], world_state, ObserverQos());
   const wire::Reader<swarm_wire_AgentState> r1(subscribers[1], agent_state, ObserverQos());
-  const wire::Reader<swarm_wire_Command> r2(subscribers[2], command, ObserverQos());
+  const wire::Reader<swarm_wire_CommandBatch> r2(subscribers[2], command, ObserverQos());
   const wire::Reader<swarm_wire_Experience> r3(subscribers[3], experience, ObserverQos());
   const wire::Reader<swarm_wire_Policy> r4(subscribers[4], policy, ObserverQos());
   const wire::Reader<swarm_wire_RunControl> r5(subscribers[5], run_control, ObserverQos());

@@ -20,6 +20,7 @@
 #include "core/formation/world_shard.hpp"
 #include "idl/cyclone_config.hpp"
 #include "idl/entities.hpp"
+#include "idl/formation_convert.hpp"
 #include "idl/provenance.hpp"
 #include "idl/run_shape.hpp"
 #include "idl/qos_profiles.hpp"
@@ -51,7 +52,8 @@ struct PolicyEndpoints {
   wire::Reader<swarm_wire_Policy> reader;
 };
 
-// Partitions of the process's robots (its command writer writes in each).
+// Partitions of the process's robots (its command writer writes in each: the world reads every
+// robot's, and under DDS Security the process may write in its robots' only).
 std::vector<std::string> HostedPartitions(HostedRobots hosted) {
   std::vector<std::string> out;
   for (int id = hosted.first; id < hosted.first + hosted.count; ++id) {
@@ -106,12 +108,12 @@ struct HostEndpoints {
   }
   wire::Topic<swarm_wire_WorldState> world_state_topic;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
-  wire::Topic<swarm_wire_Command> command_topic;
+  wire::Topic<swarm_wire_CommandBatch> command_topic;
   wire::Publisher publisher;    // default partition: the robots' experience writers
   wire::Subscriber subscriber;  // default partition: run_control, policy
   wire::Subscriber world_state_subscriber;  // the shard's partition, or the default one
   wire::Publisher command_publisher;        // every hosted robot's partition
-  wire::Writer<swarm_wire_Command> command;  // every hosted robot's commands
+  wire::Writer<swarm_wire_CommandBatch> command;  // one batch a tick: every hosted robot's
   wire::Reader<swarm_wire_WorldState> world_state;
   wire::Reader<swarm_wire_RunControl> run_control;
   std::unique_ptr<PolicyEndpoints> policy;
@@ -140,7 +142,7 @@ class AgentHost {
     for (int i = 0; i < options.robot_count; ++i) {
       const int id = options.first_robot + i;
       robots_.push_back(std::make_unique<RobotLink>(config, layout_, shape_, participant,
-                                                    ep_.publisher, ep_.command, options.run_id,
+                                                    ep_.publisher, options.run_id,
                                                     options.identities, id, hosted_,
                                                     options.rejoin, options.frozen));
       if (const dds_entity_t reader = robots_.back()->NeighbourReader()) {
@@ -174,6 +176,9 @@ class AgentHost {
                      progress_->Error());
       }
     }
+    wire::DeclareIdentity(
+        wire::IdentityFile(options.identities, wire::ProcessRole("command", hosted_.first)),
+        ep_.command.get());
     writers_ = wire::WritersOf(participant);
     tick_readers_.push_back(ep_.world_state.get());
   }
@@ -212,26 +217,29 @@ class AgentHost {
                : std::to_string(options_.first_robot) + "-" + std::to_string(last);
   }
 
-  // Every robot announces itself once its own endpoints and the process's world_state reader
-  // are matched (AgentHostOptions::rejoin: the world's endpoints only), through the readiness
-  // wait of idl/readiness.hpp.
+  // The process announces its robots (one tick -1 batch naming them all) once the world's
+  // endpoints (its world_state writer, its command reader) and every robot's own are matched
+  // (AgentHostOptions::rejoin: the world's only), through the readiness wait of
+  // idl/readiness.hpp.
   struct ReadinessCheck {
     AgentHost& host;
-    std::vector<bool> announced;
+    std::vector<bool> matched;
     std::size_t ready{0};
 
     wire::Readiness Check() {
-      if (host.ep_.world_state.Matched() >= 1) {
+      if (host.WorldMatched()) {
         for (std::size_t i = 0; i < host.robots_.size(); ++i) {
-          if (announced[i] || !host.robots_[i]->EndpointsMatched(host.options_.rejoin, false)) {
+          if (matched[i] || !host.robots_[i]->EndpointsMatched(host.options_.rejoin, false)) {
             continue;
           }
-          host.robots_[i]->Announce();
-          announced[i] = true;
+          matched[i] = true;
           ++ready;
         }
       }
-      if (ready == host.robots_.size()) return wire::Readiness::kReady;
+      if (ready == host.robots_.size()) {
+        host.Announce();
+        return wire::Readiness::kReady;
+      }
       if (host.control_.StopReceived()) return wire::Readiness::kStopped;
       // Keep the (transient-local) models moving out of the reader: they would wake the
       // waitset at once, all through discovery.
@@ -242,18 +250,57 @@ class AgentHost {
     Clock::time_point Now() const { return Clock::now(); }
   };
 
+  bool WorldMatched() const {
+    return ep_.world_state.Matched() >= 1 && ep_.command.Matched() >= 1;
+  }
+
   wire::Readiness AwaitReadiness() {
     ReadinessCheck check{*this, std::vector<bool>(robots_.size(), false)};
     const wire::Readiness r = wire::AwaitReadiness(
         check, Clock::now() + Seconds(config_.runtime.discovery_timeout_s));
     if (r == wire::Readiness::kTimedOut) {
-      spdlog::error("agents {}: discovery timeout after {} s: world_state writers {}", Name(),
-                    config_.runtime.discovery_timeout_s, ep_.world_state.Matched());
+      spdlog::error("agents {}: discovery timeout after {} s: world_state writers {}, command "
+                    "readers {}",
+                    Name(), config_.runtime.discovery_timeout_s, ep_.world_state.Matched(),
+                    ep_.command.Matched());
       for (std::size_t i = 0; i < robots_.size(); ++i) {
-        if (!check.announced[i]) robots_[i]->EndpointsMatched(options_.rejoin, true);
+        if (!check.matched[i]) robots_[i]->EndpointsMatched(options_.rejoin, true);
       }
     }
     return r;
+  }
+
+  // The readiness announcement: a tick -1 batch naming every robot of the process (the world's
+  // barrier counts them).
+  void Announce() {
+    batch_.Begin(hosted_.first, options_.run_id, -1, -1);
+    for (const auto& robot : robots_) {
+      core::formation::Command ready;
+      ready.robot_id = robot->RobotId();
+      ready.tick = -1;
+      batch_.Add(ready);
+    }
+    ep_.command.Write(batch_.msg());
+    for (const auto& robot : robots_) spdlog::info("agent {}: ready", robot->RobotId());
+  }
+
+  // The tick's commands, once every robot has commanded: one batch in robot order, carrying the
+  // process's refused samples since its last batch; a resent copy carries none, so nothing
+  // counts twice.
+  void WriteCommands() {
+    batch_.Begin(hosted_.first, options_.run_id, current_.episode, current_.tick);
+    for (const auto& robot : robots_) batch_.Add(robot->LastCommand());
+    batch_.SetDrops(tick_dropped_);
+    ep_.command.Write(batch_.msg());
+    batch_.SetDrops({});
+    commands_written_ = true;
+  }
+
+  // The newest tick's answers again (the resend rule of world_node.hpp): the robots' states,
+  // and the commands once written.
+  void ResendAnswers() {
+    for (const auto& robot : robots_) robot->Resend();
+    if (commands_written_) ep_.command.Write(batch_.msg());
   }
 
   // Where a tick runs (agent_host_node.hpp, "Where a tick runs"). The ticking state below is
@@ -375,9 +422,7 @@ class AgentHost {
     const bool again = snapshot.episode == last_episode_ && snapshot.tick == last_tick_;
     if (snapshot.end != cf::EpisodeEnd::kNone || again) {
       // The world wrote this tick again: some answer of it did not arrive.
-      if (again) {
-        for (const auto& robot : robots_) robot->Resend();
-      }
+      if (again) ResendAnswers();
       barrier_.Begin(Clock::now());
       return true;
     }
@@ -402,6 +447,7 @@ class AgentHost {
     tick_deadline_ = now + (current_.tick == 0 ? first_tick_timeout_ : neighbour_timeout_);
     tick_dropped_ = TakeDropped();
     uncommanded_ = robots_.size();
+    commands_written_ = false;
     barrier_.Begin(now);
     phase_ = Phase::kGathering;
   }
@@ -417,9 +463,8 @@ class AgentHost {
   }
 
   void CommandNow(RobotLink& robot) {
-    robot.Command(current_, tick_dropped_);
-    tick_dropped_ = {};
-    --uncommanded_;
+    robot.Command(current_);
+    if (--uncommanded_ == 0) WriteCommands();
   }
 
   void FinishTick() {
@@ -454,20 +499,20 @@ class AgentHost {
     return phase_ == Phase::kGathering ? tick_deadline_ : Clock::time_point::max();
   }
 
-  // A neighbour may be waiting for these states as long as the answers are missing.
+  // A neighbour may be waiting for these states as long as the answers are missing (the
+  // commands are not written yet: they leave together once every robot has commanded).
   struct GatheringResend {
     AgentHost& host;
     void Resend() {
       for (const auto& robot : host.robots_) robot->Resend();
     }
   };
-  // No tick came for a resend interval: the answers may have been lost.
+  // No tick came for a resend interval: the answers may have been lost (none before the first
+  // tick).
   struct BetweenTicksResend {
     AgentHost& host;
     void Resend() {
-      for (const auto& robot : host.robots_) {
-        if (robot->Commanded()) robot->Resend();
-      }
+      if (host.commands_written_) host.ResendAnswers();
     }
   };
 
@@ -618,7 +663,9 @@ class AgentHost {
   wire::TickBarrier barrier_;
   cf::WorldSnapshot current_;  ///< the tick being answered
   Clock::time_point tick_deadline_;
-  runfiles::DropCounts tick_dropped_;  ///< reported by the tick's first command
+  runfiles::DropCounts tick_dropped_;  ///< reported by the tick's batch
+  wire::CommandBatchMessage batch_;    ///< the newest batch written (announcement or tick)
+  bool commands_written_{false};       ///< the current tick's batch is written
   std::size_t uncommanded_{0};
   Clock::time_point loop_wakes_at_{Clock::time_point::max()};
   std::exception_ptr failure_;

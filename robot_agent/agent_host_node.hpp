@@ -3,8 +3,9 @@
 /// core/config/run_config.hpp) on one DDS participant, run by one loop on one thread.
 ///
 /// Each robot keeps its own logic, policy and seeds (robot_agent/robot_agent.hpp) and its own
-/// command, agent_state and experience endpoints (robot_agent/robot_link_node.hpp), so a command
-/// is still its robot's own writer's. The consensus exchange goes through DDS between robots of
+/// agent_state and experience endpoints (robot_agent/robot_link_node.hpp). Its commands go out in
+/// the process's one swarm/command sample per tick (idl/formation_convert.hpp, CommandBatch:
+/// keyed by the process's first robot, role `command_<first robot>`, idl/provenance.hpp). The consensus exchange goes through DDS between robots of
 /// different processes only: within a process the loop hands each robot's agent_state(k) to its
 /// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
@@ -12,15 +13,17 @@
 /// core/formation/world_shard.hpp, in its partition wire::WorldShardPartition(first robot)), one
 /// swarm/run_control reader and, for a learned policy, one swarm/policy reader.
 ///
-/// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: each robot announces itself
-/// once its endpoints are matched), then per world_state: close the episodes it ends, take the
+/// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: once the world's endpoints
+/// and every robot's are matched, one tick -1 batch announces all the robots), then per world_state: close the episodes it ends, take the
 /// models, and answer a new tick; at the end drain the experience and report.
 ///
 /// Tick k (the lockstep of docs/architecture.md): on world_state(k), every robot's
 /// agent_state(k) is made (written for other processes, offered to this one's), then each
-/// robot's in-neighbour states are gathered and its command(k) written as soon as its states
+/// robot's in-neighbour states are gathered and its command(k) computed as soon as its states
 /// are in (at most runtime.neighbour_timeout_ms, or in sync learning the model timeout at tick
-/// 0). Writing all states before waiting for any keeps the exchange free of waits in a cycle.
+/// 0); once every robot has its command, the batch of all of them is written. The world needs
+/// all of them before it steps, and neighbour_timeout_ms < command_timeout_ms, so writing them
+/// together delays no command past the world's deadline. Writing all states before waiting for any keeps the exchange free of waits in a cycle.
 /// Both waits, for the neighbour states and for the next world_state, keep the clock of the tick
 /// barrier (idl/tick_barrier.hpp): while the answer to the newest tick is unacknowledged by a
 /// newer tick, every resend interval of silence writes it again (world_node.hpp, "Resend").
@@ -35,10 +38,10 @@
 /// ticking state's mutex then: the listener never waits for it, it raises a guard condition that
 /// wakes the loop instead). The order and the rule of every step are the same on either thread.
 ///
-/// Writes: the robots' commands go through the process's one command writer; a process of
-/// several robots batches its writes (idl/cyclone_config.hpp, WithBatchedWrites), and the
+/// Writes: one command sample per tick; a process of several robots batches its writes
+/// (idl/cyclone_config.hpp, WithBatchedWrites: its robots' agent_state samples), and the
 /// process's writers are flushed after every listener call and before every wait of the loop,
-/// so a tick's commands leave as one message and nothing written waits.
+/// so nothing written waits.
 ///
 /// Learning (robot_agent/learning_link_node.hpp): in sync mode the loop holds the first tick of
 /// episode e until every robot holds version RequiredVersion(e) (at most

@@ -46,8 +46,7 @@ std::vector<int> Remote(const std::vector<int>& robot_ids, HostedRobots hosted) 
 
 RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
                      const wire::RunShape& shape, const wire::Participant& participant,
-                     const wire::Publisher& publisher,
-                     const wire::Writer<swarm_wire_Command>& command, std::uint64_t run_id,
+                     const wire::Publisher& publisher, std::uint64_t run_id,
                      const std::filesystem::path& identities, int robot_id,
                      HostedRobots hosted, bool rejoin, bool frozen)
     : shape_(shape),
@@ -58,7 +57,6 @@ RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLa
       remote_in_(Remote(agent_.InNeighbours(), hosted)),
       agent_state_topic_(wire::AgentStateTopic(participant)),
       own_publisher_(participant, Partitions({robot_id})),
-      command_(command),
       neighbour_writers_(identities, "agent_state", shape.robots),
       neighbour_drops_("agent " + std::to_string(robot_id), "agent_state") {
   if (!remote_out_.empty()) {
@@ -82,8 +80,6 @@ RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLa
                "processes {}{}{}",
                robot_id, agent_.InNeighbours().size(), remote_in_.size(), remote_out_.size(),
                rejoin ? ", rejoining" : "", learning_ ? ", learned policy" : "");
-  wire::DeclareIdentity(wire::IdentityFile(identities, wire::RobotRole("command", robot_id)),
-                        command_.get());
 }
 
 dds_entity_t RobotLink::NeighbourReader() const {
@@ -91,32 +87,23 @@ dds_entity_t RobotLink::NeighbourReader() const {
 }
 
 bool RobotLink::EndpointsMatched(bool world_only, bool report) const {
+  if (world_only) return true;
   const std::size_t in_degree = remote_in_.size();
   const std::size_t out_degree = remote_out_.size();
-  const bool world = command_.Matched() >= 1;
-  const bool neighbours =
-      world_only || ((!agent_state_in_ || agent_state_in_->Matched() >= in_degree) &&
-                     (!agent_state_out_ || agent_state_out_->Matched() >= out_degree));
-  if (report && !(world && neighbours)) {
-    spdlog::error("agent {}: command readers {}, neighbour writers {}/{}, neighbour readers {}/{}",
-                  RobotId(), command_.Matched(), agent_state_in_ ? agent_state_in_->Matched() : 0,
-                  in_degree, agent_state_out_ ? agent_state_out_->Matched() : 0, out_degree);
+  const bool matched = (!agent_state_in_ || agent_state_in_->Matched() >= in_degree) &&
+                       (!agent_state_out_ || agent_state_out_->Matched() >= out_degree);
+  if (report && !matched) {
+    spdlog::error("agent {}: neighbour writers {}/{}, neighbour readers {}/{}", RobotId(),
+                  agent_state_in_ ? agent_state_in_->Matched() : 0, in_degree,
+                  agent_state_out_ ? agent_state_out_->Matched() : 0, out_degree);
   }
-  return world && neighbours;
-}
-
-void RobotLink::Announce() {
-  cf::Command ready;
-  ready.robot_id = RobotId();
-  ready.tick = -1;
-  command_.Write(wire::ToWire(ready, run_id_, -1));
-  spdlog::info("agent {}: ready", RobotId());
+  return matched;
 }
 
 void RobotLink::Answer(const cf::WorldSnapshot& snapshot) {
   episode_ = snapshot.episode;
   tick_ = snapshot.tick;
-  sent_command_.reset();
+  command_.reset();
   sent_state_.reset();
   state_ = AgentStateFromSnapshot(snapshot, RobotId());
   if (agent_state_out_) {
@@ -164,19 +151,14 @@ void RobotLink::Offer(int episode, const cf::AgentState& state) {
   }
 }
 
-void RobotLink::Command(const cf::WorldSnapshot& snapshot, const runfiles::DropCounts& dropped) {
-  cf::Command command = agent_.Act(snapshot, neighbours_);
-  sent_command_ = wire::ToWire(command, run_id_, snapshot.episode);
-  wire::SetDrops(dropped, &*sent_command_);
-  command_.Write(*sent_command_);
-  wire::SetDrops({}, &*sent_command_);
+void RobotLink::Command(const cf::WorldSnapshot& snapshot) {
+  command_ = agent_.Act(snapshot, neighbours_);
   ++commands_;
   if (learning_) learning_->Collect(snapshot.episode, /*episode_over=*/false);
 }
 
 void RobotLink::Resend() {
   if (sent_state_) agent_state_out_->Write(*sent_state_);
-  if (sent_command_) command_.Write(*sent_command_);
   ++resends_;
 }
 

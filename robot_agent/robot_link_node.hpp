@@ -2,9 +2,9 @@
 /// One robot of a swarm-agent process (robot_agent/agent_host_node.hpp): its RobotAgent (Eq.
 /// 13-14) with its policy and seeds, and the endpoints that are the robot's own.
 ///
-/// Endpoints (DDS.md: few per robot): its commands go out through the process's swarm/command
-/// writer (robot_agent/agent_host_node.hpp; an instance per robot, keyed by robot id); its own
-/// are a swarm/agent_state writer in the robot's partition only if some out-neighbour lives in
+/// Endpoints (DDS.md: few per robot): its commands go out in the process's one swarm/command
+/// sample per tick (robot_agent/agent_host_node.hpp: the host writes the batch of its robots'
+/// commands once all have commanded); its own are a swarm/agent_state writer in the robot's partition only if some out-neighbour lives in
 /// another process, a
 /// swarm/agent_state reader on the partitions of its in-neighbours of other processes (only if
 /// it has such), and for a learned policy that is not frozen a swarm/experience writer. The
@@ -12,7 +12,7 @@
 /// its robots).
 ///
 /// Neighbour exchange: one DDS partition per robot (wire::RobotPartition). Each robot writes its
-/// agent_state and its commands in its own partition and reads the agent_state partitions of its
+/// agent_state in its own partition and reads the agent_state partitions of its
 /// in-neighbours N_i of other processes only. The restriction is applied at discovery time, so a
 /// writer sends only to the readers of its out-neighbours. An in-neighbour of the same process
 /// hands its state over in memory (Offer, called by the agent host): the same AgentState value
@@ -26,7 +26,7 @@
 /// One tick: Answer(snapshot) makes agent_state(k) (State()) and writes it for the remote
 /// out-neighbours; the host Offers it to the local in-neighbours; Gather() takes the remote
 /// in-neighbours' states that arrived; once all are in (or the tick's wait is over) Command()
-/// computes and writes command(k).
+/// computes command(k), which the host writes with its other robots'.
 
 #include <cstdint>
 #include <filesystem>
@@ -57,15 +57,13 @@ class RobotLink {
  public:
   /// Builds the robot's agent and policy (seeded from the run seed and the robot id, as in
   /// process) and its endpoints on `participant`; `publisher` is the process's default-partition
-  /// publisher (experience), `command` the process's command writer (must outlive the link).
-  /// Declares its writers' identities (command: the process's writer; agent_state, experience:
+  /// publisher (experience). Declares its writers' identities (agent_state, experience:
   /// idl/provenance.hpp). `shape` (the process's, idl/run_shape.hpp) must outlive
   /// the link. `hosted` are the robots of its process (their states come in memory). Throws on
   /// DDS errors and on a policy that cannot be made.
   RobotLink(const core::config::RunConfig& config, const core::formation::ScenarioLayout& layout,
             const wire::RunShape& shape, const wire::Participant& participant,
-            const wire::Publisher& publisher, const wire::Writer<swarm_wire_Command>& command,
-            std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
+            const wire::Publisher& publisher, std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
             HostedRobots hosted, bool rejoin, bool frozen);
 
   int RobotId() const { return agent_.RobotId(); }
@@ -75,12 +73,10 @@ class RobotLink {
   /// process's waitset).
   dds_entity_t NeighbourReader() const;
 
-  /// Its endpoints are matched: the world's command reader and, unless `world_only`, the
-  /// reader and writer of every neighbour in another process. Logs what is missing when
-  /// `report`.
+  /// Its own endpoints are matched: unless `world_only`, the reader and writer of every
+  /// neighbour in another process (the process's command writer is the host's to check). Logs
+  /// what is missing when `report`.
   bool EndpointsMatched(bool world_only, bool report) const;
-  /// The readiness announcement (a tick -1 command; the world's barrier counts them).
-  void Announce();
 
   /// Starts tick `snapshot`: makes agent_state(k), writes it for the remote out-neighbours and
   /// notes which in-neighbours to wait for (a neighbour the world flags held is not answering:
@@ -97,12 +93,14 @@ class RobotLink {
   /// (`agent_state_<j>`), is dropped and counted (Drops()).
   bool Gather();
   /// command(k) for the snapshot given to Answer, from what was gathered (missing neighbours are
-  /// left out of Eq. 13), written; it reports `dropped` (the process's refused samples since its
-  /// last command, by reason). Then collects the learned policy's experience.
-  void Command(const core::formation::WorldSnapshot& snapshot,
-               const runfiles::DropCounts& dropped);
-  bool Commanded() const { return sent_command_.has_value(); }
-  /// Writes this robot's newest answers again (the resend rule of world_node.hpp).
+  /// left out of Eq. 13), kept for the host's batch (LastCommand). Then collects the learned
+  /// policy's experience.
+  void Command(const core::formation::WorldSnapshot& snapshot);
+  bool Commanded() const { return command_.has_value(); }
+  /// The command of the tick given to Answer; requires Commanded().
+  const core::formation::Command& LastCommand() const { return *command_; }
+  /// Writes this robot's newest agent_state again (the resend rule of world_node.hpp; the
+  /// host resends the commands).
   void Resend();
 
   /// The final snapshot of an episode closes its last transition (once per episode).
@@ -121,7 +119,6 @@ class RobotLink {
   std::vector<int> remote_in_;   // in-neighbours in other processes (agent_state_in_ reads them)
   wire::Topic<swarm_wire_AgentState> agent_state_topic_;
   wire::Publisher own_publisher_;  // this robot's partition: agent_state
-  const wire::Writer<swarm_wire_Command>& command_;  // the process's
   std::unique_ptr<wire::Writer<swarm_wire_AgentState>> agent_state_out_;
   std::unique_ptr<wire::Subscriber> neighbour_subscriber_;
   std::unique_ptr<wire::Reader<swarm_wire_AgentState>> agent_state_in_;
@@ -136,10 +133,10 @@ class RobotLink {
   std::vector<bool> have_;
   std::vector<core::formation::AgentState> neighbours_;
   core::formation::AgentState state_;
-  // The answer to the newest tick, written again while no newer tick comes; the copy reports no
-  // refused samples, so nothing counts twice.
+  // The answers to the newest tick: the state written again while no newer tick comes, and the
+  // command for the host's batch.
   std::optional<swarm_wire_AgentState> sent_state_;
-  std::optional<swarm_wire_Command> sent_command_;
+  std::optional<core::formation::Command> command_;
   int ended_episode_{-1};
   std::uint64_t commands_{0};
   std::uint64_t resends_{0};

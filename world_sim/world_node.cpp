@@ -59,13 +59,13 @@ struct WorldEndpoints {
   }
   wire::Participant participant;
   wire::Topic<swarm_wire_WorldState> world_state_topic;
-  wire::Topic<swarm_wire_Command> command_topic;
+  wire::Topic<swarm_wire_CommandBatch> command_topic;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
   wire::Publisher publisher;
   wire::Subscriber subscriber;
   wire::Subscriber command_subscriber;  // every robot's partition
   WorldStateWriters world_state;
-  wire::Reader<swarm_wire_Command> commands;
+  wire::Reader<swarm_wire_CommandBatch> commands;
   wire::Reader<swarm_wire_RunControl> run_control;
   wire::WaitSet waitset;         // readiness: commands, run_control
   wire::GuardCondition wake;     // raised by the command listener (world_node.hpp, "Waking")
@@ -75,12 +75,13 @@ struct WorldEndpoints {
 // Commands of the tick in progress, plus the readiness announcements and run control.
 class Inbox {
  public:
-  Inbox(wire::RunShape shape, std::uint64_t run_id, const std::filesystem::path& identities)
+  Inbox(wire::RunShape shape, std::uint64_t run_id, const std::filesystem::path& identities,
+        const std::vector<core::config::RobotRange>& processes)
       : shape_(std::move(shape)),
         run_id_(run_id),
         ready_(shape_.robots, false),
         pending_(shape_.robots),
-        owners_(identities, "command", shape_.robots) {}
+        owners_(identities, processes) {}
 
   void Expect(int episode, int tick) {
     episode_ = episode;
@@ -90,31 +91,24 @@ class Inbox {
     received_ = 0;
   }
 
-  // Takes the commands that arrived: well formed (idl/run_shape.hpp), robot i's from agent i's
-  // writer only (idl/provenance.hpp).
+  // Takes the command batches that arrived (one per agent process and tick): well formed
+  // (idl/run_shape.hpp), from the writer of the process whose first robot is the batch's key,
+  // naming its robots only (idl/provenance.hpp, TrustedCommandWriters).
   void Drain(const WorldEndpoints& ep) {
-    ep.commands.TakeAllWithInfo([&](const swarm_wire_Command& m, const dds_sample_info_t& info) {
+    ep.commands.TakeAllWithInfo([&](const swarm_wire_CommandBatch& m,
+                                    const dds_sample_info_t& info) {
       if (m.run_id != run_id_) return;
-      wire::Checked<cf::Command> command = wire::FromWire(m, shape_);
-      if (!command.ok()) {
-        drops_.Drop(command.rejection());
+      wire::Checked<wire::CommandBatch> batch = wire::FromWire(m, shape_);
+      if (!batch.ok()) {
+        drops_.Drop(batch.rejection());
         return;
       }
-      if (!owners_.Accept(ep.commands.get(), m.robot_id, info.publication_handle)) {
-        drops_.DropForeign(wire::RobotRole("command", static_cast<int>(m.robot_id)));
+      if (std::optional<wire::Rejection> refused =
+              owners_.Check(ep.commands.get(), batch.value(), info.publication_handle)) {
+        drops_.Drop(*refused);
         return;
       }
-      dropped_by_agents_ += wire::DropsOf(m);
-      // Any sample of a robot shows its agent is alive (liveness in world_node.hpp).
-      if (m.robot_id < heard_.size()) heard_[m.robot_id] = true;
-      if (m.tick < 0) {
-        ready_[m.robot_id] = true;
-        return;
-      }
-      // Anything not for the current tick is late (its tick already timed out): drop it.
-      if (m.episode != episode_ || m.tick != tick_ || pending_[m.robot_id]) return;
-      pending_[m.robot_id] = std::move(command.value());
-      ++received_;
+      Take(std::move(batch.value()));
     });
   }
 
@@ -156,12 +150,32 @@ class Inbox {
   }
 
  private:
+  // An accepted batch: every robot it names is heard from; a readiness announcement makes them
+  // ready, a command of the current tick is kept (the first one of each robot).
+  void Take(wire::CommandBatch batch) {
+    dropped_by_agents_ += batch.drops;
+    for (cf::Command& c : batch.commands) {
+      const auto robot = static_cast<std::size_t>(c.robot_id);
+      // Any sample of a robot shows its agent is alive (liveness in world_node.hpp); before the
+      // first tick nothing is heard yet.
+      if (robot < heard_.size()) heard_[robot] = true;
+      if (batch.tick < 0) {
+        ready_[robot] = true;
+        continue;
+      }
+      // Anything not for the current tick is late (its tick already timed out): drop it.
+      if (batch.episode != episode_ || batch.tick != tick_ || pending_[robot]) continue;
+      pending_[robot] = std::move(c);
+      ++received_;
+    }
+  }
+
   wire::RunShape shape_;
   std::uint64_t run_id_;
   std::vector<bool> ready_;
   std::vector<std::optional<cf::Command>> pending_;
   std::vector<bool> heard_;
-  wire::TrustedRobotWriters owners_;  ///< robot i's commands: agent i's writer only
+  wire::TrustedCommandWriters owners_;  ///< robot i's commands: its agent process's writer only
   wire::SampleDrops drops_{"world", "command"};
   runfiles::DropCounts dropped_by_agents_;
   int episode_{-1};
@@ -255,7 +269,8 @@ class WorldRun {
         world_(config.scenario, config.run.seed, options.run_id),
         robots_(world_.Layout().robot_count),
         ep_(options.domain_id, config, world_.Layout(), options.identities),
-        inbox_(wire::MakeRunShape(config), options.run_id, options.identities),
+        inbox_(wire::MakeRunShape(config), options.run_id, options.identities,
+               core::config::AgentProcessRanges(robots_, config.deployment)),
         control_(ep_.run_control, options.run_id, options.identities),
         latency_us_(1.0, 1e9, 50),
         misses_(static_cast<std::size_t>(robots_), 0),

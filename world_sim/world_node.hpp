@@ -15,11 +15,17 @@
 ///
 /// Readiness barrier (idl/readiness.hpp): ticking starts only when the world_state writers have
 /// matched every agent process's reader (one per process, robot_agent/agent_host_node.hpp; its
-/// shard writer's in a sharded run) and the orchestrator's monitor, the command reader has matched every agent process's writer (one
-/// per process, an instance per robot), every agent
-/// has announced itself with a tick = -1 command (sent once its own endpoints are matched) and
+/// shard writer's in a sharded run) and the orchestrator's monitor, the command reader has
+/// matched every agent process's writer (one per process), every robot has been announced by a
+/// tick = -1 command batch of its process (sent once the process's endpoints are matched) and
 /// the orchestrator's START has arrived. If that does not happen within
 /// runtime.discovery_timeout_s the node fails with a message naming the missing robots.
+///
+/// Commands: one swarm/command sample per agent process and tick carries the commands of all its
+/// robots (idl/formation_convert.hpp, CommandBatch), taken only from that process's writer and
+/// only for its robots (idl/provenance.hpp, TrustedCommandWriters; a batch naming a robot of
+/// another process is refused whole and counted foreign). Everything downstream (the barrier,
+/// the held commands, the liveness rule, decisions.csv) still goes robot by robot.
 ///
 /// Lockstep (the tick barrier, idl/tick_barrier.hpp): after writing world_state(k) the world
 /// waits up to runtime.command_timeout_ms for command(k) of every live robot; a missing one is
@@ -27,8 +33,8 @@
 /// of tick is world_sim/command_deadline.hpp.
 ///
 /// Waking: while the world waits for command(k), a listener on the command reader takes the
-/// commands on Cyclone's receive thread as they come and wakes the loop once every live robot's
-/// is in (a guard condition), not once per command; run_control (STOP) wakes it too.
+/// batches on Cyclone's receive thread as they come and wakes the loop once every live robot's
+/// command is in (a guard condition), not once per batch; run_control (STOP) wakes it too.
 ///
 /// Resend: while a live robot's command(k) is missing, world_state(k) is written again every
 /// resend interval (50 ms, longer for slow ticks: idl/resend_clock.hpp). Under packet loss

@@ -16,7 +16,10 @@
 ///                 swarm/run_control, swarm/policy and swarm/agent_state (every robot's partition)
 ///   learner       writes swarm/policy;                   reads swarm/experience, run_control
 /// So an agent's identity cannot command another robot (DDS.md: a rule without partitions
-/// allows only the default partition, which is why the per-robot topics name theirs).
+/// allows only the default partition, which is why the per-robot topics name theirs). A
+/// process's one swarm/command batch per tick is written in all its robots' partitions; one that
+/// names a robot of another process is refused by the world whatever the partition
+/// (idl/provenance.hpp, TrustedCommandWriters).
 /// RunGrants makes these per-robot grants; a process hosting several robots
 /// (deployment.robots_per_process > 1) gets the union of its robots' agent_<i> grants under its
 /// own subject (orchestrator/run_security.hpp, RunProcessGrants).

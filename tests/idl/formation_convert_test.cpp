@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace swarm::wire {
@@ -22,7 +23,19 @@ RunShape FourRobots() {
   return s;
 }
 
-TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
+// A batch of two robots' commands (robots 2 and 3 of a process starting at robot 2).
+CommandBatchMessage TwoCommands() {
+  CommandBatchMessage batch;
+  batch.Begin(2, 1, 0, 6);
+  core::formation::Command c;
+  c.robot_id = 2;
+  batch.Add(c);
+  c.robot_id = 3;
+  batch.Add(c);
+  return batch;
+}
+
+TEST(FormationConvertTest, CommandBatchRoundTripKeepsEveryField) {
   core::formation::Command c;
   c.robot_id = 3;
   c.tick = 41;
@@ -31,53 +44,122 @@ TEST(FormationConvertTest, CommandRoundTripKeepsEveryField) {
   c.action_index = 7;
   c.policy_version = 12;
   c.missing_neighbours = 2;
-  c.dropped_samples = 4;
   c.zeta = 0.1 + 0.7;
   c.explored = 1;
   c.rho2 = 0.25;
   c.noise_variance = 1.0 / 3.0;
   c.ratio = 17.5;
-  const swarm_wire_Command m = ToWire(c, 99, 5);
+  c.epistemic_gate = 1;
+  core::formation::Command other;
+  other.robot_id = 2;
+  other.tick = 41;
+  other.speed_mps = 0.5;
+  CommandBatchMessage batch;
+  batch.Begin(2, 99, 5, 41);
+  batch.Add(other);
+  batch.Add(c);
+  const swarm_wire_CommandBatch& m = batch.msg();
+  EXPECT_EQ(m.first_robot, 2u);
   EXPECT_EQ(m.run_id, 99u);
   EXPECT_EQ(m.episode, 5);
-  const Checked<core::formation::Command> checked = FromWire(m, FourRobots());
-  ASSERT_TRUE(checked.ok());
-  const core::formation::Command& back = checked.value();
+  EXPECT_EQ(m.tick, 41);
+  ASSERT_EQ(m.commands._length, 2u);
+  const Checked<CommandBatch> checked = FromWire(m, FourRobots());
+  ASSERT_TRUE(checked.ok()) << checked.rejection().detail;
+  EXPECT_EQ(checked.value().first_robot, 2);
+  EXPECT_EQ(checked.value().episode, 5);
+  EXPECT_EQ(checked.value().tick, 41);
+  ASSERT_EQ(checked.value().commands.size(), 2u);
+  EXPECT_EQ(checked.value().commands[0].robot_id, 2);
+  EXPECT_EQ(checked.value().commands[0].speed_mps, 0.5);
+  EXPECT_TRUE(std::isnan(checked.value().commands[0].zeta));  // NaN survives: no decision
+  const core::formation::Command& back = checked.value().commands[1];
   EXPECT_EQ(back.robot_id, 3);
-  EXPECT_EQ(back.tick, 41);
+  EXPECT_EQ(back.tick, 41);  // the batch's tick
   EXPECT_EQ(back.speed_mps, c.speed_mps);  // exact: doubles are not rounded on the way
   EXPECT_EQ(back.heading_change_rad, -0.0625);
   EXPECT_EQ(back.action_index, 7);
   EXPECT_EQ(back.policy_version, 12u);
   EXPECT_EQ(back.missing_neighbours, 2u);
-  EXPECT_EQ(back.dropped_samples, 4u);
   EXPECT_EQ(back.zeta, c.zeta);
   EXPECT_EQ(back.explored, 1);
   EXPECT_EQ(back.rho2, 0.25);
   EXPECT_EQ(back.noise_variance, c.noise_variance);
   EXPECT_EQ(back.ratio, 17.5);
+  EXPECT_EQ(back.epistemic_gate, 1);
+  EXPECT_EQ(checked.value().drops, runfiles::DropCounts{});
 }
 
-TEST(FormationConvertTest, CommandCarriesItsDropsByReason) {
+TEST(FormationConvertTest, BeginStartsAnEmptyBatch) {
+  CommandBatchMessage batch = TwoCommands();
+  batch.SetDrops([] {
+    runfiles::DropCounts d;
+    d[DropReason::kRange] = 1;
+    return d;
+  }());
+  batch.Begin(0, 7, -1, -1);  // a readiness announcement: well formed
+  EXPECT_EQ(batch.msg().commands._length, 0u);
+  EXPECT_EQ(batch.msg().dropped_samples, 0u);
+  const Checked<CommandBatch> checked = FromWire(batch.msg(), FourRobots());
+  ASSERT_TRUE(checked.ok());
+  EXPECT_EQ(checked.value().tick, -1);
+  EXPECT_TRUE(checked.value().commands.empty());
+}
+
+TEST(FormationConvertTest, CommandBatchCarriesItsDropsByReason) {
   runfiles::DropCounts drops;
   drops[DropReason::kShape] = 2;
   drops[DropReason::kForeign] = 5;
-  swarm_wire_Command m = ToWire(core::formation::Command{}, 1, 0);
-  SetDrops(drops, &m);
-  EXPECT_EQ(m.dropped_samples, 7u);
-  EXPECT_EQ(DropsOf(m), drops);
+  CommandBatchMessage batch = TwoCommands();
+  batch.SetDrops(drops);
+  EXPECT_EQ(batch.msg().dropped_samples, 7u);
+  const Checked<CommandBatch> checked = FromWire(batch.msg(), FourRobots());
+  ASSERT_TRUE(checked.ok());
+  EXPECT_EQ(checked.value().drops, drops);
 }
 
-TEST(FormationConvertTest, MalformedCommandsAreRefused) {
-  swarm_wire_Command m = ToWire(core::formation::Command{}, 1, 0);
-  m.robot_id = 4;
-  EXPECT_EQ(FromWire(m, FourRobots()).rejection().reason, DropReason::kRange);
-  m.robot_id = 0;
-  m.speed = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(FromWire(m, FourRobots()).rejection().reason, DropReason::kNonFinite);
-  m.speed = 0.0;
-  m.tick = -1;  // the readiness announcement is well formed
-  EXPECT_TRUE(FromWire(m, FourRobots()).ok());
+TEST(FormationConvertTest, MalformedCommandBatchesAreRefused) {
+  CommandBatchMessage batch = TwoCommands();
+  // The message's buffer is the batch's own: a copy of the header with a copied buffer lets each
+  // case change one field.
+  const auto refused = [&](auto&& change) {
+    swarm_wire_CommandBatch m = batch.msg();
+    std::vector<swarm_wire_RobotCommand> commands(m.commands._buffer,
+                                                  m.commands._buffer + m.commands._length);
+    m.commands._buffer = commands.data();
+    change(m, commands);
+    const Checked<CommandBatch> c = FromWire(m, FourRobots());
+    return c.ok() ? std::optional<DropReason>() : std::optional(c.rejection().reason);
+  };
+  using Commands = std::vector<swarm_wire_RobotCommand>;
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands&) {}), std::nullopt);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch& m, Commands&) { m.first_robot = 4; }),
+            DropReason::kRange);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch& m, Commands&) { m.tick = -2; }),
+            DropReason::kRange);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) { c[1].robot_id = 4; }),
+            DropReason::kRange);
+  // Each robot at most once, in ascending order.
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) { c[1].robot_id = 2; }),
+            DropReason::kRange);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) { c[0].robot_id = 3; c[1].robot_id = 2; }),
+            DropReason::kRange);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) { c[0].epistemic_gate = 2; }),
+            DropReason::kRange);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) {
+              c[1].speed = std::numeric_limits<double>::quiet_NaN();
+            }),
+            DropReason::kNonFinite);
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) {
+              c[0].heading_change = std::numeric_limits<double>::infinity();
+            }),
+            DropReason::kNonFinite);
+  // Range is checked before finiteness, whichever command fails it.
+  EXPECT_EQ(refused([](swarm_wire_CommandBatch&, Commands& c) {
+              c[0].speed = std::numeric_limits<double>::quiet_NaN();
+              c[1].robot_id = 9;
+            }),
+            DropReason::kRange);
 }
 
 TEST(FormationConvertTest, AgentStateMustFitTheRun) {

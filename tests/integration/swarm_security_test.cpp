@@ -19,6 +19,7 @@
 #include "idl/cyclone_config.hpp"
 #include "idl/entities.hpp"
 #include "idl/files/security_documents.hpp"
+#include "idl/formation_convert.hpp"
 #include "idl/qos_profiles.hpp"
 #include "orchestrator/run_security.hpp"
 #include "process_runner.hpp"
@@ -139,11 +140,11 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
                                                                  qos(wire::WorldStateQos()));
   });
   auto steer_other = make([&] {
-    return std::make_unique<wire::Writer<swarm_wire_Command>>(robot1, command_topic,
+    return std::make_unique<wire::Writer<swarm_wire_CommandBatch>>(robot1, command_topic,
                                                               qos(wire::CommandQos()));
   });
   auto steer_own = make([&] {
-    return std::make_unique<wire::Writer<swarm_wire_Command>>(robot0, command_topic,
+    return std::make_unique<wire::Writer<swarm_wire_CommandBatch>>(robot0, command_topic,
                                                               qos(wire::CommandQos()));
   });
   auto watch = make([&] {
@@ -153,17 +154,26 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
   std::vector<swarm_wire_BodyState> bodies(kRobots);
   for (int i = 0; i < kRobots; ++i) bodies[static_cast<std::size_t>(i)].id = i;
   const auto deadline = std::chrono::steady_clock::now() + duration;
-  // The tick to steer: the newest one it could read (tick 0 of episode 0 if it reads nothing).
-  swarm_wire_Command turn{1, run_id, 0, 0, 0.5, 0.6, -1, 0, 0, 0, 0.0, -1, 0.0, 0.0, 0.0, {}, -1};
+  // The tick to steer: the newest one it could read (tick 0 of episode 0 if it reads nothing);
+  // robot 1 at full speed and a hard turn, in a batch keyed as robot 1's process.
+  core::formation::Command turn;
+  turn.robot_id = 1;
+  turn.speed_mps = 0.5;
+  turn.heading_change_rad = 0.6;
+  int episode = 0;
+  int tick = 0;
+  wire::CommandBatchMessage batch;
   while (std::chrono::steady_clock::now() < deadline) {
     if (watch) {
       watch->TakeAll([&](const swarm_wire_WorldState& m) {
         if (m.run_id != run_id) return;
         ++a.world_states_read;
-        turn.episode = m.episode;
-        turn.tick = m.tick;
+        episode = m.episode;
+        tick = m.tick;
       });
     }
+    batch.Begin(1, run_id, episode, tick);
+    batch.Add(turn);
     if (stop) {
       stop->Write({run_id, swarm_wire_kControlStop, 0, swarm_wire_kModeLockstep});
       ++a.samples_written;
@@ -178,7 +188,7 @@ Attempt Intrude(int domain, std::uint64_t run_id, const std::optional<wire::Secu
     }
     for (auto* w : {steer_other.get(), steer_own.get()}) {
       if (w != nullptr) {
-        w->Write(turn);
+        w->Write(batch.msg());
         ++a.samples_written;
       }
     }
