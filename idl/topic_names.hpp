@@ -39,6 +39,14 @@ inline std::string WorldShardPartition(int first_robot) {
   return "swarm.world." + std::to_string(first_robot);
 }
 
+/// Partition of the world's progress view of world_state ("swarm.world.progress"): each
+/// sample's header (episode, tick, phase, end, counters) and the bodies and outcomes of the
+/// robots flagged held, nothing of the others (world_sim/world_state_writers_node.hpp). What the
+/// orchestrator's monitor reads every tick (its progress line, episode ends, the hung-agent
+/// watch); the whole snapshot only for the live view. Inside kAnyWorldShardPartition's pattern,
+/// so the world's grant covers it; no agent reads it.
+inline constexpr const char* kWorldProgressPartition = "swarm.world.progress";
+
 /// The permissions-document pattern of every world_state shard partition.
 inline constexpr const char* kAnyWorldShardPartition = "swarm.world.*";
 

@@ -18,6 +18,7 @@
 #include "idl/run_shape.hpp"
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
+#include "idl/topic_names.hpp"
 #include "learner/learner_report.hpp"
 #include "orchestrator/hung_agent_watch.hpp"
 #include "orchestrator/launch_plan.hpp"
@@ -48,22 +49,31 @@ std::uint64_t MakeRunId(std::int64_t launch_ns) {
   return (static_cast<std::uint64_t>(getpid()) << 40) ^ static_cast<std::uint64_t>(launch_ns);
 }
 
+// The monitor reads the world's progress view of world_state (the header and the held robots:
+// world_sim/world_state_writers_node.hpp) every tick, and the whole snapshot only for a live
+// view: in a sharded run the world then sends no whole snapshot at all (about 100 kB a tick at
+// 1024 robots).
 struct OrchestratorEndpoints {
-  OrchestratorEndpoints(int domain_id, const std::string& xml)
+  OrchestratorEndpoints(int domain_id, const std::string& xml, bool watch)
       : participant(domain_id, xml),
         run_control_topic(wire::RunControlTopic(participant)),
         world_state_topic(wire::WorldStateTopic(participant)),
         publisher(participant, {}),
         subscriber(participant, {}),
+        progress_subscriber(participant, {wire::kWorldProgressPartition}),
         run_control(publisher, run_control_topic, wire::RunControlQos()),
-        world_state(subscriber, world_state_topic, wire::WorldStateMonitorQos()) {}
+        progress(progress_subscriber, world_state_topic, wire::WorldStateMonitorQos()) {
+    if (watch) whole.emplace(subscriber, world_state_topic, wire::WorldStateMonitorQos());
+  }
   wire::Participant participant;
   wire::Topic<swarm_wire_RunControl> run_control_topic;
   wire::Topic<swarm_wire_WorldState> world_state_topic;
   wire::Publisher publisher;
-  wire::Subscriber subscriber;
+  wire::Subscriber subscriber;           // default partition: the whole snapshot
+  wire::Subscriber progress_subscriber;  // wire::kWorldProgressPartition
   wire::Writer<swarm_wire_RunControl> run_control;
-  wire::Reader<swarm_wire_WorldState> world_state;
+  wire::Reader<swarm_wire_WorldState> progress;
+  std::optional<wire::Reader<swarm_wire_WorldState>> whole;  // with --watch only
 };
 
 void SendControl(const OrchestratorEndpoints& ep, std::uint64_t run_id, std::uint8_t command,
@@ -89,21 +99,31 @@ struct ProgressState {
   HungAgentWatch watch;
 };
 
-// The progress state from the monitor samples, and with --watch the live view's tap
-// (orchestrator/live_view_feed.hpp): each sample is offered after the checks every world_state
-// reader makes (a malformed one is left out of the view; the world counts what it sends).
+// The progress state from the progress view's samples (a robot it does not carry is not held),
+// and with --watch the live view's tap (orchestrator/live_view_feed.hpp): each whole snapshot
+// is offered after the checks every world_state reader makes (a malformed one is left out of
+// the view; the world counts what it sends).
 void UpdateProgress(const OrchestratorEndpoints& ep, std::uint64_t run_id, ProgressState* s,
                     const wire::RunShape& shape, LiveView* live) {
-  ep.world_state.TakeAll([&](const swarm_wire_WorldState& m) {
-    if (m.run_id != run_id) return;
-    if (live) {
+  if (live && ep.whole) {
+    ep.whole->TakeAll([&](const swarm_wire_WorldState& m) {
+      if (m.run_id != run_id) return;
       const wire::Checked<core::formation::WorldSnapshot> snapshot = wire::FromWire(m, shape);
       if (snapshot.ok()) live->Feed().Offer(snapshot.value());
+    });
+  }
+  std::vector<bool> held(static_cast<std::size_t>(shape.robots));
+  ep.progress.TakeAll([&](const swarm_wire_WorldState& m) {
+    if (m.run_id != run_id) return;
+    held.assign(held.size(), false);
+    for (std::uint32_t i = 0; i < m.robots._length; ++i) {
+      const swarm_wire_RobotOutcome& r = m.robots._buffer[i];
+      if (r.robot_id < held.size() && r.held) held[r.robot_id] = true;
     }
     std::vector<std::optional<Clock::time_point>>& held_since = s->watch.held_since;
-    if (held_since.size() < m.robots._length) held_since.resize(m.robots._length);
-    for (std::uint32_t i = 0; i < m.robots._length; ++i) {
-      if (!m.robots._buffer[i].held) {
+    held_since.resize(held.size());
+    for (std::size_t i = 0; i < held.size(); ++i) {
+      if (!held[i]) {
         held_since[i].reset();
       } else if (!held_since[i]) {
         held_since[i] = Clock::now();
@@ -389,7 +409,7 @@ DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir
   const std::int64_t launch_ns = UnixNowNs();
   const std::uint64_t run_id = MakeRunId(launch_ns);
   const RunNetwork network(job);
-  OrchestratorEndpoints ep(network.DomainId(), network.XmlFor("orchestrator"));
+  OrchestratorEndpoints ep(network.DomainId(), network.XmlFor("orchestrator"), live != nullptr);
   // Before any child exists: the run's processes obey this writer only (idl/provenance.hpp).
   wire::DeclareIdentity(wire::IdentityFile(job.out_dir / "logs" / "identities", "run_control"),
                         ep.run_control.get());

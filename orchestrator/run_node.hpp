@@ -4,9 +4,11 @@
 /// run_control, shows progress and collects the world's and the learner's figures into a
 /// RunReport.
 ///
-/// The orchestrator is itself a participant with two endpoints: a run_control writer
-/// (transient-local, so a restarted agent still sees it) and a best-effort world_state reader
-/// for the progress line and the live view (it never slows the world down).
+/// The orchestrator is itself a participant with a run_control writer (transient-local, so a
+/// restarted agent still sees it) and best-effort world_state readers (they never slow the
+/// world down): one of the world's progress view (partition wire::kWorldProgressPartition: the
+/// header and the held robots) for the progress line and the hung-agent watch, and with
+/// --watch one of the whole snapshot for the live view.
 
 #include <filesystem>
 #include <string>
@@ -29,7 +31,8 @@ struct DdsRunOutcome {
 };
 
 /// Runs the job (its config already written to out_dir/config.yaml) over DDS. `live` (may be
-/// null: no --watch) is offered every world_state sample the monitor reader takes. While it
+/// null: no --watch) is offered every whole world_state sample the monitor's live-view reader
+/// takes. While it
 /// runs, out_dir/observe.json says how to observe it (orchestrator/observer_file.hpp).
 DdsRunOutcome RunOverDds(const RunJob& job, const std::filesystem::path& bin_dir,
                          const SignalWatch& signals, LiveView* live);

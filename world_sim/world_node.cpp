@@ -214,8 +214,8 @@ struct ReadinessCheck {
   WorldEndpoints& ep;
   Inbox& inbox;
   wire::RunControlWatch& control;
-  std::uint32_t whole_readers;  // of the whole snapshot: the monitor's, and every agent
-                                // process's when the run is not sharded
+  std::uint32_t whole_readers;  // of the whole snapshot: every agent process's when the run is
+                                // not sharded (the monitor reads the progress view)
   std::uint32_t writers;  // one command writer per agent process
   bool need_announcements;
 
@@ -294,8 +294,9 @@ class WorldRun {
                  options_.run_id, robots_);
     const auto processes =
         static_cast<std::uint32_t>(core::config::AgentProcessCount(robots_, config_.deployment));
+    // Every agent process's reader, and the monitor's of the progress view.
     const auto readers = processes + 1;
-    const auto whole_readers = ep_.world_state.Shards() > 0 ? 1 : readers;
+    const auto whole_readers = ep_.world_state.Shards() > 0 ? 0 : processes;
     const auto writers = processes;
     // The agents announced themselves to the world that died; a restarted one needs the matches.
     ReadinessCheck check{ep_, inbox_, control_, whole_readers, writers,
@@ -419,10 +420,11 @@ class WorldRun {
   Clock::time_point PublishTick() {
     const cf::WorldSnapshot& snapshot = world_.Snapshot();
     inbox_.Expect(snapshot.episode, snapshot.tick);
-    ep_.world_state.Fill(snapshot, swarm_wire_kPhaseTick);
+    unresponsive_.clear();
     for (int i = 0; i < robots_; ++i) {
-      if (!live_[static_cast<std::size_t>(i)]) ep_.world_state.MarkHeld(i);
+      if (!live_[static_cast<std::size_t>(i)]) unresponsive_.push_back(i);
     }
+    ep_.world_state.Fill(snapshot, swarm_wire_kPhaseTick, unresponsive_);
     const Clock::time_point published = Clock::now();
     ep_.world_state.Write();
     return published;
@@ -534,6 +536,7 @@ class WorldRun {
   // Liveness: misses_[i] ticks in a row without robot i's command; live robots are waited for.
   std::vector<int> misses_;
   std::vector<bool> live_;
+  std::vector<int> unresponsive_;  // the robots not live at this tick (PublishTick's scratch)
   wire::TickBarrier barrier_;
   std::optional<wire::RealtimeClock> realtime_;
   const CommandWaits waits_;

@@ -26,7 +26,9 @@ WorldStateWriters::WorldStateWriters(const wire::Participant& participant,
                                      const core::config::RunConfig& config,
                                      const cf::ScenarioLayout& layout,
                                      const std::filesystem::path& identities)
-    : whole_(publisher, topic, wire::WorldStateQos()) {
+    : whole_(publisher, topic, wire::WorldStateQos()),
+      progress_publisher_(participant, {wire::kWorldProgressPartition}),
+      progress_(progress_publisher_, topic, wire::WorldStateQos()) {
   wire::DeclareIdentity(wire::IdentityFile(identities, "world_state"), whole_.get());
   if (!cf::ShardsWorldState(config)) return;
   for (const core::config::RobotRange& range :
@@ -39,30 +41,44 @@ WorldStateWriters::WorldStateWriters(const wire::Participant& participant,
   }
 }
 
-void WorldStateWriters::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t phase) {
-  whole_msg_.Fill(snapshot, phase);
+void WorldStateWriters::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t phase,
+                             std::span<const int> unresponsive) {
+  // A reader that matches after this tick's Fill gets the next tick.
+  whole_filled_ = shards_.empty() || whole_.Matched() > 0;
+  if (whole_filled_) whole_msg_.Fill(snapshot, phase);
   for (const auto& s : shards_) s->msg.FillShard(snapshot, phase, s->bodies);
-}
-
-void WorldStateWriters::MarkHeld(int robot_id) {
-  whole_msg_.MarkHeld(robot_id);
-  for (const auto& s : shards_) s->msg.MarkHeld(robot_id);
+  // The progress view: every robot held by the step or flagged here, ascending.
+  held_.clear();
+  auto flagged = unresponsive.begin();
+  for (const cf::RobotStatus& r : snapshot.robots) {
+    const bool marked = flagged != unresponsive.end() && *flagged == r.id;
+    if (marked) ++flagged;
+    if (r.held || marked) held_.push_back(r.id);
+  }
+  progress_msg_.FillShard(snapshot, phase, held_);
+  for (int id : unresponsive) {
+    if (whole_filled_) whole_msg_.MarkHeld(id);
+    for (const auto& s : shards_) s->msg.MarkHeld(id);
+    progress_msg_.MarkHeld(id);
+  }
 }
 
 void WorldStateWriters::Write() const {
-  // Shards first: they are what the agents wait for; the monitor's copy can trail.
+  // Shards and the whole snapshot first: they are what the agents wait for; the monitor's
+  // progress view trails.
   for (const auto& s : shards_) s->writer.Write(s->msg.msg());
-  whole_.Write(whole_msg_.msg());
+  if (whole_filled_) whole_.Write(whole_msg_.msg());
+  progress_.Write(progress_msg_.msg());
 }
 
 bool WorldStateWriters::Matched(std::uint32_t whole_readers) const {
-  return whole_.Matched() >= whole_readers &&
+  return whole_.Matched() >= whole_readers && progress_.Matched() >= 1 &&
          std::all_of(shards_.begin(), shards_.end(),
                      [](const auto& s) { return s->writer.Matched() >= 1; });
 }
 
 std::uint32_t WorldStateWriters::MatchedReaders() const {
-  std::uint32_t n = whole_.Matched();
+  std::uint32_t n = whole_.Matched() + progress_.Matched();
   for (const auto& s : shards_) n += s->writer.Matched();
   return n;
 }
@@ -76,6 +92,7 @@ void WorldStateWriters::WaitForAcks(std::chrono::nanoseconds timeout) const {
   };
   for (const auto& s : shards_) s->writer.WaitForAcks(left());
   whole_.WaitForAcks(left());
+  progress_.WaitForAcks(left());
 }
 
 }  // namespace swarm::world_sim

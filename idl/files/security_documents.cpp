@@ -58,7 +58,7 @@ std::vector<ProcessGrant> RunGrants(int robots, bool learner) {
   std::vector<ProcessGrant> grants;
   ProcessGrant orchestrator = Grant("orchestrator");
   orchestrator.publish = {{{kRunControlTopic}, {}}};
-  orchestrator.subscribe = {{{kWorldStateTopic}, {}}};
+  orchestrator.subscribe = {{{kWorldStateTopic}, {}}, {{kWorldStateTopic}, {kWorldProgressPartition}}};
   grants.push_back(orchestrator);
 
   ProcessGrant world = Grant("world");

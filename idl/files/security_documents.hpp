@@ -7,7 +7,8 @@
 /// headers are left plain (every submessage in them is already protected).
 ///
 /// Permissions, one grant per process of the run (default DENY):
-///   orchestrator  writes swarm/run_control;              reads swarm/world_state
+///   orchestrator  writes swarm/run_control;              reads swarm/world_state (default
+///                 partition and the progress partition swarm.world.progress)
 ///   world         writes swarm/world_state (default partition and every shard partition
 ///                 swarm.world.*); reads swarm/command (every robot's partition), run_control
 ///   agent_<i>     writes swarm/command and swarm/agent_state in partition swarm.robot.<i> only,

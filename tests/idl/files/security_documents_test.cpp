@@ -47,6 +47,17 @@ TEST(SecurityDocuments, EachRoleWritesOnlyItsOwnTopics) {
   EXPECT_TRUE(PublishPartitions(world, "swarm/command").empty());
   EXPECT_EQ(PublishPartitions(Find(grants, "orchestrator"), "swarm/run_control"),
             Partitions{{}});
+  // The monitor reads the world's progress view (in a partition the world's shard pattern
+  // covers, so the world may write it) and, for the live view, the whole snapshot.
+  const ProcessGrant& orchestrator = Find(grants, "orchestrator");
+  Partitions monitor_reads;
+  for (const TopicGrant& t : orchestrator.subscribe) {
+    if (std::find(t.topics.begin(), t.topics.end(), "swarm/world_state") != t.topics.end()) {
+      monitor_reads.push_back(t.partitions);
+    }
+  }
+  EXPECT_EQ(monitor_reads, (Partitions{{}, {"swarm.world.progress"}}));
+  EXPECT_EQ(std::string("swarm.world.progress").rfind("swarm.world.", 0), 0u);
   EXPECT_EQ(PublishPartitions(Find(grants, "learner"), "swarm/policy"), Partitions{{}});
   for (const ProcessGrant& g : grants) {
     EXPECT_EQ(g.subject, "O=bnl-swarm,CN=" + g.role);
