@@ -8,7 +8,7 @@ the ticks in it are the ticks/s of metrics.json times the window. Threads are gr
 receive thread, tev = timed events, dq.* = delivery queues).
 
   /usr/bin/python3 bench/swarm/scale_thread_cpu.py --bin /tmp/base/bin --bin build/bin \\
-      [--config configs/scenarios/scale_1024.yaml] [--episodes 6] [--window 4]
+      [--config configs/scenarios/scale_1024.yaml] [--episodes 30] [--window 4]
 
 Runs each build in turn (the order given), at the caller's nice; bounded by --timeout.
 """
@@ -110,7 +110,7 @@ def main():
     ap.add_argument("--bin", action="append", required=True,
                     help="folder of a build's binaries (repeat for each build)")
     ap.add_argument("--config", default="configs/scenarios/scale_1024.yaml")
-    ap.add_argument("--episodes", type=int, default=6)
+    ap.add_argument("--episodes", type=int, default=30)
     ap.add_argument("--settle", type=float, default=1.0, help="seconds after readiness")
     ap.add_argument("--window", type=float, default=4.0, help="seconds measured")
     ap.add_argument("--timeout", type=float, default=300.0)
