@@ -145,7 +145,8 @@ def main():
     rtts = [r["rtt_p50_us"] for r in runs["rtt"] if r]
     rtt = statistics.median(rtts) if rtts else None
     if "tick" in parts:
-        print(f"ddsperf round trip p50 (median of {len(rtts)}): {rtt} us\n")
+        rtt_text = f"{rtt:.1f}" if rtt is not None else "-"
+        print(f"ddsperf round trip p50 (median of {len(rtts)}): {rtt_text} us\n")
         print("| round (load, RTT) | K | old p50 / p99 us | new p50 / p99 us "
               "| old / new p50 in RTTs | old / new packets/tick | old / new wake-ups/tick |")
         print("|---|---|---|---|---|---|---|")
@@ -157,7 +158,8 @@ def main():
                     print(f"| {rnd} | {k} | {o.get('error', '')} | {n.get('error', '')} | | | |")
                     continue
                 ratio = f"{o['p50_us'] / r:.1f} / {n['p50_us'] / r:.1f}" if r else "-"
-                print(f"| {rnd} ({runs['load'][rnd]:.1f}, {r} us) | {k} "
+                r_text = f"{r:.1f}" if r else "-"
+                print(f"| {rnd} ({runs['load'][rnd]:.1f}, {r_text} us) | {k} "
                       f"| {o['p50_us']:.0f} / {o['p99_us']:.0f} "
                       f"| {n['p50_us']:.0f} / {n['p99_us']:.0f} "
                       f"| {ratio} | {o['packets_per_tick']:.1f} / {n['packets_per_tick']:.1f} "
