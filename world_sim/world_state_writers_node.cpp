@@ -7,6 +7,7 @@
 #include "idl/provenance.hpp"
 #include "idl/qos_profiles.hpp"
 #include "idl/topic_names.hpp"
+#include "world_sim/progress_view.hpp"
 
 namespace swarm::world_sim {
 
@@ -47,14 +48,7 @@ void WorldStateWriters::Fill(const cf::WorldSnapshot& snapshot, std::uint8_t pha
   whole_filled_ = shards_.empty() || whole_.Matched() > 0;
   if (whole_filled_) whole_msg_.Fill(snapshot, phase);
   for (const auto& s : shards_) s->msg.FillShard(snapshot, phase, s->bodies);
-  // The progress view: every robot held by the step or flagged here, ascending.
-  held_.clear();
-  auto flagged = unresponsive.begin();
-  for (const cf::RobotStatus& r : snapshot.robots) {
-    const bool marked = flagged != unresponsive.end() && *flagged == r.id;
-    if (marked) ++flagged;
-    if (r.held || marked) held_.push_back(r.id);
-  }
+  ProgressViewRobots(snapshot, unresponsive, &held_);
   progress_msg_.FillShard(snapshot, phase, held_);
   for (int id : unresponsive) {
     if (whole_filled_) whole_msg_.MarkHeld(id);

@@ -10,8 +10,9 @@
 ///   in-neighbours. An agent process of 128 robots in 16 formations of 8 at 1024 robots gets
 ///   128 of the 1152 bodies instead of all of them;
 /// - the progress view, in partition wire::kWorldProgressPartition, for the orchestrator's
-///   monitor: the header and the bodies and outcomes of the robots flagged held (by the world's
-///   step or as not answering), nothing of the others. Written last, after every agent's copy.
+///   monitor: the header and the bodies and outcomes of the robots flagged held
+///   (world_sim/progress_view.hpp), nothing of the others. Written last, after every agent's
+///   copy.
 /// Each writer except the progress one declares its role (idl/provenance.hpp: `world_state`, `world_state_<i>`).
 
 #include <chrono>
