@@ -130,10 +130,10 @@ class AgentHost {
       : config_(config),
         options_(options),
         hosted_{options.first_robot, options.robot_count},
-        layout_(cf::BuildLayout(config.scenario)),
+        layout_(std::make_shared<const cf::ScenarioLayout>(cf::BuildLayout(config.scenario))),
         shape_(wire::MakeRunShape(config)),
         learned_(core::config::IsLearned(config.run.policy)),
-        shard_(ShardOf(config, layout_, hosted_)),
+        shard_(ShardOf(config, *layout_, hosted_)),
         ep_(participant, learned_, hosted_, shard_),
         control_(ep_.run_control, options.run_id, options.identities),
         world_filter_(shape_, options.run_id, options.identities, shard_),
@@ -642,7 +642,8 @@ class AgentHost {
   const core::config::RunConfig& config_;
   const AgentHostOptions& options_;
   const HostedRobots hosted_;  ///< this process's robots
-  const cf::ScenarioLayout layout_;
+  /// The scenario's layout, one for the process's robots (RobotAgent).
+  const std::shared_ptr<const cf::ScenarioLayout> layout_;
   const wire::RunShape shape_;  ///< what every sample must fit (idl/run_shape.hpp)
   const bool learned_;
   const std::optional<wire::WorldShardView> shard_;  ///< the world_state it reads (nullopt: all)

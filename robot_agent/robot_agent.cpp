@@ -22,16 +22,23 @@ cf::AgentState AgentStateFromSnapshot(const cf::WorldSnapshot& snapshot, int rob
 
 RobotAgent::RobotAgent(const core::config::ScenarioConfig& scenario, int robot_id, Policy policy,
                        std::uint64_t seed)
+    : RobotAgent(scenario, std::make_shared<const cf::ScenarioLayout>(cf::BuildLayout(scenario)),
+                 robot_id, std::move(policy), seed) {}
+
+RobotAgent::RobotAgent(const core::config::ScenarioConfig& scenario,
+                       std::shared_ptr<const cf::ScenarioLayout> layout, int robot_id,
+                       Policy policy, std::uint64_t seed)
     : scenario_(scenario),
-      layout_(cf::BuildLayout(scenario)),
+      layout_(std::move(layout)),
       robot_id_(robot_id),
       policy_(std::move(policy)),
       seed_(seed) {
-  if (robot_id < 0 || robot_id >= layout_.robot_count) {
+  if (!layout_) throw std::invalid_argument("RobotAgent: no layout");
+  if (robot_id < 0 || robot_id >= layout_->robot_count) {
     throw std::invalid_argument("RobotAgent: robot id " + std::to_string(robot_id) +
                                 " is not a formation robot");
   }
-  for (const cf::InNeighbour& n : layout_.robots[robot_id].in_neighbours) {
+  for (const cf::InNeighbour& n : layout_->robots[robot_id].in_neighbours) {
     in_neighbour_ids_.push_back(n.robot_id);
   }
   ResetEpisode(0);
@@ -47,7 +54,7 @@ RobotAgent::ConsensusOutput RobotAgent::Consensus(const cf::WorldSnapshot& snaps
                                                  std::span<const cf::AgentState> neighbours,
                                                  bool count_missing) {
   const cf::BodyState& self = snapshot.bodies[robot_id_];
-  const cf::RobotLayout& me = layout_.robots[robot_id_];
+  const cf::RobotLayout& me = layout_->robots[robot_id_];
   // Eq. 13 terms in the layout's (ascending id) order, whatever order the states arrived in, so
   // the floating-point sum is the same in every transport.
   terms_.clear();
@@ -82,7 +89,7 @@ cf::Command RobotAgent::ActWithDecision(const cf::WorldSnapshot& snapshot,
 
 cc::UnicycleCommand RobotAgent::ConsensusCommand(const cf::WorldSnapshot& snapshot,
                                                  std::span<const cf::AgentState> neighbours) {
-  if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
+  if (static_cast<int>(snapshot.bodies.size()) != layout_->BodyCount()) {
     throw std::invalid_argument(
         "RobotAgent::ConsensusCommand: snapshot does not match the scenario");
   }
@@ -92,14 +99,14 @@ cc::UnicycleCommand RobotAgent::ConsensusCommand(const cf::WorldSnapshot& snapsh
 template <typename Choose>
 cf::Command RobotAgent::Execute(const cf::WorldSnapshot& snapshot,
                                 std::span<const cf::AgentState> neighbours, Choose&& choose) {
-  if (static_cast<int>(snapshot.bodies.size()) != layout_.BodyCount()) {
+  if (static_cast<int>(snapshot.bodies.size()) != layout_->BodyCount()) {
     throw std::invalid_argument("RobotAgent::Act: snapshot does not match the scenario");
   }
   // Tick 0 starts the episode's random stream afresh, also when a restarted world replays it.
   if (snapshot.episode != episode_ || snapshot.tick == 0) ResetEpisode(snapshot.episode);
   const std::uint64_t missing_before = missing_neighbours_;
   const ConsensusOutput c = Consensus(snapshot, neighbours, /*count_missing=*/true);
-  const PolicyInput input{snapshot, layout_, scenario_, robot_id_, c.v_des_mps, c.u};
+  const PolicyInput input{snapshot, *layout_, scenario_, robot_id_, c.v_des_mps, c.u};
   const PolicyDecision decision = choose(input);
   const cc::UnicycleCommand executed =
       cc::CombineCommands(scenario_.unicycle, c.u, decision.correction);  // Eq. 14
@@ -122,13 +129,13 @@ cf::Command RobotAgent::Execute(const cf::WorldSnapshot& snapshot,
 }
 
 void RobotAgent::EndEpisode(const cf::WorldSnapshot& final_snapshot) {
-  if (static_cast<int>(final_snapshot.bodies.size()) != layout_.BodyCount()) {
+  if (static_cast<int>(final_snapshot.bodies.size()) != layout_->BodyCount()) {
     throw std::invalid_argument("RobotAgent::EndEpisode: snapshot does not match the scenario");
   }
   std::vector<cf::AgentState> states;
   for (int j : in_neighbour_ids_) states.push_back(AgentStateFromSnapshot(final_snapshot, j));
   const ConsensusOutput c = Consensus(final_snapshot, states, /*count_missing=*/false);
-  const PolicyInput input{final_snapshot, layout_, scenario_, robot_id_, c.v_des_mps, c.u};
+  const PolicyInput input{final_snapshot, *layout_, scenario_, robot_id_, c.v_des_mps, c.u};
   robot_agent::EndEpisode(policy_, input);
 }
 

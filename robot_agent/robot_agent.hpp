@@ -4,6 +4,7 @@
 /// the policy's correction (Eq. 14), clamps, and returns command(k).
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,13 @@ class RobotAgent {
   /// robot (0..n-1).
   RobotAgent(const core::config::ScenarioConfig& scenario, int robot_id, Policy policy,
              std::uint64_t seed);
+  /// As above, with the scenario's layout built once and shared by every agent of a process
+  /// (`layout` must be BuildLayout(scenario)): an agent process of 128 robots at 1024 robots
+  /// would otherwise hold 128 copies of it, and read each robot's part of its own copy from
+  /// cache-cold memory every tick (docs/benchmarks.md, "One command sample per agent process").
+  RobotAgent(const core::config::ScenarioConfig& scenario,
+             std::shared_ptr<const core::formation::ScenarioLayout> layout, int robot_id,
+             Policy policy, std::uint64_t seed);
 
   int RobotId() const { return robot_id_; }
   /// Global ids of the robots whose agent_state this agent reads (N_i), ascending.
@@ -88,7 +96,7 @@ class RobotAgent {
                                    Choose&& choose);
 
   core::config::ScenarioConfig scenario_;
-  core::formation::ScenarioLayout layout_;
+  std::shared_ptr<const core::formation::ScenarioLayout> layout_;  // never null
   int robot_id_;
   std::vector<int> in_neighbour_ids_;
   Policy policy_;

@@ -44,16 +44,17 @@ std::vector<int> Remote(const std::vector<int>& robot_ids, HostedRobots hosted) 
 
 }  // namespace
 
-RobotLink::RobotLink(const core::config::RunConfig& config, const cf::ScenarioLayout& layout,
+RobotLink::RobotLink(const core::config::RunConfig& config,
+                     const std::shared_ptr<const cf::ScenarioLayout>& layout,
                      const wire::RunShape& shape, const wire::Participant& participant,
                      const wire::Publisher& publisher, std::uint64_t run_id,
                      const std::filesystem::path& identities, int robot_id,
                      HostedRobots hosted, bool rejoin, bool frozen)
     : shape_(shape),
       run_id_(run_id),
-      agent_(config.scenario, robot_id, MakePolicy(config.run.policy, config, frozen),
+      agent_(config.scenario, layout, robot_id, MakePolicy(config.run.policy, config, frozen),
              config.run.seed),
-      remote_out_(RemoteOutNeighbours(layout, robot_id, hosted)),
+      remote_out_(RemoteOutNeighbours(*layout, robot_id, hosted)),
       remote_in_(Remote(agent_.InNeighbours(), hosted)),
       agent_state_topic_(wire::AgentStateTopic(participant)),
       own_publisher_(participant, Partitions({robot_id})),

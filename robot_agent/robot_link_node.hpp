@@ -56,12 +56,14 @@ struct HostedRobots {
 class RobotLink {
  public:
   /// Builds the robot's agent and policy (seeded from the run seed and the robot id, as in
-  /// process) and its endpoints on `participant`; `publisher` is the process's default-partition
+  /// process; `layout`, the scenario's, shared with the process's other robots) and its
+  /// endpoints on `participant`; `publisher` is the process's default-partition
   /// publisher (experience). Declares its writers' identities (agent_state, experience:
   /// idl/provenance.hpp). `shape` (the process's, idl/run_shape.hpp) must outlive
   /// the link. `hosted` are the robots of its process (their states come in memory). Throws on
   /// DDS errors and on a policy that cannot be made.
-  RobotLink(const core::config::RunConfig& config, const core::formation::ScenarioLayout& layout,
+  RobotLink(const core::config::RunConfig& config,
+            const std::shared_ptr<const core::formation::ScenarioLayout>& layout,
             const wire::RunShape& shape, const wire::Participant& participant,
             const wire::Publisher& publisher, std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
             HostedRobots hosted, bool rejoin, bool frozen);

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <vector>
+
 #include "core/control/consensus.hpp"
 #include "core/control/unicycle.hpp"
 #include "core/formation/scenario.hpp"
@@ -91,6 +94,26 @@ TEST(RobotAgentTest, MissingStaleAndForeignStatesAreLeftOut) {
   const cc::UnicycleCommand u = cc::CartesianToUnicycle(s.unicycle, snap.bodies[1].heading_rad, v);
   EXPECT_DOUBLE_EQ(c.speed_mps, u.v_mps);
   EXPECT_DOUBLE_EQ(c.heading_change_rad, u.dpsi_rad);
+}
+
+// The agents of one process share one layout: each commands bit for bit what an agent with a
+// layout of its own does.
+TEST(RobotAgentTest, ASharedLayoutCommandsAsAnOwnOne) {
+  const auto s = Scenario(core::control::Topology::kComplete);
+  const cf::WorldSnapshot snap = Snapshot(s);
+  const auto shared = std::make_shared<const cf::ScenarioLayout>(cf::BuildLayout(s));
+  for (int id = 0; id < 3; ++id) {
+    RobotAgent own(s, id, ConsensusPolicy{}, 1);
+    RobotAgent with_shared(s, shared, id, ConsensusPolicy{}, 1);
+    std::vector<cf::AgentState> states;
+    for (int j : own.InNeighbours()) states.push_back(AgentStateFromSnapshot(snap, j));
+    EXPECT_EQ(with_shared.InNeighbours(), own.InNeighbours());
+    const cf::Command a = own.Act(snap, states);
+    const cf::Command b = with_shared.Act(snap, states);
+    EXPECT_EQ(a.speed_mps, b.speed_mps) << id;  // exact
+    EXPECT_EQ(a.heading_change_rad, b.heading_change_rad) << id;
+  }
+  EXPECT_THROW(RobotAgent(s, nullptr, 0, ConsensusPolicy{}, 1), std::invalid_argument);
 }
 
 TEST(ScriptedPolicyTest, TurnsAwayFromAHeadOnObstacleOnly) {
