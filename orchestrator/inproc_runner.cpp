@@ -1,10 +1,12 @@
 #include "orchestrator/inproc_runner.hpp"
 
 #include <chrono>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/formation/layout.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "robot_agent/experience_outbox.hpp"
 #include "robot_agent/robot_agent.hpp"
@@ -43,11 +45,15 @@ InprocResult RunInproc(const core::config::RunConfig& config,
   const bool frozen = learned && !options.frozen_models.empty();
   world_sim::World world(scenario, config.run.seed, options.run_id);
   const int n = world.Layout().robot_count;
+  // One layout for every agent, as an agent process shares one among its robots: the run in
+  // one process is the DDS run's baseline, so it gets the same memory layout.
+  const auto layout =
+      std::make_shared<const core::formation::ScenarioLayout>(core::formation::BuildLayout(scenario));
   std::vector<robot_agent::RobotAgent> agents;
   agents.reserve(n);
   for (int i = 0; i < n; ++i) {
-    agents.emplace_back(scenario, i, robot_agent::MakePolicy(config.run.policy, config, frozen),
-                        config.run.seed);
+    agents.emplace_back(scenario, layout, i,
+                        robot_agent::MakePolicy(config.run.policy, config, frozen), config.run.seed);
   }
   std::optional<learner::Learner> learner;
   std::vector<robot_agent::ExperienceOutbox> outboxes;

@@ -1,8 +1,10 @@
 #include "python/formation_env.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 
+#include "core/formation/layout.hpp"
 #include "core/formation/learning_setup.hpp"
 #include "idl/files/config_loader.hpp"
 #include "learner/checkpoint.hpp"
@@ -90,8 +92,9 @@ void FormationEnv::Build(std::uint64_t seed) {
   agents_.clear();
   agents_.reserve(static_cast<std::size_t>(n));
   names_.clear();
+  const auto layout = std::make_shared<const cf::ScenarioLayout>(cf::BuildLayout(config_.scenario));
   for (int i = 0; i < n; ++i) {
-    agents_.emplace_back(config_.scenario, i,
+    agents_.emplace_back(config_.scenario, layout, i,
                          robot_agent::MakePolicy(policy_kind_, config_, frozen), seed);
     names_.push_back("robot_" + std::to_string(i));
     if (frozen) {
