@@ -70,9 +70,6 @@ struct Command {
   /// In-neighbour states that had not arrived when this command was computed (left out of
   /// Eq. 13); always 0 in process. The world sums them into metrics.json.
   std::uint32_t missing_neighbours{0};
-  /// Samples the agent refused (malformed, or from a writer not entitled to them) since its
-  /// previous command (idl/provenance.hpp); the world sums them into metrics.json.
-  std::uint32_t dropped_samples{0};
   /// Epistemic uncertainty zeta of the chosen action: the square root of its epistemic
   /// variance (Eq. 7) at this observation, from the model's posterior. NaN when there was no
   /// learned decision (a non-learned policy, no model yet, an arrived robot, or a model without
