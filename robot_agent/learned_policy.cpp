@@ -8,6 +8,7 @@
 
 #include "core/formation/learning_setup.hpp"
 #include "core/formation/safety_shield.hpp"
+#include "core/formation/shield_anneal.hpp"
 
 namespace swarm::robot_agent {
 
@@ -39,6 +40,9 @@ LearnedPolicy::LearnedPolicy(const core::config::RunConfig& config, core::config
       v_max_mps_(config.scenario.unicycle.v_max_mps),
       frozen_(frozen),
       veto_counterfactuals_(!frozen && config.learning.veto_counterfactuals),
+      veto_counterfactual_within_s_(config.learning.veto_counterfactual_within_s),
+      shield_anneal_(frozen ? core::config::ShieldAnnealConfig{} : config.learning.shield_anneal),
+      seed_(config.run.seed),
       local_updates_(!frozen && config.learning.local_posterior_updates),
       actor_(RuleFor(config, kind, frozen)),
       n_step_(config.learning.n_step, config.learning.discount) {
@@ -124,6 +128,7 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     pending_.reset();
     FlushNStep();  // a no-op unless the last episode's final snapshot was missed
     actor_.StartEpisode(rng);
+    shield_applies_ = cf::ShieldAppliesInEpisode(shield_anneal_, seed_, s.episode);
   }
   PolicyDecision d;
   d.policy_version = actor_.Version();
@@ -141,18 +146,22 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
     ++stats_.gate_closed;
   } else {
     const int chosen = actor_.Act(obs_, rng);
+    core::config::SafetyShieldConfig shield = safety_shield_;
+    shield.enabled = shield.enabled && shield_applies_;  // learning.shield_anneal
     // Teammates at the commands they will send this tick (core/formation/safety_shield.hpp).
     std::optional<cf::BodyForecast> forecast;
-    if (safety_shield_.enabled || epistemic_gate_.enabled) {
+    if (shield.enabled || epistemic_gate_.enabled) {
       forecast = cf::ForecastBodies(input.scenario, input.layout, s, input.robot_id, actions_);
     }
     const cf::ShieldChoice shielded =
-        cf::ShieldAction(safety_shield_, s, input.robot_id, input.scenario.unicycle,
+        cf::ShieldAction(shield, s, input.robot_id, input.scenario.unicycle,
                          input.consensus, actions_, actor_.LastDecision().value, chosen,
                          forecast ? &*forecast : nullptr);
     if (shielded.vetoed) {
       ++stats_.shield_vetoes;
-      if (veto_counterfactuals_) RecordCounterfactual(chosen);
+      if (veto_counterfactuals_ && shielded.chosen_collision_s < veto_counterfactual_within_s_) {
+        RecordCounterfactual(chosen);
+      }
     }
     d.action_index = shielded.action;
     d.correction = actions_.Correction(d.action_index);

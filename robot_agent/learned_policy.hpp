@@ -45,7 +45,11 @@
 /// a training policy also records, for each veto, the counterfactual (x, a_vetoed,
 /// learning.collision_reward, terminal) (TakeCounterfactuals; "shielding with punishment",
 /// Alshiekh et al. 2018): the vetoed action never runs, so without it the model never learns its
-/// consequence and relies on the shield for it (docs/results/formation.md).
+/// consequence and relies on the shield for it (docs/results/formation.md). With
+/// learning.veto_counterfactual_within_s only vetoes whose predicted contact comes that soon
+/// yield one. With learning.shield_anneal a training policy applies the shield only in the
+/// episodes core/formation/shield_anneal.hpp draws (the rest run unshielded, so the model meets
+/// the states the shield kept it out of); frozen policies always apply it as configured.
 ///
 /// Epistemic gate (learning.epistemic_gate, issue 20), frozen policies only: once the shield has
 /// chosen, if zeta of the action to take is above the gate's zeta_threshold the robot hands this
@@ -155,6 +159,10 @@ class LearnedPolicy {
   double v_max_mps_;
   bool frozen_;
   bool veto_counterfactuals_;
+  double veto_counterfactual_within_s_;
+  core::config::ShieldAnnealConfig shield_anneal_;  ///< disabled for frozen policies
+  std::uint64_t seed_;  ///< the run's seed (the anneal's per-episode draw)
+  bool shield_applies_{true};  ///< this episode applies the shield (shield_anneal_)
   bool local_updates_;
   core::learning::QActor actor_;
   /// The learner's n-step windows of this robot's stream (learner/learner.hpp), for the rank-one

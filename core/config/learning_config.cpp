@@ -45,6 +45,16 @@ ConfigIssues Validate(const LearningConfig& c) {
   if (c.veto_counterfactuals && !c.safety_shield.enabled) {
     issues.push_back({"learning.veto_counterfactuals", "needs learning.safety_shield.enabled"});
   }
+  if (c.shield_anneal.enabled && !c.safety_shield.enabled) {
+    issues.push_back({"learning.shield_anneal", "needs learning.safety_shield.enabled"});
+  }
+  if (c.shield_anneal.enabled && c.shield_anneal.to_episode <= c.shield_anneal.from_episode) {
+    issues.push_back({"learning.shield_anneal.to_episode", "must be > from_episode"});
+  }
+  if (c.veto_counterfactual_within_s != LearningConfig{}.veto_counterfactual_within_s &&
+      !c.veto_counterfactuals) {
+    issues.push_back({"learning.veto_counterfactual_within_s", "needs learning.veto_counterfactuals"});
+  }
   return issues;
 }
 

@@ -58,6 +58,17 @@ struct SafetyShieldConfig {
   bool operator==(const SafetyShieldConfig&) const = default;
 };
 
+/// Training only: the safety shield applies to training episode e with a probability falling
+/// linearly from 1 at from_episode to 0 at to_episode, decided per episode
+/// (core/formation/shield_anneal.hpp). Off by default (the shield applies to every episode).
+/// Needs the shield; episodes are counted from the run's start (a resumed run included).
+struct ShieldAnnealConfig {
+  bool enabled{false};
+  int from_episode{0};  ///< the last episode the shield surely applies to
+  int to_episode{1};    ///< the first episode it no longer applies to, > from_episode
+  bool operator==(const ShieldAnnealConfig&) const = default;
+};
+
 /// Whom the epistemic gate hands a robot over to.
 enum class EpistemicFallback {
   kOrca,          ///< the ORCA rule (robot_agent/orca_policy.hpp)
@@ -121,6 +132,13 @@ struct LearningConfig {
   /// action a at observation x also yields the one-step transition (x, a, collision_reward,
   /// terminal), so the model's value of a learns what the shield knows. Needs the shield.
   bool veto_counterfactuals{false};
+  /// A veto yields its counterfactual only when the vetoed action's predicted contact
+  /// (core/formation/safety_shield.hpp, t_a) comes within this time [s]: a contact later than
+  /// the next decision may still be avoided by it, so "ends in a collision" overstates its cost.
+  /// The default keeps every veto's.
+  double veto_counterfactual_within_s{1e6};
+  /// Training: the shield annealed off over the episodes (ShieldAnnealConfig).
+  ShieldAnnealConfig shield_anneal;
   // When a frozen policy hands over to a safe controller.
   EpistemicGateConfig epistemic_gate;
   // Exploration (the MDP defaults of core/learning/mdp_exploration_defaults.hpp).

@@ -49,6 +49,17 @@ void VisitFields(S& g, V& v) {
                        "safety shield: clearance wanted beyond the sum of the radii"});
 }
 
+template <ConfigOf<ShieldAnnealConfig> S, typename V>
+void VisitFields(S& g, V& v) {
+  v.Field(g.enabled, Plain("enabled",
+                           "training: apply the safety shield to an episode with a probability "
+                           "falling linearly from 1 at from_episode to 0 at to_episode"));
+  v.Field(g.from_episode, {"from_episode", "episodes", Closed(0, 1e9),
+                           "shield anneal: the last episode the shield surely applies to"});
+  v.Field(g.to_episode, {"to_episode", "episodes", Closed(1, 1e9),
+                         "shield anneal: the first episode it no longer applies to"});
+}
+
 inline constexpr EpistemicFallback kEpistemicFallbacks[] = {EpistemicFallback::kOrca,
                                                             EpistemicFallback::kConservative};
 inline constexpr EnumSpec<EpistemicFallback> kEpistemicFallbackSpec{
@@ -140,6 +151,13 @@ void VisitFields(S& l, V& v) {
           Plain("veto_counterfactuals",
                 "training with the shield: each vetoed action also yields the transition "
                 "(observation, vetoed action, collision_reward, terminal)"));
+  v.Field(l.veto_counterfactual_within_s,
+          {"veto_counterfactual_within_s", "s", Positive(1e6),
+           "veto counterfactuals only for vetoed actions whose predicted contact comes within "
+           "this time"});
+  v.Struct(l.shield_anneal, Plain("shield_anneal",
+                                  "training: the safety shield annealed off over the episodes "
+                                  "(core/formation/shield_anneal.hpp); off by default"));
   v.Struct(l.epistemic_gate, Plain("epistemic_gate",
                                    "when a frozen policy hands over to a safe controller "
                                    "(robot_agent/learned_policy.hpp); off by default"));

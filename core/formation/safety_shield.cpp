@@ -121,7 +121,8 @@ ShieldChoice ShieldAction(const config::SafetyShieldConfig& shield, const WorldS
                          control::CombineCommands(limits, consensus, actions.Correction(a)),
                          shield.margin_m, forecast);
   };
-  if (collision_time(chosen) >= shield.horizon_s) return {chosen, false};
+  const double chosen_t = collision_time(chosen);
+  if (chosen_t >= shield.horizon_s) return {chosen, false, chosen_t};
   int best_safe = -1;
   int latest = 0;
   double latest_t = -1.0;
@@ -133,7 +134,7 @@ ShieldChoice ShieldAction(const config::SafetyShieldConfig& shield, const WorldS
       latest = a;
     }
   }
-  return {best_safe >= 0 ? best_safe : latest, true};
+  return {best_safe >= 0 ? best_safe : latest, true, chosen_t};
 }
 
 int ConservativeAction(const config::SafetyShieldConfig& shield, const WorldSnapshot& snapshot,

@@ -24,6 +24,7 @@
 /// only removes some. Deterministic given its inputs.
 
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "core/config/learning_config.hpp"
@@ -66,6 +67,9 @@ double PredictedCollisionTime(const WorldSnapshot& snapshot, const BodyState& se
 struct ShieldChoice {
   int action{0};        ///< the action to take, in [0, |A|)
   bool vetoed{false};   ///< the model's choice was predicted to collide and was replaced
+  /// t_a of the model's choice [s] (file comment): below the horizon iff vetoed; +infinity with
+  /// the shield disabled.
+  double chosen_collision_s{std::numeric_limits<double>::infinity()};
 };
 
 /// The action the shield lets robot robot_id take (file comment). values: the model's value of

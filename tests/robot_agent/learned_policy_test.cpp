@@ -336,6 +336,90 @@ TEST(LearnedPolicyTest, AVetoedActionYieldsItsCounterfactualTransition) {
   EXPECT_TRUE(core::config::Validate(on.learning).empty());
 }
 
+// One robot with the obstacle standing 1 m ahead on its line and a 0.7 m shield margin, in
+// episode `episode`: every command that moves the robot is vetoed (reach 0.9 m, so a command at
+// speed v meets it at 0.1 m / v, within the 1e6 s horizon), stopping is not.
+cf::WorldSnapshot ObstacleAhead(int episode, int tick) {
+  cf::WorldSnapshot s = Snap(episode, tick, -0.01, false, false);
+  s.bodies.erase(s.bodies.begin() + 1);  // robot 1 is not in this scenario
+  s.bodies[1].id = 1;
+  s.robots.pop_back();
+  s.bodies[1].p_m = s.bodies[0].p_m + Eigen::Vector2d(1.0, 0.0);
+  s.bodies[1].v_mps.setZero();
+  return s;
+}
+
+core::config::RunConfig OneRobotShielded() {
+  core::config::RunConfig c = TwoRobots();
+  c.scenario.formations[0].robots = {c.scenario.formations[0].robots[0]};
+  c.learning.observation_bodies = 1;
+  c.learning.safety_shield = {true, 1e6, 0.7};
+  return c;
+}
+
+// The shield anneal (learning.shield_anneal, core/formation/shield_anneal.hpp): a training
+// policy applies the shield in an episode the anneal keeps it for and not in one past
+// to_episode, where it acts exactly as an unshielded policy; a frozen policy ignores the anneal.
+TEST(LearnedPolicyTest, TheShieldAnnealTurnsTheShieldOffInLateTrainingEpisodesOnly) {
+  const core::config::RunConfig shielded = OneRobotShielded();
+  core::config::RunConfig annealed = shielded;
+  annealed.learning.shield_anneal = {true, 2, 3};  // episodes <= 2 shielded, >= 3 not
+  core::config::RunConfig unshielded = shielded;
+  unshielded.learning.safety_shield.enabled = false;
+  auto play = [](const core::config::RunConfig& c, bool frozen, int episode,
+                 std::vector<int>* actions) {
+    RobotAgent agent(c.scenario, 0, MakePolicy(c.run.policy, c, frozen), 1);
+    agent.Learned()->Install(Model(c));
+    for (int tick = 1; tick <= 12; ++tick) {
+      actions->push_back(agent.Act(ObstacleAhead(episode, tick), {}).action_index);
+    }
+    return agent.Learned()->Stats().shield_vetoes;
+  };
+  std::vector<int> a, b;
+  // Episode 1: the anneal keeps the shield, the same decisions and vetoes as without an anneal.
+  const std::uint64_t early_vetoes = play(annealed, false, 1, &a);
+  EXPECT_EQ(play(shielded, false, 1, &b), early_vetoes);
+  EXPECT_EQ(a, b);
+  EXPECT_GT(early_vetoes, 0u);  // IDS explores with a random model: some choices move, vetoed
+  // Episode 5: no shield, the unshielded policy's decisions, some of them moving ones.
+  a.clear();
+  b.clear();
+  EXPECT_EQ(play(annealed, false, 5, &a), 0u);
+  play(unshielded, false, 5, &b);
+  EXPECT_EQ(a, b);
+  b.clear();
+  EXPECT_GT(play(shielded, false, 5, &b), 0u);  // the same episode shielded: vetoes
+  EXPECT_NE(a, b);
+  // Frozen: the anneal changes nothing, whatever the episode.
+  a.clear();
+  b.clear();
+  EXPECT_EQ(play(annealed, true, 5, &a), play(shielded, true, 5, &b));
+  EXPECT_EQ(a, b);
+}
+
+// learning.veto_counterfactual_within_s: only a veto whose predicted contact comes within it
+// yields a counterfactual. In ObstacleAhead the vetoed commands meet the obstacle at
+// 0.1 m / v >= 0.2 s (v <= v_max 0.5 m/s): a cutoff of 0.1 s keeps none, the default all.
+TEST(LearnedPolicyTest, CounterfactualsOnlyForContactsWithinTheCutoff) {
+  core::config::RunConfig every = OneRobotShielded();
+  every.learning.veto_counterfactuals = true;
+  core::config::RunConfig soon = every;
+  soon.learning.veto_counterfactual_within_s = 0.1;
+  RobotAgent a(every.scenario, 0, MakePolicy(every.run.policy, every), 1);
+  RobotAgent b(soon.scenario, 0, MakePolicy(soon.run.policy, soon), 1);
+  a.Learned()->Install(Model(every));
+  b.Learned()->Install(Model(soon));
+  for (int tick = 1; tick <= 12; ++tick) {
+    EXPECT_EQ(a.Act(ObstacleAhead(0, tick), {}).action_index,
+              b.Act(ObstacleAhead(0, tick), {}).action_index);
+  }
+  ASSERT_GT(a.Learned()->Stats().shield_vetoes, 0u);
+  EXPECT_EQ(b.Learned()->Stats().shield_vetoes, a.Learned()->Stats().shield_vetoes);
+  EXPECT_EQ(a.Learned()->Stats().counterfactuals, a.Learned()->Stats().shield_vetoes);
+  EXPECT_EQ(b.Learned()->Stats().counterfactuals, 0u);
+  EXPECT_TRUE(b.Learned()->TakeCounterfactuals().empty());
+}
+
 // The epistemic gate: a frozen policy whose zeta is above the threshold hands the tick over to
 // its fallback (ORCA: action -1 and ORCA's correction; conservative: the shield's most
 // conservative action) and says so; below it the policy's own action stands; a training policy

@@ -240,5 +240,23 @@ TEST(ValidateTest, LearningFieldsAreRangeChecked) {
   EXPECT_TRUE(HasIssue(c, "learning.lr_end"));
 }
 
+TEST(ValidateTest, ShieldAnnealAndCounterfactualCutoffNeedWhatTheyModify) {
+  RunConfig c = Valid();
+  c.learning.shield_anneal = {true, 100, 200};
+  EXPECT_TRUE(HasIssue(c, "learning.shield_anneal"));  // no shield to anneal
+  c.learning.safety_shield.enabled = true;
+  EXPECT_TRUE(Validate(c).empty());
+  c.learning.shield_anneal.to_episode = 100;
+  EXPECT_TRUE(HasIssue(c, "learning.shield_anneal.to_episode"));
+  c = Valid();
+  c.learning.safety_shield.enabled = true;
+  c.learning.veto_counterfactual_within_s = 0.2;
+  EXPECT_TRUE(HasIssue(c, "learning.veto_counterfactual_within_s"));  // no counterfactuals
+  c.learning.veto_counterfactuals = true;
+  EXPECT_TRUE(Validate(c).empty());
+  c.learning.veto_counterfactual_within_s = 0.0;
+  EXPECT_TRUE(HasIssue(c, "learning.veto_counterfactual_within_s"));  // must be > 0
+}
+
 }  // namespace
 }  // namespace swarm::core::config

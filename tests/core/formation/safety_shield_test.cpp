@@ -56,19 +56,24 @@ TEST(SafetyShieldTest, ReplacesACollidingChoiceByTheBestValuedSafeAction) {
       ShieldAction(Shield(1.5), s, 0, Limits(), Straight(), Actions(), values, 4);
   EXPECT_TRUE(c.vetoed);
   EXPECT_EQ(c.action, 5);
+  EXPECT_NEAR(c.chosen_collision_s, 0.5 / 0.5, 1e-12);  // the vetoed choice's contact: 1 s
   // A horizon shorter than the predicted collision keeps the choice.
   const ShieldChoice kept =
       ShieldAction(Shield(0.9), s, 0, Limits(), Straight(), Actions(), values, 4);
   EXPECT_FALSE(kept.vetoed);
   EXPECT_EQ(kept.action, 4);
+  EXPECT_NEAR(kept.chosen_collision_s, 1.0, 1e-12);  // beyond the 0.9 s horizon
   // So does a disabled shield, and a safe choice.
   config::SafetyShieldConfig off = Shield(1.5);
   off.enabled = false;
-  EXPECT_EQ(ShieldAction(off, s, 0, Limits(), Straight(), Actions(), values, 4).action, 4);
+  const ShieldChoice disabled = ShieldAction(off, s, 0, Limits(), Straight(), Actions(), values, 4);
+  EXPECT_EQ(disabled.action, 4);
+  EXPECT_TRUE(std::isinf(disabled.chosen_collision_s));
   const ShieldChoice safe =
       ShieldAction(Shield(1.5), s, 0, Limits(), Straight(), Actions(), values, 3);
   EXPECT_FALSE(safe.vetoed);
   EXPECT_EQ(safe.action, 3);
+  EXPECT_TRUE(std::isinf(safe.chosen_collision_s));
 }
 
 TEST(SafetyShieldTest, WhenEveryActionCollidesTakesTheLatestCollision) {
