@@ -1,11 +1,13 @@
-# Issue 20 item 2, variant (c) of stage 3 (docs/results/formation.md, "Issue 20, item 2:
-# stage-3 variants"): formation_learn_stage3.yaml with the shield annealed off
-# (learning.shield_anneal, core/formation/shield_anneal.hpp): it applies to episode e of the
-# resumed run with probability falling from 1 at 4250 to 0 at 5000, so the network meets the
-# states the shield kept it out of while it still has the shield's behaviour to start from; the
-# checkpoints averaged (5000-6000) are all trained without it. With
-# veto_counterfactuals (within one 0.2 s tick of the predicted contact, the only vetoes that
-# surely end in a collision) the shielded episodes also teach what the vetoes saved.
+# Issue 20 item 2, variant (c) of stage 3 (docs/results/formation.md, "Issue 20, item 2
+# (session 28)"): formation_learn_stage3_refit.yaml with the
+# shipped shield (1 s, margin 0) annealed off (learning.shield_anneal,
+# core/formation/shield_anneal.hpp): it applies to episode e with probability falling from 1 at
+# 4250 to 0 at 5000, so the network meets the states the shield kept it out of, and the
+# checkpoints averaged (5000-6000) are all trained without it. In the shielded episodes each veto
+# of an action whose predicted contact comes within the next 0.2 s tick (the only vetoes that
+# surely end in a collision) also yields its counterfactual (learning.veto_counterfactuals).
+# Used as formation_learn_stage3_refit.yaml is; the shield, its anneal and the counterfactuals are
+# the only changes from it.
 scenario:
   name: formation_fig7_mix
   dt_s: 0.2                  # paper VII-D: every time step is 0.2 s
@@ -95,7 +97,7 @@ scenario:
       speed_jitter: 0.2        # chosen: speeds 0.32-0.48 m/s
       start_delay_s: 4.0      # chosen: start spreading as the formation approaches
 run:
-  episodes: 6000           # stage 3: episodes 4250-5999
+  episodes: 6000           # stage 3 variant: episodes 4250-5999
   seed: 1
   policy: bnl-ids
 learning:
@@ -115,21 +117,21 @@ learning:
   learning_starts: 1000
   train_steps_per_transition: 0.25
   publish_every_episodes: 5
-  refit_samples: 10000
+  refit_samples: 100000     # variant (d): the whole replay (stages 1-2: 10 000)
   collision_reward: -2.0     # Eq. 16 says -0.25: see docs/results/formation.md
   correction_cost: 0.002
-  formation_cost: 0.1        # stage 3 (stages 1-2: 0.02)
+  formation_cost: 0.02
   proximity_cost: 0.05       # shaping: see docs/results/formation.md
   proximity_margin_m: 0.3    # 1.5 safe radii of clearance
-  safety_shield:             # stage 3: veto actions predicted to touch a body within 1 s
+  safety_shield:             # variant (c): the shipped shield, annealed off by episode 5000
     enabled: true
     horizon_s: 1.0
     margin_m: 0.0
-  shield_anneal:             # variant (c): the shield off by episode 5000
+  shield_anneal:
     enabled: true
     from_episode: 4250
     to_episode: 5000
-  veto_counterfactuals: true # variant (c): shielding with punishment ...
+  veto_counterfactuals: true # shielding with punishment ...
   veto_counterfactual_within_s: 0.2   # ... for contacts within the next tick only
   checkpoint_every_episodes: 100
 runtime:

@@ -1,5 +1,5 @@
-# Issue 20 item 2, variant (a) of stage 3 (docs/results/formation.md, "Issue 20, item 2:
-# stage-3 variants"): formation_learn_stage3.yaml without the safety shield, so the network
+# Issue 20 item 2, variant (a) of stage 3 (docs/results/formation.md, "Issue 20, item 2
+# (session 28)"): formation_learn_stage3.yaml without the safety shield, so the network
 # meets every state itself. Resume the run of stages 1-2 (4250 episodes) with this config in
 # place of its config.yaml, as tools/train_formation_policy.sh does with stage 3, to episode
 # 6000, and average the checkpoints at 5000-6000. One change from formation_learn_stage3.yaml:

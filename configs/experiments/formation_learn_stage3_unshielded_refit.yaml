@@ -1,5 +1,5 @@
-# Issue 20 item 2, variant (d) of stage 3 (docs/results/formation.md, "Issue 20, item 2:
-# stage-3 variants"): formation_learn_stage3_unshielded.yaml with the posterior refit on the
+# Issue 20 item 2, variant (d) of stage 3 (docs/results/formation.md, "Issue 20, item 2
+# (session 28)"): formation_learn_stage3_unshielded.yaml with the posterior refit on the
 # whole replay (refit_samples = replay_capacity = 100 000; formation_comparison.md found that the
 # newest 10 000 keep zeta high and 70 % of decisions non-greedy late in training). Used as
 # formation_learn_stage3_unshielded.yaml is; one change from it: refit_samples.
