@@ -285,8 +285,9 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   ExpectUnknownKeysRefused(root, root, "", &mappings);
   // The root, scenario and its 6 sub-mappings, a formation, a robot, obstacles, a mix entry, a
   // box, the generator with a pattern and a shape entry, run, learning and its threat_gate,
-  // safety_shield and epistemic_gate, runtime, security, deployment, hosts and a host.
-  EXPECT_EQ(mappings, 26);
+  // safety_shield, shield_anneal and epistemic_gate, runtime, security, deployment, hosts and a
+  // host.
+  EXPECT_EQ(mappings, 27);
 }
 
 TEST(ConfigSchemaTest, AMisspeltKeyGetsTheNearestKnownOne) {
