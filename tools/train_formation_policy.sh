@@ -8,7 +8,8 @@
 # 6000 episodes; `swarm average` then writes their weight average, DIR/policy_average.ckpt.
 # Last, the epistemic gate (issue 20): the average is evaluated without a gate on 200 fresh
 # episodes (seed 4001) of stage 3's config, the training distribution, and `swarm calibrate-gate`
-# writes DIR/policy_gated.ckpt with the gate at the 99th percentile of their zeta (fallback ORCA).
+# writes DIR/policy_gated.ckpt with the gate at the 0.995 quantile of their zeta (fallback ORCA),
+# the shipped checkpoint's (docs/results/formation.md, "The shipped policy").
 # Usage: tools/train_formation_policy.sh [--out DIR] [--transport inproc|dds]
 #   --out DIR        run folder (default runs/formation_policy; overwritten)
 #   --transport T    inproc (default, one process) or dds (world, 4 agents and the learner as
@@ -22,7 +23,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --transport) transport=${2:?--transport needs inproc or dds}; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_formation_policy: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -47,5 +48,5 @@ done
     --checkpoint "$out/policy_average.ckpt" --out "$out/gate_calibration" --force --no-gate \
     --seed 4001 --episodes 200 --transport "$transport"
 "$swarm" calibrate-gate "$out/policy_average.ckpt" "$out/gate_calibration" \
-    --out "$out/policy_gated.ckpt" --quantile 0.99 --fallback orca --force
+    --out "$out/policy_gated.ckpt" --quantile 0.995 --fallback orca --force
 sha256sum "$out/policy_average.ckpt" "$out/policy_gated.ckpt"
