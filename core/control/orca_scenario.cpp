@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/control/orca_sim.hpp"
+#include "core/math/sampling.hpp"
 
 namespace swarm::core::control {
 namespace {
@@ -27,7 +28,7 @@ double MeanGoalDistance(std::span<const OrcaBody> agents,
 
 // U[0, 1) from the top 53 bits: the same numbers with every standard library (as
 // core/formation/scenario.cpp draws them).
-double Uniform01(math::Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double Uniform01(math::Rng& rng) { return math::UnitUniformFromBits(rng()); }
 
 }  // namespace
 

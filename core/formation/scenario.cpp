@@ -19,6 +19,8 @@ namespace {
 // generator before issue 20 compiled it), the rest always is, so the Fig. 7 episodes stay bit for
 // bit as they were
 // (tests/learner/fig7_scenario_digest_test.cpp) whatever else this file holds.
+// Uniform01 is math::UnitUniformFromBits(rng()) written out: calling that function here changes
+// how this file's floating point compiles and so the Fig. 7 episodes (the digest test fails).
 [[gnu::always_inline]] inline double Uniform01(math::Rng& rng) {
   return static_cast<double>(rng() >> 11) * 0x1.0p-53;
 }

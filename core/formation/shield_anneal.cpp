@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/math/rng.hpp"
+#include "core/math/sampling.hpp"
 
 namespace swarm::core::formation {
 
@@ -17,9 +18,8 @@ double ShieldProbability(const config::ShieldAnnealConfig& anneal, int episode) 
 bool ShieldAppliesInEpisode(const config::ShieldAnnealConfig& anneal, std::uint64_t seed,
                             int episode) {
   if (!anneal.enabled) return true;
-  const std::uint64_t bits =
-      math::DeriveSeed(seed, {kShieldAnnealStream, static_cast<std::uint64_t>(episode)});
-  const double u = static_cast<double>(bits >> 11) * 0x1.0p-53;
+  const double u = math::UnitUniformFromBits(
+      math::DeriveSeed(seed, {kShieldAnnealStream, static_cast<std::uint64_t>(episode)}));
   return u < ShieldProbability(anneal, episode);
 }
 

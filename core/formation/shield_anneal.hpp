@@ -6,8 +6,8 @@
 /// (learning.safety_shield) with probability
 ///   p(e) = 1 for e <= from_episode, (to_episode - e) / (to_episode - from_episode) between,
 ///          0 for e >= to_episode,
-/// decided once per episode for every robot alike: u(e) = the top 53 bits of
-/// DeriveSeed(run seed, {kShieldAnnealStream, e}) / 2^53 (core/math/rng.hpp), uniform in [0, 1),
+/// decided once per episode for every robot alike: u(e) = UnitUniformFromBits(DeriveSeed(run
+/// seed, {kShieldAnnealStream, e})) (core/math/sampling.hpp, rng.hpp), uniform in [0, 1),
 /// and the shield applies iff u(e) < p(e). No random stream of the run is touched, so an agent
 /// over DDS and its in-process twin agree, and a resumed run decides as the uninterrupted one.
 /// Frozen policies (evaluation) ignore the anneal: they use the shield as configured.

@@ -7,7 +7,7 @@
 namespace swarm::core::math {
 
 double SampleUniform(double lo, double hi, Rng& rng) {
-  return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
+  return lo + (hi - lo) * UnitUniformFromBits(rng());
 }
 
 double SampleInverseGamma(double a, double b, Rng& rng) {

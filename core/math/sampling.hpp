@@ -3,13 +3,21 @@
 /// directly. All functions take the engine explicitly (STYLE.md principle 7).
 
 #include <Eigen/Core>
+#include <cstdint>
 
 #include "core/math/rng.hpp"
 
 namespace swarm::core::math {
 
-/// One draw of U[lo, hi) (requires lo < hi): lo + (hi - lo) u, with u the top 53 bits of one
-/// engine output scaled to [0, 1). Consumes exactly one engine output.
+/// u in [0, 1) from 64 random bits: their top 53 bits scaled by 2^-53 (every double of that grid
+/// equally likely). The one rule by which a uniform is made from bits (SampleUniform, and draws
+/// taken straight from a DeriveSeed value).
+inline double UnitUniformFromBits(std::uint64_t bits) {
+  return static_cast<double>(bits >> 11) * 0x1.0p-53;
+}
+
+/// One draw of U[lo, hi) (requires lo < hi): lo + (hi - lo) u, with u = UnitUniformFromBits of
+/// one engine output. Consumes exactly one engine output.
 double SampleUniform(double lo, double hi, Rng& rng);
 
 /// One draw of sigma^2 ~ InverseGamma(shape a, scale b), density
