@@ -128,10 +128,11 @@ std::optional<Rejection> TrustedCommandWriters::Check(dds_entity_t reader,
                      "no agent process starts at robot " + std::to_string(batch.first_robot)};
   }
   Process& p = processes_[static_cast<std::size_t>(process_at_[key])];
-  const std::string role = ProcessRole("command", batch.first_robot);
+  // Named only in a refusal: an accepted batch (every tick's) builds no string.
+  const auto role = [&] { return ProcessRole("command", batch.first_robot); };
   if (!p.writer.Accept(reader, writer)) {
     return Rejection{runfiles::DropReason::kForeign,
-                     "its writer is not the one named in the run's " + role + " identity file"};
+                     "its writer is not the one named in the run's " + role() + " identity file"};
   }
   // Ids ascend (FromWire): the first and the last bound them all.
   if (!batch.commands.empty()) {
@@ -141,7 +142,7 @@ std::optional<Rejection> TrustedCommandWriters::Check(dds_entity_t reader,
     if (lowest < p.robots.first_robot || highest >= end) {
       const int outside = lowest < p.robots.first_robot ? lowest : highest;
       return Rejection{runfiles::DropReason::kForeign,
-                       "the batch of " + role + " (robots " +
+                       "the batch of " + role() + " (robots " +
                            std::to_string(p.robots.first_robot) + ".." + std::to_string(end - 1) +
                            ") names robot " + std::to_string(outside) +
                            ", which another agent process holds"};
