@@ -122,6 +122,13 @@ class Stranger {
   wire::CommandBatchMessage batch_;
 };
 
+// Episodes of the attacked run: long enough for the attack's rounds (at least 10, checked
+// below) whatever the transport's speed. 40 once sufficed; with one command sample per agent
+// process the K = 2 run played them in 9 rounds (0.45 s) on a quiet machine. 110, because with
+// seed 3 episodes 0-110 all end at the goal in process and episode 111 does not (two robots of
+// the obstacle-free formation touch), and "not steered" below asks every episode to succeed.
+constexpr int kEpisodes = 110;
+
 // The attacked run of formation_no_obstacles with `robots_per_process` robots per agent process
 // (2: sharded world_state), against its in-process twin.
 void PlayAttacked(int robots_per_process) {
@@ -131,8 +138,8 @@ void PlayAttacked(int robots_per_process) {
   std::ofstream(config) << ReadFile(kSmall) << "\nruntime:\n  network_isolation: off\n"
                         << "deployment:\n  robots_per_process: " << robots_per_process << "\n";
   const std::string out = dir + "/dds";
-  Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes", "40",
-                 "--seed", "3"});
+  Process swarm({kSwarm, "run", config, "--out", out, "--progress", "off", "--episodes",
+                 std::to_string(kEpisodes), "--seed", "3"});
   const auto deadline = std::chrono::steady_clock::now() + seconds(60);
   const RunIds ids = WaitForRunIds(out, seconds(60));
   ASSERT_GE(ids.domain, 0) << "no world log";
@@ -154,7 +161,7 @@ void PlayAttacked(int robots_per_process) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_GT(rounds, 10);
   const nlohmann::json m = ReadJson(out + "/metrics.json");
-  EXPECT_EQ(m["episodes"], 40);
+  EXPECT_EQ(m["episodes"], kEpisodes);
   EXPECT_EQ(m["agent_restarts"], 0);  // no agent crashed on the malformed samples
   // The world refused the stranger's command batches, the agents its world_state (and said so
   // in their batches): all foreign or malformed.
@@ -163,7 +170,8 @@ void PlayAttacked(int robots_per_process) {
   // Not steered: every episode ends at the goal, as in process (a robot driven round in
   // circles at full speed would not get there).
   const ProcessResult ref = RunProcess({kSwarm, "run", kSmall, "--out", dir + "/inproc",
-                                        "--progress", "off", "--episodes", "40", "--seed", "3",
+                                        "--progress", "off", "--episodes",
+                                        std::to_string(kEpisodes), "--seed", "3",
                                         "--transport", "inproc"},
                                        seconds(60));
   ASSERT_EQ(ref.exit_code, 0) << ref.output;
