@@ -327,12 +327,14 @@ class AgentHost {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       ep_.wake.Reset();
-      control_.Poll();  // run_control wakes tick_waitset until taken
+      // run_control wakes tick_waitset until taken. STOP ends the ticking in every phase, also
+      // mid-tick: a neighbour that took STOP first never answers this tick, and at an episode's
+      // tick 0 the wait for it (and for the model) is learning.sync_timeout_s.
+      if (control_.StopReceived()) phase_ = Phase::kDone;
       Advance();
       if (phase_ == Phase::kDone) break;
       if (phase_ == Phase::kAwaitingModels) {
-        AwaitModels(current_.episode);
-        StartTick();
+        if (AwaitModels(current_.episode)) StartTick();
         continue;
       }
       const std::optional<Clock::time_point> wake = KeepClock(Clock::now());
@@ -560,8 +562,9 @@ class AgentHost {
   }
 
   // Sync mode / first model: holds the tick until every robot holds the model for `episode`
-  // (at most learning.sync_timeout_s; the readiness wait of idl/readiness.hpp, the experience
-  // outboxes flushed at every check).
+  // (at most learning.sync_timeout_s, or until STOP: the learner that stops publishes nothing
+  // more; the readiness wait of idl/readiness.hpp, the experience outboxes flushed at every
+  // check).
   struct ModelCheck {
     AgentHost& host;
     int episode;
@@ -570,6 +573,7 @@ class AgentHost {
       host.models_->Take();
       host.InstallModels();
       if (host.AllHoldModelsFor(episode)) return wire::Readiness::kReady;
+      if (host.control_.StopReceived()) return wire::Readiness::kStopped;
       host.FlushExperience();
       return wire::Readiness::kWaiting;
     }
@@ -577,15 +581,19 @@ class AgentHost {
     Clock::time_point Now() const { return Clock::now(); }
   };
 
-  void AwaitModels(int episode) {
+  // False when STOP ended the wait (the tick is not answered).
+  bool AwaitModels(int episode) {
     ModelCheck check{*this, episode};
-    wire::AwaitReadiness(check, Clock::now() + Seconds(config_.learning.sync_timeout_s));
+    const wire::Readiness r =
+        wire::AwaitReadiness(check, Clock::now() + Seconds(config_.learning.sync_timeout_s));
+    if (r == wire::Readiness::kStopped) return false;
     for (const auto& robot : robots_) {
       LearningLink* link = robot->Learning();
       if (link != nullptr && !link->Holds(link->RequiredFor(episode))) {
         link->SyncTimedOut(episode, link->RequiredFor(episode));
       }
     }
+    return true;
   }
 
   // The samples refused since the last report, by reason, which the next command carries (the

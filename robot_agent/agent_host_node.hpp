@@ -15,7 +15,11 @@
 ///
 /// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: once the world's endpoints
 /// and every robot's are matched, one tick -1 batch announces all the robots), then per world_state: close the episodes it ends, take the
-/// models, and answer a new tick; at the end drain the experience and report.
+/// models, and answer a new tick; at the end drain the experience and report. The ticks end on
+/// the world's run-end sample or on STOP, whichever comes first, in any phase of a tick: STOP
+/// also ends the wait for neighbour states and for a model (a neighbour process that took STOP
+/// first never answers the tick, a stopping learner publishes no model, and at an episode's
+/// tick 0 in sync learning both waits are learning.sync_timeout_s).
 ///
 /// Tick k (the lockstep of docs/architecture.md): on world_state(k), every robot's
 /// agent_state(k) is made (written for other processes, offered to this one's), then each
