@@ -57,7 +57,8 @@ int DataRows(const std::string& path) {
 }
 
 // Starts `swarm run` of `episodes` episodes into `out`, sends `signal` once `rows` episodes are
-// on disk, and expects the interrupted run's exit (130) and its checkpoint.
+// on disk, and expects the interrupted run's exit (130) and its checkpoint, every process having
+// ended by itself on STOP.
 void RunAndInterrupt(const std::vector<std::string>& run, const std::string& out, int rows,
                      int signal) {
   std::vector<std::string> argv = {kSwarm};
@@ -71,8 +72,14 @@ void RunAndInterrupt(const std::vector<std::string>& run, const std::string& out
     std::this_thread::sleep_for(milliseconds(20));
   }
   ASSERT_EQ(kill(swarm.pid(), signal), 0);
-  const ProcessResult r = swarm.Wait(seconds(60));
+  // Longer than the orchestrator's grace after STOP (60 s with a learner,
+  // orchestrator/run_node.cpp) plus its SIGTERM wait (2 s) and the report (the plots: up to 20 s
+  // on a loaded machine), so a process that outlives STOP is named by the orchestrator's own
+  // note below instead of ending the test as a bare timeout. A run that stops well takes a few
+  // seconds plus the report.
+  const ProcessResult r = swarm.Wait(seconds(150));
   ASSERT_EQ(r.exit_code, 130) << r.output;
+  EXPECT_EQ(r.output.find("of STOP and was killed"), std::string::npos) << r.output;
   EXPECT_TRUE(fs::exists(out + "/checkpoints/learner.ckpt")) << r.output;
 }
 
