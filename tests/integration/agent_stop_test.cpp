@@ -5,8 +5,8 @@
 // that match and never write, as agents that left on STOP before answering the tick).
 // In sync learning an episode's tick 0 waits up to learning.sync_timeout_s (60 s here) for the
 // episode's model and for the neighbours' states; a process that kept waiting after STOP
-// outlived the orchestrator's grace (issue: SwarmResume.TerminatedDdsRunResumesToTheUninterrupted
-// Results hung when STOP reached one agent before tick 0 and another just after it).
+// outlived the orchestrator's grace. That hung SwarmResume's terminated DDS run when STOP
+// reached some agents before world_state(tick 0) and the others just after it.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -188,7 +188,7 @@ enum class StopPoint {
   kAwaitingTheModel,   // tick 0 came, no model: it waits for the episode's model
 };
 
-// Starts agent process 0, brings it to `point`, sends STOP and returns how it ended.
+// Starts agent process 0, brings it to `point`, sends STOP and expects it to end at once, well.
 void ExpectStopEndsTheAgent(StopPoint point) {
   const TempDir dir("agent-stop");
   const fs::path identities = fs::path(dir.path()) / "identities";
@@ -215,18 +215,17 @@ void ExpectStopEndsTheAgent(StopPoint point) {
     std::this_thread::sleep_for(milliseconds(500));
   }
   run.Control(swarm_wire_kControlStop);
-  const auto stopped = Clock::now();
   // The agent leaves at once, then drains its experience (at most 2 s) and waits for the acks
   // (at most 2 s); 20 s tolerates a loaded machine and is a third of the 60 s wait that used to
   // outlast STOP.
   const ProcessResult r = agent.Wait(seconds(20));
-  const double took = std::chrono::duration<double>(Clock::now() - stopped).count();
-  EXPECT_EQ(r.exit_code, 0) << "swarm-agent still running " << took << " s after STOP ("
-                            << (point == StopPoint::kGatheringTickZero
-                                    ? "gathering tick 0's neighbour states"
-                                    : "waiting for episode 0's model")
-                            << "; exit -1000: killed by the test):\n"
-                            << r.output;
+  ASSERT_NE(r.exit_code, -1000) << "swarm-agent still running 20 s after STOP, "
+                                << (point == StopPoint::kGatheringTickZero
+                                        ? "gathering tick 0's neighbour states"
+                                        : "waiting for episode 0's model")
+                                << " (killed by the test):\n"
+                                << r.output;
+  EXPECT_EQ(r.exit_code, 0) << r.output;
 }
 
 TEST(AgentStop, StopEndsTheWaitForNeighbourStatesAtTickZero) {
