@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -56,9 +57,29 @@ int DataRows(const std::string& path) {
   return lines > 0 ? lines - 1 : 0;
 }
 
+// The last line of each process's log in `out`/logs (timestamped): the one that ended late shows
+// itself.
+std::string LastLogLines(const std::string& out) {
+  std::vector<fs::path> logs;
+  for (const fs::directory_entry& e : fs::directory_iterator(out + "/logs")) {
+    if (e.path().extension() == ".log") logs.push_back(e.path());
+  }
+  std::sort(logs.begin(), logs.end());
+  std::string lines;
+  for (const fs::path& log : logs) {
+    std::istringstream in(ReadFile(log.string()));
+    std::string last;
+    for (std::string line; std::getline(in, line);) {
+      if (!line.empty()) last = line;
+    }
+    lines += log.filename().string() + ": " + last + "\n";
+  }
+  return lines;
+}
+
 // Starts `swarm run` of `episodes` episodes into `out`, sends `signal` once `rows` episodes are
 // on disk, and expects the interrupted run's exit (130) and its checkpoint, every process having
-// ended by itself on STOP.
+// ended by itself soon after STOP.
 void RunAndInterrupt(const std::vector<std::string>& run, const std::string& out, int rows,
                      int signal) {
   std::vector<std::string> argv = {kSwarm};
@@ -72,14 +93,29 @@ void RunAndInterrupt(const std::vector<std::string>& run, const std::string& out
     std::this_thread::sleep_for(milliseconds(20));
   }
   ASSERT_EQ(kill(swarm.pid(), signal), 0);
+  // Until the run's own processes (world, agents, learner: each has a --run-id; the report's
+  // plot scripts have none) have ended.
+  const auto signalled = std::chrono::steady_clock::now();
+  while (!ChildPids(swarm.pid(), {"swarm-", "--run-id"}).empty() &&
+         std::chrono::steady_clock::now() - signalled < seconds(150)) {
+    std::this_thread::sleep_for(milliseconds(20));
+  }
+  const std::chrono::duration<double> processes_took = std::chrono::steady_clock::now() - signalled;
   // Longer than the orchestrator's grace after STOP (60 s with a learner,
-  // orchestrator/run_node.cpp) plus its SIGTERM wait (2 s) and the report (the plots: up to 20 s
+  // orchestrator/run_node.cpp) plus its SIGTERM wait (2 s) and the report (the plots: up to 35 s
   // on a loaded machine), so a process that outlives STOP is named by the orchestrator's own
-  // note below instead of ending the test as a bare timeout. A run that stops well takes a few
-  // seconds plus the report.
+  // note below instead of ending the test as a bare timeout.
   const ProcessResult r = swarm.Wait(seconds(150));
   ASSERT_EQ(r.exit_code, 130) << r.output;
   EXPECT_EQ(r.output.find("of STOP and was killed"), std::string::npos) << r.output;
+  // The processes end within 1.7 s of the signal (the learner's drain: 553 stops on a loaded
+  // machine, median 1.2 s). One that waits out the 60 s tick-0 wait of sync learning
+  // (learning.sync_timeout_s) may end just inside the grace, with no note: 30 s catches it with
+  // a margin of over 15 times the slowest stop seen.
+  EXPECT_LT(processes_took.count(), 30.0)
+      << "the run's processes took " << processes_took.count()
+      << " s to end after the signal; the last log line of each:\n"
+      << LastLogLines(out) << r.output;
   EXPECT_TRUE(fs::exists(out + "/checkpoints/learner.ckpt")) << r.output;
 }
 
