@@ -242,6 +242,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
       ->add_option("--fallback", o.gate_fallback,
                    "whom a robot hands over to: orca, or the shield's most conservative action")
       ->check(CLI::IsMember({"orca", "conservative"}));
+  calibrate->add_flag("--shield", o.gate_shield,
+                      "also record the safety shield the runs played with, for a network trained "
+                      "without one: swarm eval then runs --out with it (--no-shield turns it off)");
   calibrate->add_flag("--force", o.force, "replace --out if it exists");
 
   cli::Decorate(&app, "swarm", cli::ExitStatusFooter({"3    DDS discovery timed out"}));

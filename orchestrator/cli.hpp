@@ -72,6 +72,7 @@ struct RunOptions {
   std::optional<int> robot;         ///< echo: only this robot's samples
   double gate_quantile{0.99};                ///< calibrate-gate: --quantile
   std::string gate_fallback{"orca"};         ///< calibrate-gate: --fallback
+  bool gate_shield{false};                   ///< calibrate-gate: --shield, record the runs' shield
 };
 
 struct CliCommand {

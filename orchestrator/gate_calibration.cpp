@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include "idl/files/config_loader.hpp"
 #include "world_sim/csv_rows.hpp"
 #include "world_sim/run_recorder.hpp"
 
@@ -65,6 +67,40 @@ learner::PolicyCheckpoint CalibrateGate(const learner::PolicyCheckpoint& checkpo
   learner::PolicyCheckpoint out = checkpoint;
   out.header.epistemic_gate = core::config::EpistemicGateConfig{
       .enabled = true, .zeta_threshold = Quantile(std::move(zetas), q), .fallback = fallback};
+  return out;
+}
+
+core::config::SafetyShieldConfig ShieldOfRuns(const std::vector<fs::path>& runs) {
+  if (runs.empty()) throw std::invalid_argument("calibrate-gate --shield: no runs");
+  std::optional<core::config::SafetyShieldConfig> first;
+  for (const fs::path& run : runs) {
+    const core::config::SafetyShieldConfig shield =
+        runfiles::LoadRunConfig(run / "config.yaml").learning.safety_shield;
+    if (!shield.enabled) {
+      throw std::invalid_argument("calibrate-gate --shield: " + run.string() +
+                                  " was evaluated without the safety shield");
+    }
+    if (first && !(shield == *first)) {
+      throw std::invalid_argument("calibrate-gate --shield: " + run.string() +
+                                  " was evaluated with another safety shield than " +
+                                  runs.front().string());
+    }
+    first = shield;
+  }
+  return *first;
+}
+
+learner::PolicyCheckpoint WithShield(const learner::PolicyCheckpoint& checkpoint,
+                                     const core::config::SafetyShieldConfig& shield) {
+  const core::config::SafetyShieldConfig& trained = checkpoint.header.safety_shield;
+  if (trained.enabled && !(trained == shield)) {
+    throw std::invalid_argument(
+        "calibrate-gate --shield: the checkpoint was trained with another safety shield (horizon " +
+        std::to_string(trained.horizon_s) + " s, margin " + std::to_string(trained.margin_m) +
+        " m) than the runs were evaluated with");
+  }
+  learner::PolicyCheckpoint out = checkpoint;
+  out.header.safety_shield = shield;
   return out;
 }
 

@@ -32,4 +32,19 @@ learner::PolicyCheckpoint CalibrateGate(const learner::PolicyCheckpoint& checkpo
                                         core::config::EpistemicFallback fallback,
                                         std::size_t* decisions);
 
+/// The safety shield the evaluations `runs` played with: learning.safety_shield of each run
+/// folder's config.yaml (`swarm eval` writes the config it ran, the checkpoint's shield
+/// adopted). Throws std::invalid_argument naming the run when one played without the shield or
+/// with another shield than the first run's, and runfiles::ConfigError for a config that does not
+/// load.
+core::config::SafetyShieldConfig ShieldOfRuns(const std::vector<std::filesystem::path>& runs);
+
+/// `checkpoint` recording `shield` (enabled) as the shield it deploys with, in the header field of
+/// the shield it was trained with, so `swarm eval` adopts it (learner::AdoptTrainedFilters) and
+/// `--no-shield` turns it off: for a network trained without the shield whose gate was
+/// calibrated with one (`swarm calibrate-gate --shield`). Throws std::invalid_argument when the
+/// checkpoint already records another shield.
+learner::PolicyCheckpoint WithShield(const learner::PolicyCheckpoint& checkpoint,
+                                     const core::config::SafetyShieldConfig& shield);
+
 }  // namespace swarm::orchestrator

@@ -308,14 +308,25 @@ int CalibrateGate(const orch::RunOptions& o) {
   }
   const swarm::learner::PolicyCheckpoint in = swarm::learner::ReadPolicyCheckpoint(o.checkpoint);
   std::size_t decisions = 0;
-  const swarm::learner::PolicyCheckpoint gated = orch::CalibrateGate(
-      in, o.parts, o.gate_quantile,
-      *swarm::core::config::EpistemicFallbackFromName(o.gate_fallback), &decisions);
+  swarm::learner::PolicyCheckpoint gated;
+  try {
+    gated = orch::CalibrateGate(in, o.parts, o.gate_quantile,
+                                *swarm::core::config::EpistemicFallbackFromName(o.gate_fallback),
+                                &decisions);
+    if (o.gate_shield) gated = orch::WithShield(gated, orch::ShieldOfRuns(o.parts));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "swarm " << e.what() << "\n";
+    return 2;
+  }
   swarm::learner::WritePolicyCheckpoint(o.average_out, gated);
   std::cout << "swarm: " << o.average_out.string() << ": epistemic gate at zeta "
             << gated.header.epistemic_gate->zeta_threshold << " (the " << o.gate_quantile
-            << " quantile of " << decisions << " decisions), handing over to " << o.gate_fallback
-            << "\n";
+            << " quantile of " << decisions << " decisions), handing over to " << o.gate_fallback;
+  if (o.gate_shield) {
+    std::cout << "; the safety shield at horizon " << gated.header.safety_shield.horizon_s
+              << " s, margin " << gated.header.safety_shield.margin_m << " m";
+  }
+  std::cout << "\n";
   return 0;
 }
 
