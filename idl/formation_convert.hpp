@@ -99,7 +99,7 @@ struct CommandBatch {
 /// robot or a robot id outside the run's, robot ids not strictly ascending, a tick below -1, an
 /// epistemic gate other than -1, 0, 1), non_finite (speed or heading change). Whether the
 /// process may speak for the robots it names is provenance's (idl/provenance.hpp,
-/// TrustedProcessWriters).
+/// TrustedCommandWriters).
 Checked<CommandBatch> FromWire(const swarm_wire_CommandBatch& msg, const RunShape& shape);
 
 }  // namespace swarm::wire

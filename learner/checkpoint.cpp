@@ -210,11 +210,7 @@ std::string Describe(const core::config::EpistemicGateConfig& g) {
   return out.str();
 }
 
-std::string Describe(const core::config::SafetyShieldConfig& g) {
-  std::ostringstream out;
-  out << "the safety shield at horizon " << g.horizon_s << " s, margin " << g.margin_m << " m";
-  return out.str();
-}
+std::string Describe(const core::config::SafetyShieldConfig& g) { return DescribeShield(g); }
 
 // One filter of AdoptTrainedFilters: `run` (the config's) adopts `trained` (the checkpoint's).
 template <typename Filter>
@@ -230,6 +226,13 @@ void Adopt(const Filter& trained, Filter* run, const std::string& field, const f
 }
 
 }  // namespace
+
+std::string DescribeShield(const core::config::SafetyShieldConfig& shield) {
+  std::ostringstream out;
+  out << "the safety shield at horizon " << shield.horizon_s << " s, margin " << shield.margin_m
+      << " m";
+  return out.str();
+}
 
 void AdoptTrainedFilters(const CheckpointHeader& h, core::config::RunConfig* c,
                          const fs::path& file) {

@@ -62,6 +62,9 @@ enum class CheckpointKind : std::uint32_t { kPolicy = 1, kTraining = 2 };
 void AdoptTrainedFilters(const CheckpointHeader& header, core::config::RunConfig* config,
                          const std::filesystem::path& file);
 
+/// "the safety shield at horizon H s, margin M m": how messages name a shield.
+std::string DescribeShield(const core::config::SafetyShieldConfig& shield);
+
 struct PolicyCheckpoint {
   CheckpointHeader header;
   std::vector<core::learning::QPolicySnapshot> models;

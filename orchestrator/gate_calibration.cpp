@@ -94,10 +94,9 @@ learner::PolicyCheckpoint WithShield(const learner::PolicyCheckpoint& checkpoint
                                      const core::config::SafetyShieldConfig& shield) {
   const core::config::SafetyShieldConfig& trained = checkpoint.header.safety_shield;
   if (trained.enabled && !(trained == shield)) {
-    throw std::invalid_argument(
-        "calibrate-gate --shield: the checkpoint was trained with another safety shield (horizon " +
-        std::to_string(trained.horizon_s) + " s, margin " + std::to_string(trained.margin_m) +
-        " m) than the runs were evaluated with");
+    throw std::invalid_argument("calibrate-gate --shield: the checkpoint was trained with " +
+                                learner::DescribeShield(trained) + "; the runs played with " +
+                                learner::DescribeShield(shield));
   }
   learner::PolicyCheckpoint out = checkpoint;
   out.header.safety_shield = shield;

@@ -323,8 +323,7 @@ int CalibrateGate(const orch::RunOptions& o) {
             << gated.header.epistemic_gate->zeta_threshold << " (the " << o.gate_quantile
             << " quantile of " << decisions << " decisions), handing over to " << o.gate_fallback;
   if (o.gate_shield) {
-    std::cout << "; the safety shield at horizon " << gated.header.safety_shield.horizon_s
-              << " s, margin " << gated.header.safety_shield.margin_m << " m";
+    std::cout << "; " << swarm::learner::DescribeShield(gated.header.safety_shield);
   }
   std::cout << "\n";
   return 0;

@@ -5,17 +5,19 @@
 /// Each robot keeps its own logic, policy and seeds (robot_agent/robot_agent.hpp) and its own
 /// agent_state and experience endpoints (robot_agent/robot_link_node.hpp). Its commands go out in
 /// the process's one swarm/command sample per tick (idl/formation_convert.hpp, CommandBatch:
-/// keyed by the process's first robot, role `command_<first robot>`, idl/provenance.hpp). The consensus exchange goes through DDS between robots of
-/// different processes only: within a process the loop hands each robot's agent_state(k) to its
-/// local in-neighbours in memory (RobotLink::Offer; the same value and rule as over DDS).
+/// keyed by the process's first robot, role `command_<first robot>`, idl/provenance.hpp). The
+/// consensus exchange goes through DDS between robots of different processes only: within a
+/// process the loop hands each robot's agent_state(k) to its local in-neighbours in memory
+/// (RobotLink::Offer; the same value and rule as over DDS).
 /// What the robots only read is the process's: one swarm/world_state reader (a snapshot is taken
 /// and checked once per process, not once per robot; in a sharded run only the process's shard,
 /// core/formation/world_shard.hpp, in its partition wire::WorldShardPartition(first robot)), one
 /// swarm/run_control reader and, for a learned policy, one swarm/policy reader.
 ///
 /// Phases (AgentHost::Run): the readiness wait (idl/readiness.hpp: once the world's endpoints
-/// and every robot's are matched, one tick -1 batch announces all the robots), then per world_state: close the episodes it ends, take the
-/// models, and answer a new tick; at the end drain the experience and report. The ticks end on
+/// and every robot's are matched, one tick -1 batch announces all the robots), then per
+/// world_state: close the episodes it ends, take the models, and answer a new tick; at the end
+/// drain the experience and report. The ticks end on
 /// the world's run-end sample or on STOP, whichever comes first, in any phase of a tick: STOP
 /// also ends the wait for neighbour states and for a model (a neighbour process that took STOP
 /// first never answers the tick, a stopping learner publishes no model, and at an episode's
@@ -27,7 +29,8 @@
 /// are in (at most runtime.neighbour_timeout_ms, or in sync learning the model timeout at tick
 /// 0); once every robot has its command, the batch of all of them is written. The world needs
 /// all of them before it steps, and neighbour_timeout_ms < command_timeout_ms, so writing them
-/// together delays no command past the world's deadline. Writing all states before waiting for any keeps the exchange free of waits in a cycle.
+/// together delays no command past the world's deadline. Writing all states before waiting for
+/// any keeps the exchange free of waits in a cycle.
 /// Both waits, for the neighbour states and for the next world_state, keep the clock of the tick
 /// barrier (idl/tick_barrier.hpp): while the answer to the newest tick is unacknowledged by a
 /// newer tick, every resend interval of silence writes it again (world_node.hpp, "Resend").

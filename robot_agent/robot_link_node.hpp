@@ -4,10 +4,10 @@
 ///
 /// Endpoints (DDS.md: few per robot): its commands go out in the process's one swarm/command
 /// sample per tick (robot_agent/agent_host_node.hpp: the host writes the batch of its robots'
-/// commands once all have commanded); its own are a swarm/agent_state writer in the robot's partition only if some out-neighbour lives in
-/// another process, a
-/// swarm/agent_state reader on the partitions of its in-neighbours of other processes (only if
-/// it has such), and for a learned policy that is not frozen a swarm/experience writer. The
+/// commands once all have commanded); its own are a swarm/agent_state writer in the robot's
+/// partition only if some out-neighbour lives in another process, a swarm/agent_state reader on
+/// the partitions of its in-neighbours of other processes (only if it has such), and for a
+/// learned policy that is not frozen a swarm/experience writer. The
 /// world_state, run_control and policy readers are the process's (one per process, shared by
 /// its robots).
 ///
@@ -65,8 +65,9 @@ class RobotLink {
   RobotLink(const core::config::RunConfig& config,
             const std::shared_ptr<const core::formation::ScenarioLayout>& layout,
             const wire::RunShape& shape, const wire::Participant& participant,
-            const wire::Publisher& publisher, std::uint64_t run_id, const std::filesystem::path& identities, int robot_id,
-            HostedRobots hosted, bool rejoin, bool frozen);
+            const wire::Publisher& publisher, std::uint64_t run_id,
+            const std::filesystem::path& identities, int robot_id, HostedRobots hosted,
+            bool rejoin, bool frozen);
 
   int RobotId() const { return agent_.RobotId(); }
   RobotAgent& Agent() { return agent_; }

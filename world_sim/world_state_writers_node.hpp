@@ -6,14 +6,15 @@
 ///   matched (none in a plain run: a 1024-robot snapshot is about 100 kB a tick);
 /// - in a sharded run (core/formation/world_shard.hpp, ShardsWorldState: consensus, several
 ///   robots per process), one writer per agent process in its partition
-///   (wire::WorldShardPartition of its first robot), each carrying that process's FormationShard: its robots and their
-///   in-neighbours. An agent process of 128 robots in 16 formations of 8 at 1024 robots gets
+///   (wire::WorldShardPartition of its first robot), each carrying that process's
+///   FormationShard: its robots and their in-neighbours. An agent process of 128 robots in 16 formations of 8 at 1024 robots gets
 ///   128 of the 1152 bodies instead of all of them;
 /// - the progress view, in partition wire::kWorldProgressPartition, for the orchestrator's
 ///   monitor: the header and the bodies and outcomes of the robots flagged held
 ///   (world_sim/progress_view.hpp), nothing of the others. Written last, after every agent's
 ///   copy.
-/// Each writer except the progress one declares its role (idl/provenance.hpp: `world_state`, `world_state_<i>`).
+/// Each writer except the progress one declares its role (idl/provenance.hpp: `world_state`,
+/// `world_state_<i>`).
 
 #include <chrono>
 #include <cstdint>
