@@ -3,7 +3,8 @@
 // docs/benchmarks.md): one decision of the actor per exploration rule (a forward pass of the C51
 // network plus the rule), one minibatch train step of the learner (batch 64 and the paper's
 // 512), and one publication (target sync and the refit of all 20 posteriors on 10000
-// transitions). The benchmark argument `hidden` is the width of both hidden layers.
+// transitions, over `threads` refit threads: QLearnerConfig::refit_threads). The benchmark
+// argument `hidden` is the width of both hidden layers.
 
 #include <benchmark/benchmark.h>
 
@@ -20,20 +21,21 @@ namespace {
 constexpr int kObs = 81;
 constexpr int kActions = 20;
 
-QLearnerConfig FormationConfig(int hidden, int batch) {
+QLearnerConfig FormationConfig(int hidden, int batch, int refit_threads) {
   QLearnerConfig c;
   c.network.hidden_sizes = {hidden, hidden};
   c.network.support = {51, -2.0, 2.0};
   c.batch_size = batch;
   c.replay_capacity = 20000;
   c.refit_samples = 10000;
+  c.refit_threads = refit_threads;
   return c;
 }
 
 // A learner holding 12000 random transitions, trained a little and published once.
-QLearner FilledLearner(int hidden, int batch) {
+QLearner FilledLearner(int hidden, int batch, int refit_threads = 1) {
   math::Rng init(1);
-  QLearner learner(kObs, kActions, FormationConfig(hidden, batch), init);
+  QLearner learner(kObs, kActions, FormationConfig(hidden, batch, refit_threads), init);
   math::Rng rng(2);
   std::normal_distribution<float> normal(0.0f, 1.0f);
   Transition t;
@@ -101,10 +103,15 @@ BENCHMARK(BM_MdpTrainStep)
     ->Unit(benchmark::kMicrosecond);
 
 void BM_MdpPublish(benchmark::State& state) {
-  QLearner learner = FilledLearner(static_cast<int>(state.range(0)), 64);
+  QLearner learner =
+      FilledLearner(static_cast<int>(state.range(0)), 64, static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(learner.Publish().version);
 }
-BENCHMARK(BM_MdpPublish)->ArgName("hidden")->Arg(64)->Arg(128)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MdpPublish)
+    ->ArgNames({"hidden", "threads"})
+    ->ArgsProduct({{64, 128}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace swarm::core::learning

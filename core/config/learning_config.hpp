@@ -115,6 +115,7 @@ struct LearningConfig {
   double prior_a0{6.0};
   double prior_b0{6.0};
   int refit_samples{10000};
+  int refit_threads{2};  ///< the learner's posterior refit over this many threads (same result)
   int learning_starts{2000};
   double train_steps_per_transition{0.25};
   int publish_every_episodes{1};

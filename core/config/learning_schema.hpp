@@ -119,6 +119,9 @@ void VisitFields(S& l, V& v) {
   v.Field(l.prior_b0, {"prior_b0", "", Closed(1e-9, 1e9), "inverse-gamma prior scale"});
   v.Field(l.refit_samples, {"refit_samples", "transitions", Closed(1, 1e8),
                             "most recent transitions every posterior refit uses"});
+  v.Field(l.refit_threads, {"refit_threads", "threads", Closed(1, 256),
+                            "threads the posterior refit spreads its work over (the result "
+                            "does not depend on it)"});
   v.Field(l.learning_starts, {"learning_starts", "transitions", Closed(0, 1e9),
                               "transitions stored before training starts"});
   v.Field(l.train_steps_per_transition, {"train_steps_per_transition", "", Closed(0, 1000),

@@ -33,6 +33,7 @@ learning::QLearnerConfig MakeQLearnerConfig(config::PolicyKind kind,
   c.bayesian = kind != config::PolicyKind::kDqn;
   c.prior = {1, l.prior_lambda, l.prior_a0, l.prior_b0};
   c.refit_samples = l.refit_samples;
+  c.refit_threads = l.refit_threads;
   return c;
 }
 

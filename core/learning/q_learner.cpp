@@ -1,9 +1,14 @@
 #include "core/learning/q_learner.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include "core/learning/value_targets.hpp"
 #include "core/math/grad_clip.hpp"
@@ -19,6 +24,29 @@ const QLearnerConfig& Validated(const QLearnerConfig& c) {
 // Columns per forward pass of a refit: bounds the buffers whatever refit_samples is.
 constexpr int kRefitChunk = 1024;
 
+// Runs task(worker, t) for t in [0, tasks) on `workers` threads (the caller's is worker 0), each
+// thread taking the next task until none is left; rethrows the first failure after all joined.
+template <typename Task>
+void RunTasks(int workers, int tasks, const Task& task) {
+  std::atomic<int> next{0};
+  std::vector<std::exception_ptr> failures(static_cast<std::size_t>(workers));
+  auto work = [&](int worker) {
+    try {
+      for (int t = next++; t < tasks; t = next++) task(worker, t);
+    } catch (...) {
+      failures[static_cast<std::size_t>(worker)] = std::current_exception();
+      next = tasks;  // the others stop after their current task
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int w = 1; w < workers; ++w) threads.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : threads) t.join();
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+}
+
 }  // namespace
 
 void Validate(const QLearnerConfig& c) {
@@ -26,9 +54,10 @@ void Validate(const QLearnerConfig& c) {
   if (!(c.discount >= 0.0 && c.discount <= 1.0)) {
     throw std::invalid_argument("QLearnerConfig: discount must be in [0, 1]");
   }
-  if (c.batch_size < 1 || c.replay_capacity < 1 || c.refit_samples < 1) {
+  if (c.batch_size < 1 || c.replay_capacity < 1 || c.refit_samples < 1 || c.refit_threads < 1) {
     throw std::invalid_argument(
-        "QLearnerConfig: batch_size, replay_capacity and refit_samples must be >= 1");
+        "QLearnerConfig: batch_size, replay_capacity, refit_samples and refit_threads must be "
+        ">= 1");
   }
   if (!std::isfinite(c.max_grad_norm) || c.max_grad_norm <= 0.0) {
     throw std::invalid_argument("QLearnerConfig: max_grad_norm must be finite and > 0");
@@ -137,7 +166,6 @@ const QPolicySnapshot& QLearner::PublishTarget() {
 
 void QLearner::RefitPosteriors() {
   const int n = std::min(config_.refit_samples, replay_.Size());
-  const int d = target_.FeatureDim();
   const int actions = NumActions();
   // Slots by action, oldest first, so each action's regression sees its data in time order.
   std::vector<std::vector<int>> by_action(static_cast<std::size_t>(actions));
@@ -145,36 +173,57 @@ void QLearner::RefitPosteriors() {
     const int slot = replay_.SlotOfAge(age);
     by_action[static_cast<std::size_t>(replay_.Action(slot))].push_back(slot);
   }
-  Eigen::MatrixXf x(ObsDim(), kRefitChunk);
-  Eigen::MatrixXf next_x(ObsDim(), kRefitChunk);
+  // Two passes over worker threads, each task written by one thread into its own columns, so
+  // the result is the one thread's: the features and targets chunk by chunk (every chunk the
+  // same work), then one regression per action.
+  std::vector<RefitData> data(static_cast<std::size_t>(actions));
+  std::vector<std::pair<int, Eigen::Index>> chunks;  // (action, first column)
   for (int a = 0; a < actions; ++a) {
-    const std::vector<int>& slots = by_action[static_cast<std::size_t>(a)];
-    const auto count = static_cast<Eigen::Index>(slots.size());
-    Eigen::MatrixXd phi(d, count);
-    Eigen::VectorXd y(count);
-    for (Eigen::Index start = 0; start < count; start += kRefitChunk) {
-      const Eigen::Index len = std::min<Eigen::Index>(kRefitChunk, count - start);
-      for (Eigen::Index c = 0; c < len; ++c) {
-        const int slot = slots[static_cast<std::size_t>(start + c)];
-        x.col(c) = replay_.Obs(slot);
-        next_x.col(c) = replay_.NextObs(slot);
-      }
-      target_.Forward(next_x.leftCols(len), &target_forward_);
-      for (Eigen::Index c = 0; c < len; ++c) {
-        const int slot = slots[static_cast<std::size_t>(start + c)];
-        y[start + c] = MeanBellmanTarget(
-            replay_.Reward(slot),
-            BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot)),
-            target_forward_.means.col(c));
-      }
-      // phi(x) alone: the output layer and its softmax are not needed here.
-      target_.Net().ForwardFeatures(x.leftCols(len), &target_forward_.mlp);
-      phi.middleCols(start, len) = target_forward_.Features().cast<double>();
-    }
-    math::BayesLinReg posterior(config_.prior);
-    posterior.Refit(phi, y);
-    latest_.posteriors[static_cast<std::size_t>(a)] = posterior.State();
+    const auto count = static_cast<Eigen::Index>(by_action[static_cast<std::size_t>(a)].size());
+    data[static_cast<std::size_t>(a)].phi.resize(target_.FeatureDim(), count);
+    data[static_cast<std::size_t>(a)].y.resize(count);
+    for (Eigen::Index start = 0; start < count; start += kRefitChunk) chunks.emplace_back(a, start);
   }
+  const int workers = std::max(1, std::min<int>(config_.refit_threads,
+                                                static_cast<int>(chunks.size())));
+  std::vector<QForward> forwards(static_cast<std::size_t>(workers - 1));
+  RunTasks(workers, static_cast<int>(chunks.size()), [&](int worker, int task) {
+    QForward* forward =
+        worker == 0 ? &target_forward_ : &forwards[static_cast<std::size_t>(worker - 1)];
+    const auto [a, start] = chunks[static_cast<std::size_t>(task)];
+    RefitChunk(by_action[static_cast<std::size_t>(a)], start, forward,
+               &data[static_cast<std::size_t>(a)]);
+  });
+  RunTasks(std::min(workers, actions), actions, [&](int, int a) {
+    const RefitData& d = data[static_cast<std::size_t>(a)];
+    math::BayesLinReg posterior(config_.prior);
+    posterior.Refit(d.phi.cast<double>(), d.y);
+    latest_.posteriors[static_cast<std::size_t>(a)] = posterior.State();
+  });
+}
+
+void QLearner::RefitChunk(const std::vector<int>& slots, Eigen::Index start, QForward* forward,
+                          RefitData* out) const {
+  const Eigen::Index len =
+      std::min<Eigen::Index>(kRefitChunk, static_cast<Eigen::Index>(slots.size()) - start);
+  Eigen::MatrixXf x(ObsDim(), len);
+  Eigen::MatrixXf next_x(ObsDim(), len);
+  for (Eigen::Index c = 0; c < len; ++c) {
+    const int slot = slots[static_cast<std::size_t>(start + c)];
+    x.col(c) = replay_.Obs(slot);
+    next_x.col(c) = replay_.NextObs(slot);
+  }
+  target_.Forward(next_x, forward);
+  for (Eigen::Index c = 0; c < len; ++c) {
+    const int slot = slots[static_cast<std::size_t>(start + c)];
+    out->y[start + c] = MeanBellmanTarget(
+        replay_.Reward(slot),
+        BootstrapDiscount(config_.discount, replay_.Steps(slot), replay_.Terminal(slot)),
+        forward->means.col(c));
+  }
+  // phi(x) alone: the output layer and its softmax are not needed here.
+  target_.Net().ForwardFeatures(x, &forward->mlp);
+  out->phi.middleCols(start, len) = forward->Features();
 }
 
 QLearnerState QLearner::State() const {

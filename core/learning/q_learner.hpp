@@ -52,6 +52,10 @@ struct QLearnerConfig {
   math::BayesLinRegConfig prior{1, 1.0, 6.0, 6.0};
   /// Most recent transitions every refit uses (>= 1).
   int refit_samples{10000};
+  /// Threads a refit spreads its work over (>= 1): chunks of features and targets, then one
+  /// regression per action, each computed by one thread exactly as with a single thread, so the
+  /// snapshot does not depend on it (bench/micro/mdp_bench.cpp, BM_MdpPublish).
+  int refit_threads{1};
 };
 
 /// Throws std::invalid_argument if a field is out of range.
@@ -114,6 +118,14 @@ class QLearner {
   // The tail of Publish and PublishNetwork once theta^- is set: refit, version + 1, snapshot.
   const QPolicySnapshot& PublishTarget();
   void RefitPosteriors();
+  // One action's regression data: phi(x_j) (d x count) and y_j, in the order of its slots.
+  struct RefitData {
+    Eigen::MatrixXf phi;
+    Eigen::VectorXd y;
+  };
+  // Columns [start, start + chunk) of *out from the action's replay slots (oldest first).
+  void RefitChunk(const std::vector<int>& slots, Eigen::Index start, QForward* forward,
+                  RefitData* out) const;
 
   QLearnerConfig config_;
   DistributionalQNetwork online_;

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "core/learning/q_actor.hpp"
 
@@ -133,6 +135,61 @@ TEST(QLearner, RejectsOutOfRangeActionsAndBadObservations) {
   t = ChainTransition(0, 0);
   t.reward = std::nan("");
   EXPECT_THROW(learner.Add(t), std::invalid_argument);
+}
+
+TEST(QLearner, RefitThreadsLeaveThePosteriorsUnchanged) {
+  // Five actions, 6000 random transitions (over 1024 slots per action, so the refit's chunks
+  // split), refit with 1, 2, 3 and 8 threads (more than actions): every posterior must be the
+  // same bit for bit, and refit_threads 0 is refused.
+  static constexpr int kActions = 5;
+  static constexpr int kObs = 6;
+  auto fill = [](QLearner* learner) {
+    math::Rng rng(13);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    auto draw = [&] {
+      Eigen::VectorXf x(kObs);
+      for (int k = 0; k < kObs; ++k) x[k] = unit(rng);
+      return x;
+    };
+    for (int i = 0; i < 6000; ++i) {
+      Transition t;
+      t.obs = draw();
+      t.next_obs = draw();
+      t.action = static_cast<int>(rng() % kActions);
+      t.reward = static_cast<double>(i % 7) / 7.0;
+      t.terminal = i % 11 == 0;
+      learner->Add(t);
+    }
+  };
+  auto posteriors = [&](int threads) {
+    QLearnerConfig c = ChainConfig();
+    c.replay_capacity = 10000;
+    c.refit_threads = threads;
+    math::Rng init(5);
+    QLearner learner(kObs, kActions, c, init);
+    fill(&learner);
+    math::Rng rng(9);
+    learner.Train(20, rng);
+    return learner.Publish().posteriors;
+  };
+  const std::vector<math::BayesLinRegState> one = posteriors(1);
+  ASSERT_EQ(one.size(), static_cast<std::size_t>(kActions));
+  for (int threads : {2, 3, 8}) {
+    const std::vector<math::BayesLinRegState> many = posteriors(threads);
+    ASSERT_EQ(many.size(), one.size());
+    for (std::size_t a = 0; a < one.size(); ++a) {
+      EXPECT_GT(one[a].count, 1024) << "action " << a;
+      EXPECT_EQ(many[a].count, one[a].count) << threads << " threads, action " << a;
+      EXPECT_EQ(many[a].yy, one[a].yy) << threads << " threads, action " << a;
+      EXPECT_TRUE(many[a].phi_y == one[a].phi_y) << threads << " threads, action " << a;
+      EXPECT_TRUE(many[a].precision_cholesky == one[a].precision_cholesky)
+          << threads << " threads, action " << a;
+    }
+  }
+  QLearnerConfig bad = ChainConfig();
+  bad.refit_threads = 0;
+  math::Rng init(1);
+  EXPECT_THROW(QLearner(kObs, kActions, bad, init), std::invalid_argument);
 }
 
 }  // namespace
