@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Trains the shipped formation policy (models/bnl_ids_formation.ckpt, models/README.md) from scratch:
-# stage 1 plays episodes 0-3999 of configs/experiments/formation_learn.yaml; stage 2 puts
-# configs/experiments/formation_learn_stage2.yaml in place of the run's config.yaml and resumes the
-# same run (learner, replay buffer and optimiser as the checkpoint left them) to episode 4250;
-# stage 3 does the same with configs/experiments/formation_learn_stage3.yaml (safety shield on,
-# formation cost 0.1) to episode 6000, keeping the policy checkpoint at 5000, 5250, 5500, 5750 and
-# 6000 episodes; `swarm average` then writes their weight average, DIR/policy_average.ckpt.
-# Last, the epistemic gate (issue 20): the average is evaluated without a gate on 200 fresh
-# episodes (seed 4001) of stage 3's config, the training distribution, and `swarm calibrate-gate`
-# writes DIR/policy_gated.ckpt with the gate at the 0.995 quantile of their zeta (fallback ORCA),
-# the shipped checkpoint's (docs/results/formation.md, "The shipped policy").
+# stage 1 plays episodes 0-3999 of configs/experiments/formation_learn_ship.yaml; stage 2 puts
+# configs/experiments/formation_learn_ship_stage2.yaml in place of the run's config.yaml and
+# resumes the same run (learner, replay buffer and optimiser as the checkpoint left them) in steps
+# of 250 to episode 6000, keeping the policy checkpoint at 5000, 5250, 5500, 5750 and 6000
+# episodes; `swarm average` then writes their weight average, DIR/policy_average.ckpt. The network
+# trains without the safety shield. Last, the epistemic gate (issue 20): the average is evaluated
+# without a gate on 200 fresh episodes (seed 4001) of configs/experiments/formation_learn_stage3.yaml
+# (the Fig. 7 mix with the shield), and `swarm calibrate-gate --shield` writes
+# DIR/policy_gated.ckpt with the gate at the 0.99 quantile of their zeta (fallback ORCA) and the
+# shield those runs played with: the shipped checkpoint (docs/results/formation.md, "Issue 20
+# (session 30)").
 # Usage: tools/train_formation_policy.sh [--out DIR] [--transport inproc|dds]
 #   --out DIR        run folder (default runs/formation_policy; overwritten)
 #   --transport T    inproc (default, one process) or dds (world, 4 agents and the learner as
@@ -23,7 +24,7 @@ while [ $# -gt 0 ]; do
   case $1 in
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --transport) transport=${2:?--transport needs inproc or dds}; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "train_formation_policy: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -31,22 +32,20 @@ case $transport in inproc|dds) ;; *) echo "train_formation_policy: --transport m
 swarm=$root/build/bin/swarm
 [ -x "$swarm" ] || bash "$root/tools/build.sh"
 
-"$swarm" run "$root/configs/experiments/formation_learn.yaml" --out "$out" --force \
+"$swarm" run "$root/configs/experiments/formation_learn_ship.yaml" --out "$out" --force \
     --episodes 4000 --transport "$transport"
-cp "$root/configs/experiments/formation_learn_stage2.yaml" "$out/config.yaml"
-"$swarm" run --resume "$out" --episodes 4250 --transport "$transport"
-cp "$root/configs/experiments/formation_learn_stage3.yaml" "$out/config.yaml"
+cp "$root/configs/experiments/formation_learn_ship_stage2.yaml" "$out/config.yaml"
 mkdir -p "$out/averaged"
 parts=()
-for episodes in 5000 5250 5500 5750 6000; do
+for episodes in 4250 4500 4750 5000 5250 5500 5750 6000; do
   "$swarm" run --resume "$out" --episodes "$episodes" --transport "$transport"
   cp "$out/checkpoints/policy.ckpt" "$out/averaged/policy_$episodes.ckpt"
-  parts+=("$out/averaged/policy_$episodes.ckpt")
+  if [ "$episodes" -ge 5000 ]; then parts+=("$out/averaged/policy_$episodes.ckpt"); fi
 done
 "$swarm" average "$out" "${parts[@]}" --out "$out/policy_average.ckpt" --force
 "$swarm" eval "$root/configs/experiments/formation_learn_stage3.yaml" \
     --checkpoint "$out/policy_average.ckpt" --out "$out/gate_calibration" --force --no-gate \
     --seed 4001 --episodes 200 --transport "$transport"
 "$swarm" calibrate-gate "$out/policy_average.ckpt" "$out/gate_calibration" \
-    --out "$out/policy_gated.ckpt" --quantile 0.995 --fallback orca --force
+    --out "$out/policy_gated.ckpt" --quantile 0.99 --fallback orca --shield --force
 sha256sum "$out/policy_average.ckpt" "$out/policy_gated.ckpt"

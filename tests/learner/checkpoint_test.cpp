@@ -28,6 +28,9 @@ using core::math::StateField;
 
 const fs::path kData = fs::path(BNL_SOURCE_DIR) / "tests" / "learner" / "data";
 const fs::path kShipped = fs::path(BNL_SOURCE_DIR) / "models" / "bnl_ids_formation.ckpt";
+// The policy shipped before session 30, format 3 (tests/learner/data/README.md).
+const fs::path kFormat3Policy =
+    fs::path(BNL_SOURCE_DIR) / "tests" / "learner" / "data" / "format3_policy.ckpt";
 
 std::string ReadBytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
@@ -93,11 +96,12 @@ void ExpectLoadsBitForBit(const fs::path& file, const Checkpoint& c, const fs::p
   EXPECT_TRUE(Payload(rewritten).ends_with(Body(c) + Actors(c)));
 }
 
-// The shipped policy (models/README.md: format 3, 81 inputs, 20 actions x 51 atoms, the shield
-// at horizon 1 s and margin 0 m) loads bit for bit, so it acts as it always did.
+// The shipped policy (models/README.md: the current format, 81 inputs, 20 actions x 51 atoms,
+// trained without a shield; the shield at horizon 1 s and margin 0 m and the epistemic gate
+// (ORCA) recorded by calibrate-gate) loads bit for bit, so it acts as it was measured.
 TEST(CheckpointFormats, TheShippedPolicyLoadsBitForBit) {
   const fs::path dir = FreshDir("ckpt_shipped");
-  ASSERT_EQ(FileFormat(kShipped), 3);
+  ASSERT_EQ(FileFormat(kShipped), static_cast<int>(kCheckpointFormat));
   const PolicyCheckpoint p = ReadPolicyCheckpoint(kShipped);
   EXPECT_EQ(p.header.policy, "bnl-ids");
   EXPECT_EQ(p.header.obs_dim, 81);
@@ -106,21 +110,43 @@ TEST(CheckpointFormats, TheShippedPolicyLoadsBitForBit) {
   EXPECT_EQ(p.header.safety_shield.horizon_s, 1.0);
   EXPECT_EQ(p.header.safety_shield.margin_m, 0.0);
   EXPECT_FALSE(p.header.threat_gate.enabled);
-  EXPECT_FALSE(p.header.training.has_value());  // format 3 does not record them
+  ASSERT_TRUE(p.header.epistemic_gate.has_value());
+  EXPECT_TRUE(p.header.epistemic_gate->enabled);
+  EXPECT_EQ(p.header.epistemic_gate->fallback, core::config::EpistemicFallback::kOrca);
+  EXPECT_GT(p.header.epistemic_gate->zeta_threshold, 0.0);
   ASSERT_EQ(p.models.size(), 1u);
   EXPECT_EQ(p.models[0].version, 1201u);
   EXPECT_EQ(p.models[0].num_actions, 20);
   EXPECT_EQ(p.models[0].support.atoms, 51);
+  EXPECT_EQ(p.models[0].support.v_min, -6.0);
   EXPECT_EQ(p.models[0].posteriors.size(), 20u);
   ExpectLoadsBitForBit(kShipped, p, dir);
   fs::remove_all(dir);
 }
 
-// The epistemic gate is stored from format 6 on: it reads back as written; the shipped format-3
-// policy has none (its evaluation runs without a gate and says so); an evaluation adopts it.
+// The policy shipped before session 30 (format 3: the shield, no gate) still loads bit for bit.
+TEST(CheckpointFormats, TheFormat3PolicyLoadsBitForBit) {
+  const fs::path dir = FreshDir("ckpt_format3");
+  ASSERT_EQ(FileFormat(kFormat3Policy), 3);
+  const PolicyCheckpoint p = ReadPolicyCheckpoint(kFormat3Policy);
+  EXPECT_EQ(p.header.policy, "bnl-ids");
+  EXPECT_EQ(p.header.obs_dim, 81);
+  EXPECT_EQ(p.header.episodes, 6000);
+  EXPECT_TRUE(p.header.safety_shield.enabled);
+  EXPECT_FALSE(p.header.threat_gate.enabled);
+  EXPECT_FALSE(p.header.training.has_value());  // format 3 does not record them
+  ASSERT_EQ(p.models.size(), 1u);
+  EXPECT_EQ(p.models[0].version, 1201u);
+  EXPECT_EQ(p.models[0].posteriors.size(), 20u);
+  ExpectLoadsBitForBit(kFormat3Policy, p, dir);
+  fs::remove_all(dir);
+}
+
+// The epistemic gate is stored from format 6 on: it reads back as written; the format-3 policy
+// has none (its evaluation runs without a gate and says so); an evaluation adopts it.
 TEST(CheckpointFormats, TheEpistemicGateIsStoredFromFormat6AndOldFormatsHaveNone) {
   const fs::path dir = FreshDir("ckpt_gate");
-  PolicyCheckpoint p = ReadPolicyCheckpoint(kShipped);
+  PolicyCheckpoint p = ReadPolicyCheckpoint(kFormat3Policy);
   EXPECT_FALSE(p.header.epistemic_gate.has_value());
   const core::config::EpistemicGateConfig gate{
       .enabled = true,
