@@ -53,10 +53,10 @@
 ///
 /// Epistemic gate (learning.epistemic_gate, issue 20), frozen policies only: once the shield has
 /// chosen, if zeta of the action to take is above the gate's zeta_threshold the robot hands this
-/// tick over to the gate's fallback, the ORCA rule (orca_policy.hpp, its defaults) or the shield's
-/// most conservative action (core/formation/safety_shield.hpp ConservativeAction). The decision
-/// keeps that zeta and records the gate (PolicyDecision::epistemic_gate, decisions.csv). A model
-/// without posteriors (DQN, zeta NaN) is never gated.
+/// tick over to the gate's fallback, the ORCA rule (orca_policy.hpp, with scenario.orca) or the
+/// shield's most conservative action (core/formation/safety_shield.hpp ConservativeAction). The
+/// decision keeps that zeta and records the gate (PolicyDecision::epistemic_gate, decisions.csv).
+/// A model without posteriors (DQN, zeta NaN) is never gated.
 ///
 /// A frozen policy (evaluation) acts greedily on the posterior means (C51 means for DQN) and
 /// neither records transitions nor updates its posteriors.

@@ -57,6 +57,7 @@ void AppendReachableSector(double psi, double max_turn, std::vector<cc::HalfPlan
 PolicyDecision OrcaPolicy::Decide(const PolicyInput& input, core::math::Rng& /*rng*/) {
   const cf::BodyState& self = input.snapshot.bodies[input.robot_id];
   const cc::UnicycleLimits& limits = input.scenario.unicycle;
+  const core::config::OrcaPolicyConfig& config = input.scenario.orca;
   const double v_max = limits.v_max_mps;
 
   cc::OrcaConfig orca;
@@ -69,7 +70,7 @@ PolicyDecision OrcaPolicy::Decide(const PolicyInput& input, core::math::Rng& /*r
   orca.safety.radius_margin_m = config.radius_margin_m;
   cc::Validate(orca);  // the policy config and the scenario's limits
   if (!(config.static_time_horizon_s > 0.0)) {
-    throw std::invalid_argument("OrcaPolicyConfig.static_time_horizon_s must be > 0");
+    throw std::invalid_argument("scenario.orca.static_time_horizon_s must be > 0");
   }
 
   Eigen::Vector2d v_pref = input.consensus_velocity_mps;

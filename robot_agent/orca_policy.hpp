@@ -28,27 +28,15 @@
 ///     neither does a robot and a wall. Against obstacles (which do not react) nothing is
 ///     guaranteed: a robot squeezed between two obstacle lanes narrower than itself is hit.
 /// The correction is u minus the consensus command, as for the scripted policy. Deterministic
-/// (the Rng is not used). Decide throws std::invalid_argument if the config is out of range.
+/// (the Rng is not used). Decide throws std::invalid_argument if scenario.orca is out of range.
 
 #include "core/math/rng.hpp"
 #include "robot_agent/policy_io.hpp"
 
 namespace swarm::robot_agent {
 
-/// Defaults tuned for the Fig. 7 scenarios (configs/scenarios/formation_*.yaml: dt 0.2 s, v_max
-/// 0.5 m/s, radii 0.1 m, obstacles at 0.32-0.48 m/s, 10 x 10 m arena) on seed 2 and reported on
-/// seed 1 in docs/results/orca.md. Success is flat for horizons of 5-8 s; shorter horizons dodge
-/// too late, and margins above 0.05 m close the gaps between obstacle lanes.
-struct OrcaPolicyConfig {
-  double time_horizon_s{5.0};         ///< tau against robots and obstacles [s], > 0
-  double static_time_horizon_s{1.0};  ///< tau against walls and boxes [s], > 0
-  double neighbour_distance_m{3.0};   ///< bodies beyond this centre distance are ignored [m], > 0
-  int max_neighbours{7};              ///< at most this many nearest bodies (7: all of Fig. 7), >= 1
-  double radius_margin_m{0.05};       ///< added to r_i + r_j in the tau half-planes [m], >= 0
-};
-
+/// Its parameters are the scenario's (core::config::OrcaPolicyConfig, YAML `scenario.orca`).
 struct OrcaPolicy {
-  OrcaPolicyConfig config;
   PolicyDecision Decide(const PolicyInput& input, core::math::Rng& rng);
 };
 

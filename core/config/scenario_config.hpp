@@ -155,6 +155,19 @@ struct ScriptedPolicyConfig {
   double safety_weight_m{0.5};  ///< cost w / t_c of a collision t_c seconds ahead [m], > 0
 };
 
+/// Parameters of the ORCA policy (robot_agent/orca_policy.hpp), also the epistemic gate's ORCA
+/// fallback. Defaults tuned for the Fig. 7 scenarios (dt 0.2 s, v_max 0.5 m/s, radii 0.1 m,
+/// obstacles at 0.32-0.48 m/s, 10 x 10 m arena) on seed 2 and reported on seed 1 in
+/// docs/results/orca.md: success is flat for horizons of 5-8 s; shorter horizons dodge too late,
+/// and margins above 0.05 m close the gaps between obstacle lanes.
+struct OrcaPolicyConfig {
+  double time_horizon_s{5.0};         ///< tau against robots and obstacles [s], > 0
+  double static_time_horizon_s{1.0};  ///< tau against walls and boxes [s], > 0
+  double neighbour_distance_m{3.0};   ///< bodies beyond this centre distance are ignored [m], > 0
+  int max_neighbours{7};              ///< at most this many nearest bodies (7: all of Fig. 7), >= 1
+  double radius_margin_m{0.05};       ///< added to r_i + r_j in the tau half-planes [m], >= 0
+};
+
 /// Bounds on the size of a scenario (exit 2 naming the field beyond them): steps per episode,
 /// moving obstacles, static boxes.
 inline constexpr int kMaxSteps = 1'000'000;
@@ -175,6 +188,7 @@ struct ScenarioConfig {
   RewardConfig reward;
   ActionSetConfig actions;
   ScriptedPolicyConfig scripted;
+  OrcaPolicyConfig orca;
   std::vector<FormationConfig> formations;  ///< at least one
   ObstaclesConfig obstacles;
   /// Optional: each episode's obstacles move as one of these, drawn uniformly per episode (e.g.

@@ -86,6 +86,20 @@ void VisitFields(S& p, V& v) {
                               "scripted policy: cost w / t_c of a collision t_c seconds ahead"});
 }
 
+template <ConfigOf<OrcaPolicyConfig> S, typename V>
+void VisitFields(S& p, V& v) {
+  v.Field(p.time_horizon_s, {"time_horizon_s", "s", Positive(),
+                             "ORCA policy: tau against robots and obstacles"});
+  v.Field(p.static_time_horizon_s, {"static_time_horizon_s", "s", Positive(),
+                                    "ORCA policy: tau against walls and static boxes"});
+  v.Field(p.neighbour_distance_m, {"neighbour_distance_m", "m", Positive(),
+                                   "ORCA policy: bodies beyond this centre distance are ignored"});
+  v.Field(p.max_neighbours, {"max_neighbours", "", Closed(1, 1000000),
+                             "ORCA policy: at most this many nearest bodies"});
+  v.Field(p.radius_margin_m, {"radius_margin_m", "m", Closed(0.0),
+                              "ORCA policy: added to the sum of the radii in the tau half-planes"});
+}
+
 template <ConfigOf<RobotConfig> S, typename V>
 void VisitFields(S& r, V& v) {
   v.Field(r.offset_m, {"offset_m", "m", Finite(), "p_id, relative to the formation point"});
@@ -196,6 +210,8 @@ void VisitFields(S& s, V& v) {
   v.Struct(s.reward, Plain("reward", "reward values reported by the world (Eq. 16)"));
   v.Struct(s.actions, Plain("actions", "discrete action set of the learned policy (Eq. 14)"));
   v.Struct(s.scripted, Plain("scripted", "parameters of the scripted avoidance policy"));
+  v.Struct(s.orca, Plain("orca", "parameters of the ORCA policy and of the epistemic gate's ORCA "
+                                 "fallback"));
   v.StructList(
       s.formations,
       Plain("formations", "formations: robots sharing a graph and a goal").NonEmpty().Required());

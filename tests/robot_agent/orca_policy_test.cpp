@@ -1,5 +1,6 @@
 // The ORCA policy on a unicycle: no correction when nothing is near, dodging an oncoming obstacle,
-// two ORCA robots and a robot and a wall never touching in closed loop, determinism.
+// two ORCA robots and a robot and a wall never touching in closed loop, determinism, the
+// parameters of scenario.orca.
 #include "robot_agent/orca_policy.hpp"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <vector>
 
 #include "core/control/unicycle.hpp"
@@ -79,6 +81,24 @@ TEST(OrcaPolicyTest, NothingAroundMeansNoCorrection) {
       EXPECT_EQ(d.correction.dpsi_rad, 0.0) << heading;
     }
   }
+}
+
+// scenario.orca is the policy's: an obstacle 4 m ahead, closing at 0.9 m/s, is within the 5 s
+// horizon but beyond the default neighbour distance (3 m), so it is ignored; at 5 m it is avoided.
+TEST(OrcaPolicyTest, ReadsItsParametersFromTheScenario) {
+  core::config::ScenarioConfig s = Scenario(1, 1);
+  OrcaPolicy policy;
+  cf::WorldSnapshot snap;
+  snap.bodies.push_back(Body(0, cf::BodyKind::kRobot, {-2.0, 0.0}, 0.0, 0.5));
+  snap.bodies.push_back(Body(1, cf::BodyKind::kObstacle, {2.0, 0.02}, std::numbers::pi, 0.4));
+  const PolicyDecision near = DecideFor(policy, s, snap, 0, {0.5, 0.0});
+  EXPECT_EQ(near.correction.v_mps, 0.0);
+  EXPECT_EQ(near.correction.dpsi_rad, 0.0);
+  s.orca.neighbour_distance_m = 5.0;
+  const PolicyDecision far = DecideFor(policy, s, snap, 0, {0.5, 0.0});
+  EXPECT_LT(Executed(s, snap.bodies[0], {0.5, 0.0}, far).dpsi_rad, -0.01);
+  s.orca.time_horizon_s = 0.0;
+  EXPECT_THROW(DecideFor(policy, s, snap, 0, {0.5, 0.0}), std::invalid_argument);
 }
 
 TEST(OrcaPolicyTest, TurnsAwayFromAnOncomingObstacle) {
