@@ -65,10 +65,9 @@ void DistributionalQNetwork::Forward(const Eigen::Ref<const Eigen::MatrixXf>& x,
   }
   for (Eigen::Index j = 0; j < batch; ++j) {
     for (int a = 0; a < num_actions_; ++a) {
-      auto block = out->probs.col(j).segment(static_cast<Eigen::Index>(a) * k, k);
-      math::SoftmaxInPlace(block);
-      out->means(a, j) = math::CategoricalMean(support_, block);
+      math::SoftmaxInPlace(out->probs.col(j).segment(static_cast<Eigen::Index>(a) * k, k));
     }
+    math::CategoricalMeans(support_, out->probs.col(j), num_actions_, out->means.col(j));
   }
 }
 

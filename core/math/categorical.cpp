@@ -27,6 +27,30 @@ double CategoricalMean(const CategoricalSupport& support,
   return mean;
 }
 
+void CategoricalMeans(const CategoricalSupport& support,
+                      const Eigen::Ref<const Eigen::VectorXf>& probs, int blocks,
+                      Eigen::Ref<Eigen::VectorXd> means) {
+  const int k = support.atoms;
+  if (blocks < 0 || probs.size() != static_cast<Eigen::Index>(blocks) * k ||
+      means.size() != blocks) {
+    throw std::invalid_argument("CategoricalMeans: need probs of blocks * K and means of blocks");
+  }
+  // Each block's sum runs over the atoms in order, as in CategoricalMean, with the same z_i; the
+  // loop over the blocks inside it only interleaves independent sums. Eight at a time keeps the
+  // sums in registers.
+  constexpr int kLanes = 8;
+  for (int first = 0; first < blocks; first += kLanes) {
+    const int lanes = std::min(kLanes, blocks - first);
+    double sum[kLanes] = {};
+    const float* p = probs.data() + static_cast<Eigen::Index>(first) * k;
+    for (int i = 0; i < k; ++i) {
+      const double z = support.Atom(i);
+      for (int b = 0; b < lanes; ++b) sum[b] += static_cast<double>(p[b * k + i]) * z;
+    }
+    for (int b = 0; b < lanes; ++b) means[first + b] = sum[b];
+  }
+}
+
 double CategoricalVariance(const CategoricalSupport& support,
                            const Eigen::Ref<const Eigen::VectorXf>& p) {
   const double mean = CategoricalMean(support, p);

@@ -34,6 +34,15 @@ void SoftmaxInPlace(Eigen::Ref<Eigen::VectorXf> logits);
 double CategoricalMean(const CategoricalSupport& support,
                        const Eigen::Ref<const Eigen::VectorXf>& p);
 
+/// The means of `blocks` consecutive distributions in `probs` (blocks * K x 1, block b at rows
+/// b*K .. b*K+K-1, e.g. one column of a C51 head's probabilities), written to means[0..blocks).
+/// Each is summed in atom order exactly as CategoricalMean sums it, so the results are the same
+/// bit for bit; the blocks' sums are interleaved (independent chains), which is several times
+/// faster than one CategoricalMean per block. Requires probs.size() == blocks * K.
+void CategoricalMeans(const CategoricalSupport& support,
+                      const Eigen::Ref<const Eigen::VectorXf>& probs, int blocks,
+                      Eigen::Ref<Eigen::VectorXd> means);
+
 /// Variance sum_i p_i (z_i - mean)^2 of a distribution p (K x 1) on `support` (>= 0).
 double CategoricalVariance(const CategoricalSupport& support,
                            const Eigen::Ref<const Eigen::VectorXf>& p);

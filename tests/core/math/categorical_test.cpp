@@ -1,10 +1,11 @@
-// C51 kernels: the projected Bellman target on hand-worked cases, and the softmax cross-entropy
-// gradient against finite differences.
+// C51 kernels: the projected Bellman target on hand-worked cases, the softmax cross-entropy
+// gradient against finite differences, and the interleaved means against one mean at a time.
 #include "core/math/categorical.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace swarm::core::math {
 namespace {
@@ -16,6 +17,27 @@ Eigen::VectorXf Vec(std::initializer_list<float> v) {
   int i = 0;
   for (float f : v) x[i++] = f;
   return x;
+}
+
+// CategoricalMeans sums each block as CategoricalMean does: equal bit for bit, for block counts
+// around its eight lanes, on the formation head's support (51 atoms on [-6, 2]).
+TEST(CategoricalTest, InterleavedMeansEqualOneMeanAtATime) {
+  const CategoricalSupport support{51, -6.0, 2.0};
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<float> logit(-4.0f, 4.0f);
+  for (const int blocks : {1, 7, 8, 9, 15, 16, 20}) {
+    Eigen::VectorXf probs(static_cast<Eigen::Index>(blocks) * support.atoms);
+    for (Eigen::Index i = 0; i < probs.size(); ++i) probs[i] = logit(gen);
+    for (int b = 0; b < blocks; ++b) SoftmaxInPlace(probs.segment(b * support.atoms, support.atoms));
+    Eigen::VectorXd means(blocks);
+    CategoricalMeans(support, probs, blocks, means);
+    for (int b = 0; b < blocks; ++b) {
+      EXPECT_EQ(means[b], CategoricalMean(support, probs.segment(b * support.atoms, support.atoms)))
+          << blocks << " blocks, block " << b;
+    }
+  }
+  Eigen::VectorXd two(2);
+  EXPECT_THROW(CategoricalMeans(kFive, Eigen::VectorXf::Zero(9), 2, two), std::invalid_argument);
 }
 
 TEST(CategoricalTest, SupportAtomsAndMoments) {
