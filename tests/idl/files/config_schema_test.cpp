@@ -283,11 +283,11 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
       "x.yaml")));
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
-  // The root, scenario and its 6 sub-mappings, a formation, a robot, obstacles, a mix entry, a
-  // box, the generator with a pattern and a shape entry, run, learning and its threat_gate,
-  // safety_shield, shield_anneal and epistemic_gate, runtime, security, deployment, hosts and a
-  // host.
-  EXPECT_EQ(mappings, 27);
+  // The root, scenario and its 7 sub-mappings (arena, unicycle, consensus, reward, actions,
+  // scripted, orca), a formation, a robot, obstacles, a mix entry, a box, the generator with a
+  // pattern and a shape entry, run, learning and its threat_gate, safety_shield, shield_anneal
+  // and epistemic_gate, runtime, security, deployment, hosts and a host.
+  EXPECT_EQ(mappings, 28);
 }
 
 TEST(ConfigSchemaTest, AMisspeltKeyGetsTheNearestKnownOne) {
