@@ -37,8 +37,9 @@ double CategoricalMean(const CategoricalSupport& support,
 /// The means of `blocks` consecutive distributions in `probs` (blocks * K x 1, block b at rows
 /// b*K .. b*K+K-1, e.g. one column of a C51 head's probabilities), written to means[0..blocks).
 /// Each is summed in atom order exactly as CategoricalMean sums it, so the results are the same
-/// bit for bit; the blocks' sums are interleaved (independent chains), which is several times
-/// faster than one CategoricalMean per block. Requires probs.size() == blocks * K.
+/// bit for bit; the blocks' sums are interleaved (independent chains), about twice as fast as
+/// one CategoricalMean per block (docs/benchmarks.md). Requires probs.size() == blocks * K and
+/// means.size() == blocks (std::invalid_argument otherwise).
 void CategoricalMeans(const CategoricalSupport& support,
                       const Eigen::Ref<const Eigen::VectorXf>& probs, int blocks,
                       Eigen::Ref<Eigen::VectorXd> means);

@@ -28,11 +28,12 @@ TEST(CategoricalTest, InterleavedMeansEqualOneMeanAtATime) {
   for (const int blocks : {1, 7, 8, 9, 15, 16, 20}) {
     Eigen::VectorXf probs(static_cast<Eigen::Index>(blocks) * support.atoms);
     for (Eigen::Index i = 0; i < probs.size(); ++i) probs[i] = logit(gen);
-    for (int b = 0; b < blocks; ++b) SoftmaxInPlace(probs.segment(b * support.atoms, support.atoms));
+    const int k = support.atoms;
+    for (int b = 0; b < blocks; ++b) SoftmaxInPlace(probs.segment(b * k, k));
     Eigen::VectorXd means(blocks);
     CategoricalMeans(support, probs, blocks, means);
     for (int b = 0; b < blocks; ++b) {
-      EXPECT_EQ(means[b], CategoricalMean(support, probs.segment(b * support.atoms, support.atoms)))
+      EXPECT_EQ(means[b], CategoricalMean(support, probs.segment(b * k, k)))
           << blocks << " blocks, block " << b;
     }
   }
