@@ -29,8 +29,7 @@ using core::math::StateField;
 const fs::path kData = fs::path(BNL_SOURCE_DIR) / "tests" / "learner" / "data";
 const fs::path kShipped = fs::path(BNL_SOURCE_DIR) / "models" / "bnl_ids_formation.ckpt";
 // The policy shipped before session 30, format 3 (tests/learner/data/README.md).
-const fs::path kFormat3Policy =
-    fs::path(BNL_SOURCE_DIR) / "tests" / "learner" / "data" / "format3_policy.ckpt";
+const fs::path kFormat3Policy = kData / "format3_policy.ckpt";
 
 std::string ReadBytes(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
