@@ -49,4 +49,8 @@ Qos PolicyReaderQos() {
 
 Qos RunControlQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
+Qos RunControlReaderQos() {
+  return Reliable(DDS_HISTORY_KEEP_LAST, 16, DDS_DURABILITY_TRANSIENT_LOCAL);
+}
+
 }  // namespace swarm::wire

@@ -39,6 +39,11 @@ Qos PolicyQos();
 Qos PolicyReaderQos();
 /// swarm/run_control: reliable, transient-local, keep-last 1 (a restarted agent reads it).
 Qos RunControlQos();
+/// The world's, the agents' and the learner's swarm/run_control readers: RunControlQos with
+/// keep-last 16. The topic has one instance, so with depth 1 one outsider's sample (refused
+/// later, idl/provenance.hpp, RunControlWatch) could push the orchestrator's START out before the
+/// process first took it, and the process would wait for START until discovery timed out.
+Qos RunControlReaderQos();
 
 /// The topics every node creates, each with its name, wire type and QoS from this file.
 inline Topic<swarm_wire_WorldState> WorldStateTopic(const Participant& participant) {

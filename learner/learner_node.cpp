@@ -36,7 +36,7 @@ struct LearnerEndpoints {
         publisher(participant, {}),
         subscriber(participant, {}),
         experience(subscriber, experience_topic, wire::ExperienceQos()),
-        run_control(subscriber, run_control_topic, wire::RunControlQos()),
+        run_control(subscriber, run_control_topic, wire::RunControlReaderQos()),
         policy(publisher, policy_topic, wire::PolicyQos()),
         waitset(participant) {
     waitset.AttachReader(experience.get());

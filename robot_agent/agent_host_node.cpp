@@ -91,7 +91,7 @@ struct HostEndpoints {
         command_publisher(participant, HostedPartitions(hosted)),
         command(command_publisher, command_topic, wire::CommandQos()),
         world_state(world_state_subscriber, world_state_topic, wire::WorldStateQos()),
-        run_control(subscriber, run_control_topic, wire::RunControlQos()),
+        run_control(subscriber, run_control_topic, wire::RunControlReaderQos()),
         control_waitset(participant),
         wake(participant),
         tick_waitset(participant),

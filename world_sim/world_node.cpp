@@ -48,7 +48,7 @@ struct WorldEndpoints {
         command_subscriber(participant, wire::RobotPartitions(layout.robot_count)),
         world_state(participant, publisher, world_state_topic, config, layout, identities),
         commands(command_subscriber, command_topic, wire::CommandQos()),
-        run_control(subscriber, run_control_topic, wire::RunControlQos()),
+        run_control(subscriber, run_control_topic, wire::RunControlReaderQos()),
         waitset(participant),
         wake(participant),
         tick_waitset(participant) {
