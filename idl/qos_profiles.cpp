@@ -43,14 +43,21 @@ Qos ExperienceQos() {
 
 Qos PolicyQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
+// A reader of a transient-local topic keeps this many samples per instance while its writer keeps
+// 1 (qos_profiles.hpp, PolicyReaderQos and RunControlReaderQos): outsiders' samples, refused only
+// when taken, must not push the genuine one out before its first take.
+constexpr int kTransientLocalReaderDepth = 16;
+
 Qos PolicyReaderQos() {
-  return Reliable(DDS_HISTORY_KEEP_LAST, 16, DDS_DURABILITY_TRANSIENT_LOCAL);
+  return Reliable(DDS_HISTORY_KEEP_LAST, kTransientLocalReaderDepth,
+                  DDS_DURABILITY_TRANSIENT_LOCAL);
 }
 
 Qos RunControlQos() { return Reliable(DDS_HISTORY_KEEP_LAST, 1, DDS_DURABILITY_TRANSIENT_LOCAL); }
 
 Qos RunControlReaderQos() {
-  return Reliable(DDS_HISTORY_KEEP_LAST, 16, DDS_DURABILITY_TRANSIENT_LOCAL);
+  return Reliable(DDS_HISTORY_KEEP_LAST, kTransientLocalReaderDepth,
+                  DDS_DURABILITY_TRANSIENT_LOCAL);
 }
 
 }  // namespace swarm::wire
