@@ -240,8 +240,9 @@ std::variant<CliCommand, int> ParseCli(int argc, char** argv) {
       ->check(CLI::Range(0.0, 1.0));
   calibrate
       ->add_option("--fallback", o.gate_fallback,
-                   "whom a robot hands over to: orca, or the shield's most conservative action")
-      ->check(CLI::IsMember({"orca", "conservative"}));
+                   "whom a robot hands over to: orca, the shield's most conservative action "
+                   "(conservative), or the lookahead planner (lookahead)")
+      ->check(CLI::IsMember({"orca", "conservative", "lookahead"}));
   calibrate->add_flag("--shield", o.gate_shield,
                       "also record the safety shield the runs played with, for a network trained "
                       "without one: swarm eval then runs --out with it (--no-shield turns it off)");

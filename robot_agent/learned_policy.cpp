@@ -7,11 +7,13 @@
 #include <utility>
 
 #include "core/formation/learning_setup.hpp"
+#include "core/formation/lookahead_planner.hpp"
 #include "core/formation/safety_shield.hpp"
 #include "core/formation/shield_anneal.hpp"
 
 namespace swarm::robot_agent {
 
+namespace cc = core::control;
 namespace cf = core::formation;
 namespace learning = core::learning;
 
@@ -194,17 +196,29 @@ PolicyDecision LearnedPolicy::Decide(const PolicyInput& input, core::math::Rng& 
 void LearnedPolicy::HandOver(const PolicyInput& input, const cf::BodyForecast& forecast,
                              core::math::Rng& rng, PolicyDecision* d) {
   ++stats_.epistemic_handovers;
-  if (epistemic_gate_.fallback == core::config::EpistemicFallback::kOrca) {
-    d->correction = orca_.Decide(input, rng).correction;
-    d->action_index = -1;  // ORCA's command is not one of the action set's
-    return;
+  switch (epistemic_gate_.fallback) {
+    case core::config::EpistemicFallback::kOrca:
+      d->correction = orca_.Decide(input, rng).correction;
+      d->action_index = -1;  // ORCA's command is not one of the action set's
+      return;
+    case core::config::EpistemicFallback::kLookahead: {
+      const cc::UnicycleCommand u =
+          cf::PlanLookahead(input.scenario, input.snapshot, input.robot_id,
+                            input.consensus_velocity_mps, input.consensus, forecast)
+              .command;
+      d->correction = {u.v_mps - input.consensus.v_mps, u.dpsi_rad - input.consensus.dpsi_rad};
+      d->action_index = -1;  // the planner's command is not one of the action set's
+      return;
+    }
+    case core::config::EpistemicFallback::kConservative:
+      // The shield's most conservative action, with the shield's horizon and margin even where
+      // the shield itself is off (its defaults then).
+      d->action_index =
+          cf::ConservativeAction(safety_shield_, input.snapshot, input.robot_id,
+                                 input.scenario.unicycle, input.consensus, actions_, &forecast);
+      d->correction = actions_.Correction(d->action_index);
+      return;
   }
-  // The shield's most conservative action, with the shield's horizon and margin even where the
-  // shield itself is off (its defaults then).
-  d->action_index =
-      cf::ConservativeAction(safety_shield_, input.snapshot, input.robot_id,
-                             input.scenario.unicycle, input.consensus, actions_, &forecast);
-  d->correction = actions_.Correction(d->action_index);
 }
 
 void LearnedPolicy::EndEpisode(const PolicyInput& final_input) {

@@ -53,7 +53,8 @@
 ///
 /// Epistemic gate (learning.epistemic_gate, issue 20), frozen policies only: once the shield has
 /// chosen, if zeta of the action to take is above the gate's zeta_threshold the robot hands this
-/// tick over to the gate's fallback, the ORCA rule (orca_policy.hpp, with scenario.orca) or the
+/// tick over to the gate's fallback: the ORCA rule (orca_policy.hpp, with scenario.orca), the
+/// lookahead planner (core/formation/lookahead_planner.hpp, with scenario.lookahead) or the
 /// shield's most conservative action (core/formation/safety_shield.hpp ConservativeAction). The
 /// decision keeps that zeta and records the gate (PolicyDecision::epistemic_gate, decisions.csv).
 /// A model without posteriors (DQN, zeta NaN) is never gated.

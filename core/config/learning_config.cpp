@@ -28,11 +28,20 @@ std::string_view ModelSharingName(ModelSharing sharing) {
 std::optional<EpistemicFallback> EpistemicFallbackFromName(std::string_view name) {
   if (name == "orca") return EpistemicFallback::kOrca;
   if (name == "conservative") return EpistemicFallback::kConservative;
+  if (name == "lookahead") return EpistemicFallback::kLookahead;
   return std::nullopt;
 }
 
 std::string_view EpistemicFallbackName(EpistemicFallback fallback) {
-  return fallback == EpistemicFallback::kConservative ? "conservative" : "orca";
+  switch (fallback) {
+    case EpistemicFallback::kConservative:
+      return "conservative";
+    case EpistemicFallback::kLookahead:
+      return "lookahead";
+    case EpistemicFallback::kOrca:
+      break;
+  }
+  return "orca";
 }
 
 ConfigIssues Validate(const LearningConfig& c) {

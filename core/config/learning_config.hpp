@@ -73,6 +73,7 @@ struct ShieldAnnealConfig {
 enum class EpistemicFallback {
   kOrca,          ///< the ORCA rule (robot_agent/orca_policy.hpp)
   kConservative,  ///< the safety shield's most conservative action (core/formation/safety_shield.hpp)
+  kLookahead,     ///< the lookahead planner (core/formation/lookahead_planner.hpp, scenario.lookahead)
 };
 std::optional<EpistemicFallback> EpistemicFallbackFromName(std::string_view name);
 std::string_view EpistemicFallbackName(EpistemicFallback fallback);

@@ -61,7 +61,8 @@ void VisitFields(S& g, V& v) {
 }
 
 inline constexpr EpistemicFallback kEpistemicFallbacks[] = {EpistemicFallback::kOrca,
-                                                            EpistemicFallback::kConservative};
+                                                            EpistemicFallback::kConservative,
+                                                            EpistemicFallback::kLookahead};
 inline constexpr EnumSpec<EpistemicFallback> kEpistemicFallbackSpec{
     EpistemicFallbackFromName, EpistemicFallbackName, kEpistemicFallbacks};
 
@@ -74,7 +75,8 @@ void VisitFields(S& g, V& v) {
                              "epistemic gate: zeta above which the robot hands over (calibrated "
                              "by swarm calibrate-gate)"});
   v.Enum(g.fallback,
-         Plain("fallback", "epistemic gate: orca, or the shield's most conservative action"),
+         Plain("fallback", "epistemic gate: orca, the shield's most conservative action "
+                          "(conservative), or the lookahead planner (lookahead)"),
          kEpistemicFallbackSpec);
 }
 

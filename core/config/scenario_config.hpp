@@ -168,6 +168,19 @@ struct OrcaPolicyConfig {
   double radius_margin_m{0.05};       ///< added to r_i + r_j in the tau half-planes [m], >= 0
 };
 
+/// Parameters of the lookahead planner (core/formation/lookahead_planner.hpp), the epistemic
+/// gate's `lookahead` fallback: a unicycle-aware search over turn-and-drive manoeuvres held over
+/// a horizon of several ticks, with every other body at its forecast velocity.
+struct LookaheadPlannerConfig {
+  double horizon_s{3.0};           ///< manoeuvres are rolled out this far [s], >= dt
+  double teammate_horizon_s{1.0};  ///< teammates are avoided this far ahead only [s], > 0
+  double margin_m{0.05};           ///< clearance wanted beyond r_i + r_j [m], >= 0
+  int headings{24};                ///< target headings, evenly around the circle, >= 4
+  int speeds{5};                   ///< speeds, evenly from 0 to v_max, >= 2
+  double comfort_m{0.3};           ///< clearance below which a manoeuvre pays [m], > 0
+  double clearance_weight_m{0.5};  ///< cost at zero clearance, in metres of lost progress, >= 0
+};
+
 /// Bounds on the size of a scenario (exit 2 naming the field beyond them): steps per episode,
 /// moving obstacles, static boxes.
 inline constexpr int kMaxSteps = 1'000'000;
@@ -189,6 +202,7 @@ struct ScenarioConfig {
   ActionSetConfig actions;
   ScriptedPolicyConfig scripted;
   OrcaPolicyConfig orca;
+  LookaheadPlannerConfig lookahead;
   std::vector<FormationConfig> formations;  ///< at least one
   ObstaclesConfig obstacles;
   /// Optional: each episode's obstacles move as one of these, drawn uniformly per episode (e.g.

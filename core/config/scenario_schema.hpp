@@ -100,6 +100,24 @@ void VisitFields(S& p, V& v) {
                               "ORCA policy: added to the sum of the radii in the tau half-planes"});
 }
 
+template <ConfigOf<LookaheadPlannerConfig> S, typename V>
+void VisitFields(S& p, V& v) {
+  v.Field(p.horizon_s, {"horizon_s", "s", Positive(), "lookahead planner: manoeuvres are rolled "
+                                                      "out this far (at least one tick)"});
+  v.Field(p.teammate_horizon_s, {"teammate_horizon_s", "s", Positive(),
+                                 "lookahead planner: teammates are avoided this far ahead only"});
+  v.Field(p.margin_m, {"margin_m", "m", Closed(0.0),
+                       "lookahead planner: clearance wanted beyond the sum of the radii"});
+  v.Field(p.headings, {"headings", "", Closed(4, 360),
+                       "lookahead planner: target headings, evenly around the circle"});
+  v.Field(p.speeds, {"speeds", "", Closed(2, 100),
+                     "lookahead planner: speeds, evenly from 0 to v_max"});
+  v.Field(p.comfort_m, {"comfort_m", "m", Positive(),
+                        "lookahead planner: clearance below which a manoeuvre pays"});
+  v.Field(p.clearance_weight_m, {"clearance_weight_m", "m", Closed(0.0),
+                                 "lookahead planner: cost at zero clearance, in metres of progress"});
+}
+
 template <ConfigOf<RobotConfig> S, typename V>
 void VisitFields(S& r, V& v) {
   v.Field(r.offset_m, {"offset_m", "m", Finite(), "p_id, relative to the formation point"});
@@ -212,6 +230,7 @@ void VisitFields(S& s, V& v) {
   v.Struct(s.scripted, Plain("scripted", "parameters of the scripted avoidance policy"));
   v.Struct(s.orca, Plain("orca", "parameters of the ORCA policy and of the epistemic gate's ORCA "
                                  "fallback"));
+  v.Struct(s.lookahead, Plain("lookahead", "parameters of the epistemic gate's lookahead fallback"));
   v.StructList(
       s.formations,
       Plain("formations", "formations: robots sharing a graph and a goal").NonEmpty().Required());
