@@ -204,6 +204,7 @@ void LearnedPolicy::HandOver(const PolicyInput& input, const cf::BodyForecast& f
     case core::config::EpistemicFallback::kLookahead: {
       const cc::UnicycleCommand u =
           cf::PlanLookahead(input.scenario, input.snapshot, input.robot_id,
+                            input.layout.robots[static_cast<std::size_t>(input.robot_id)].goal_m,
                             input.consensus_velocity_mps, input.consensus, forecast)
               .command;
       d->correction = {u.v_mps - input.consensus.v_mps, u.dpsi_rad - input.consensus.dpsi_rad};

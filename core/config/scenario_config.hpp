@@ -177,6 +177,7 @@ struct LookaheadPlannerConfig {
   double margin_m{0.05};           ///< clearance wanted beyond r_i + r_j [m], >= 0
   int headings{24};                ///< target headings, evenly around the circle, >= 4
   int speeds{5};                   ///< speeds, evenly from 0 to v_max, >= 2
+  int detour_switches{2};          ///< detours resume the consensus heading at k/(this+1), >= 0
   double comfort_m{0.3};           ///< clearance below which a manoeuvre pays [m], > 0
   double clearance_weight_m{0.5};  ///< cost at zero clearance, in metres of lost progress, >= 0
 };

@@ -112,6 +112,9 @@ void VisitFields(S& p, V& v) {
                        "lookahead planner: target headings, evenly around the circle"});
   v.Field(p.speeds, {"speeds", "", Closed(2, 100),
                      "lookahead planner: speeds, evenly from 0 to v_max"});
+  v.Field(p.detour_switches, {"detour_switches", "", Closed(0, 10),
+                              "lookahead planner: detours resume the consensus heading after "
+                              "k / (this + 1) of the horizon, k = 1..this"});
   v.Field(p.comfort_m, {"comfort_m", "m", Positive(),
                         "lookahead planner: clearance below which a manoeuvre pays"});
   v.Field(p.clearance_weight_m, {"clearance_weight_m", "m", Closed(0.0),

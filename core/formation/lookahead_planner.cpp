@@ -48,9 +48,17 @@ double StaticDistance(const config::ScenarioConfig& scenario, const Eigen::Vecto
   return d;
 }
 
+// Manoeuvre of the file comment: target heading phi until switch_tick, then resume_phi; speed.
+struct Manoeuvre {
+  double phi;
+  double speed;
+  int switch_tick;  // the first tick driven towards resume_phi (> ticks: none)
+  double resume_phi;
+};
+
 Rollout RollOut(const config::ScenarioConfig& scenario, const BodyState& self,
-                const std::vector<Threat>& threats, int ticks, double phi, double speed,
-                const Eigen::Vector2d& p_ref) {
+                const Eigen::Vector2d& goal_m, const std::vector<Threat>& threats, int ticks,
+                const Manoeuvre& m, const Eigen::Vector2d& p_ref) {
   const config::LookaheadPlannerConfig& c = scenario.lookahead;
   const double dt = scenario.dt_s;
   const double max_turn = scenario.unicycle.max_turn_rad;
@@ -60,12 +68,17 @@ Rollout RollOut(const config::ScenarioConfig& scenario, const BodyState& self,
   double psi = self.heading_rad;
   double clearance = kInf;
   double static_d = StaticDistance(scenario, p);
+  bool arrived = false;
   for (int n = 1; n <= ticks; ++n) {
     const double t0 = (n - 1) * dt;
-    const double dpsi = std::clamp(control::WrapAngle(phi - psi), -max_turn, max_turn);
-    psi = control::WrapAngle(psi + dpsi);
-    if (n == 1) r.first = {speed, dpsi};
-    const Eigen::Vector2d w = control::HeadingVelocity(psi, speed);
+    Eigen::Vector2d w = Eigen::Vector2d::Zero();  // an arrived robot holds still
+    if (!arrived) {
+      const double phi = n < m.switch_tick ? m.phi : m.resume_phi;
+      const double dpsi = std::clamp(control::WrapAngle(phi - psi), -max_turn, max_turn);
+      psi = control::WrapAngle(psi + dpsi);
+      if (n == 1) r.first = {m.speed, dpsi};
+      w = control::HeadingVelocity(psi, m.speed);
+    }
     for (const Threat& b : threats) {
       if (t0 >= b.until_s) continue;
       const Eigen::Vector2d rel = b.p_m + t0 * b.v_mps - p;
@@ -87,16 +100,19 @@ Rollout RollOut(const config::ScenarioConfig& scenario, const BodyState& self,
     if (d < wall_reach && d < static_d) r.contact_s = std::min(r.contact_s, n * dt);
     static_d = d;
     if (r.contact_s < kInf) break;  // ticks are in time order: this is the first contact
+    // The world's arrival rule: at a tick's end within the goal tolerance (then it stops).
+    arrived = arrived || (p - goal_m).norm() <= scenario.goal_tolerance_m;
   }
   const double shortfall = std::max(0.0, 1.0 - clearance / c.comfort_m);
-  r.cost_m = (p - p_ref).norm() + c.clearance_weight_m * shortfall;
+  r.cost_m = (arrived ? 0.0 : (p - p_ref).norm()) + c.clearance_weight_m * shortfall;
   return r;
 }
 
 }  // namespace
 
 LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldSnapshot& snapshot,
-                            int robot_id, const Eigen::Vector2d& consensus_velocity_mps,
+                            int robot_id, const Eigen::Vector2d& goal_m,
+                            const Eigen::Vector2d& consensus_velocity_mps,
                             const control::UnicycleCommand& consensus,
                             const BodyForecast& forecast) {
   const std::size_t bodies = snapshot.bodies.size();
@@ -144,15 +160,15 @@ LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldS
 
   LookaheadPlan best;
   best.contact_s = -1.0;
-  auto offer = [&](double phi, double speed) {
-    const Rollout r = RollOut(scenario, self, threats, ticks, phi, speed, p_ref);
+  auto offer = [&](const Manoeuvre& m) {
+    const Rollout r = RollOut(scenario, self, goal_m, threats, ticks, m, p_ref);
     const bool better = r.contact_s > best.contact_s ||
                         (r.contact_s == best.contact_s && r.cost_m < best.cost_m);
-    if (better) best = {r.first, control::WrapAngle(phi), r.contact_s, r.cost_m};
+    if (better) best = {r.first, control::WrapAngle(m.phi), r.contact_s, r.cost_m};
   };
   const double consensus_phi = v_c.squaredNorm() > 0.0 ? std::atan2(v_c.y(), v_c.x())
                                                        : self.heading_rad + consensus.dpsi_rad;
-  offer(consensus_phi, std::clamp(consensus.v_mps, 0.0, v_max));
+  offer({consensus_phi, std::clamp(consensus.v_mps, 0.0, v_max), ticks + 1, consensus_phi});
   if (best.contact_s == kInf) {
     // Nothing in the way of the consensus manoeuvre: keep the consensus command exactly.
     best.command = control::Clamp(scenario.unicycle, consensus);
@@ -160,7 +176,14 @@ LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldS
   }
   for (int k = 0; k < c.headings; ++k) {
     const double phi = self.heading_rad + 2.0 * std::numbers::pi * k / c.headings;
-    for (int j = 0; j < c.speeds; ++j) offer(phi, v_max * j / (c.speeds - 1));
+    for (int j = 0; j < c.speeds; ++j) {
+      const double speed = v_max * j / (c.speeds - 1);
+      // Held for the whole horizon, or a detour resuming the consensus heading part-way.
+      for (int leg = 0; leg <= c.detour_switches; ++leg) {
+        const int switch_tick = leg == 0 ? ticks + 1 : 1 + leg * ticks / (c.detour_switches + 1);
+        offer({phi, speed, switch_tick, consensus_phi});
+      }
+    }
   }
   return best;
 }
