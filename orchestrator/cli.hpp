@@ -71,7 +71,7 @@ struct RunOptions {
   std::optional<int> count;         ///< echo: stop after this many samples
   std::optional<int> robot;         ///< echo: only this robot's samples
   double gate_quantile{0.99};                ///< calibrate-gate: --quantile
-  std::string gate_fallback{"orca"};         ///< calibrate-gate: --fallback
+  std::string gate_fallback{"lookahead"};    ///< calibrate-gate: --fallback
   bool gate_shield{false};                   ///< calibrate-gate: --shield, record the runs' shield
 };
 

@@ -3,15 +3,16 @@
 # of a checkpoint on its training distribution (200 episodes of configs/experiments/
 # formation_learn_stage3.yaml, seed 4001, no gate), then evaluates, in process, on the three
 # Fig. 7 scenes (seed 1001) and on every scene of configs/scenarios/unseen/ (seed 3001): the
-# checkpoint gated (fallback ORCA), ungated (--no-gate), ORCA and scripted, N episodes each.
+# checkpoint gated (with --fallback), ungated (--no-gate), ORCA and scripted, N episodes each.
 # Prints one markdown table: success, collisions, and the share of learned decisions on which
 # the gate closed (decisions.csv column gate).
 # Usage: tools/run_gate_evaluation.sh [--checkpoint CKPT] [--episodes N] [--out DIR]
-#                                     [--quantile Q] [--gated-only]
+#                                     [--quantile Q] [--fallback F] [--gated-only]
 #   --checkpoint CKPT  policy checkpoint (default models/bnl_ids_formation.ckpt)
 #   --episodes N       episodes per scene and policy (default 100)
 #   --out DIR          folder of the runs (default runs/gate_evaluation; overwritten)
 #   --quantile Q       zeta quantile of the gate's threshold (default 0.99, swarm calibrate-gate's)
+#   --fallback F       whom the gate hands over to: lookahead (default), orca or conservative
 #   --gated-only       run only the gated checkpoint (the other columns print "-"): the ungated,
 #                      ORCA and scripted runs do not depend on the threshold
 # Exit 2 on bad arguments.
@@ -21,6 +22,7 @@ ckpt=$root/models/bnl_ids_formation.ckpt
 episodes=100
 out=$root/runs/gate_evaluation
 quantile=0.99
+fallback=lookahead
 gated_only=0
 while [ $# -gt 0 ]; do
   case $1 in
@@ -28,6 +30,7 @@ while [ $# -gt 0 ]; do
     --episodes) episodes=${2:?--episodes needs a number}; shift 2 ;;
     --out) out=${2:?--out needs a folder}; shift 2 ;;
     --quantile) quantile=${2:?--quantile needs a number in (0, 1]}; shift 2 ;;
+    --fallback) fallback=${2:?--fallback needs lookahead, orca or conservative}; shift 2 ;;
     --gated-only) gated_only=1; shift ;;
     -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_gate_evaluation: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -41,7 +44,7 @@ quiet=(--transport inproc --progress off --force)
 "$swarm" eval "$root/configs/experiments/formation_learn_stage3.yaml" --checkpoint "$ckpt" \
     --out "$out/calibration" --no-gate --seed 4001 --episodes 200 "${quiet[@]}" > /dev/null
 "$swarm" calibrate-gate "$ckpt" "$out/calibration" --out "$out/gated.ckpt" \
-    --quantile "$quantile" --force
+    --quantile "$quantile" --fallback "$fallback" --force
 
 scenes=()
 for s in formation_opposite formation_side formation_spread; do

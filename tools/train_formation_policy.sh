@@ -8,9 +8,9 @@
 # trains without the safety shield. Last, the epistemic gate (issue 20): the average is evaluated
 # without a gate on 200 fresh episodes (seed 4001) of configs/experiments/formation_learn_stage3.yaml
 # (the Fig. 7 mix with the shield), and `swarm calibrate-gate --shield` writes
-# DIR/policy_gated.ckpt with the gate at the 0.99 quantile of their zeta (fallback ORCA) and the
-# shield those runs played with: the shipped checkpoint (docs/results/formation.md, "Issue 20
-# (session 30)").
+# DIR/policy_gated.ckpt with the gate at the 0.99 quantile of their zeta (fallback: the lookahead
+# planner, core/formation/lookahead_planner.hpp) and the shield those runs played with: the
+# shipped checkpoint (docs/results/formation.md, "Issue 20 (session 30)" and "(session 33)").
 # Usage: tools/train_formation_policy.sh [--out DIR] [--transport inproc|dds]
 #   --out DIR        run folder (default runs/formation_policy; overwritten)
 #   --transport T    inproc (default, one process) or dds (world, 4 agents and the learner as
@@ -47,5 +47,5 @@ done
     --checkpoint "$out/policy_average.ckpt" --out "$out/gate_calibration" --force --no-gate \
     --seed 4001 --episodes 200 --transport "$transport"
 "$swarm" calibrate-gate "$out/policy_average.ckpt" "$out/gate_calibration" \
-    --out "$out/policy_gated.ckpt" --quantile 0.99 --fallback orca --shield --force
+    --out "$out/policy_gated.ckpt" --quantile 0.99 --fallback lookahead --shield --force
 sha256sum "$out/policy_average.ckpt" "$out/policy_gated.ckpt"

@@ -87,7 +87,7 @@ std::string_view EpistemicFallbackName(EpistemicFallback fallback);
 struct EpistemicGateConfig {
   bool enabled{false};
   double zeta_threshold{1.0};  ///< hand over when zeta > this, >= 0
-  EpistemicFallback fallback{EpistemicFallback::kOrca};
+  EpistemicFallback fallback{EpistemicFallback::kLookahead};
   bool operator==(const EpistemicGateConfig&) const = default;
 };
 

@@ -172,7 +172,7 @@ struct OrcaPolicyConfig {
 /// gate's `lookahead` fallback: a unicycle-aware search over turn-and-drive manoeuvres held over
 /// a horizon of several ticks, with every other body at its forecast velocity.
 struct LookaheadPlannerConfig {
-  double horizon_s{3.0};           ///< manoeuvres are rolled out this far [s], >= dt
+  double horizon_s{3.0};           ///< manoeuvres are rolled out this far [s] (whole ticks), > 0
   double teammate_horizon_s{1.0};  ///< teammates are avoided this far ahead only [s], > 0
   double margin_m{0.05};           ///< clearance wanted beyond r_i + r_j [m], >= 0
   int headings{24};                ///< target headings, evenly around the circle, >= 4

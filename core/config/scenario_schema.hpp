@@ -117,8 +117,9 @@ void VisitFields(S& p, V& v) {
                               "k / (this + 1) of the horizon, k = 1..this"});
   v.Field(p.comfort_m, {"comfort_m", "m", Positive(),
                         "lookahead planner: clearance below which a manoeuvre pays"});
-  v.Field(p.clearance_weight_m, {"clearance_weight_m", "m", Closed(0.0),
-                                 "lookahead planner: cost at zero clearance, in metres of progress"});
+  v.Field(p.clearance_weight_m,
+          {"clearance_weight_m", "m", Closed(0.0),
+           "lookahead planner: cost at zero clearance, in metres of progress"});
 }
 
 template <ConfigOf<RobotConfig> S, typename V>
@@ -233,7 +234,8 @@ void VisitFields(S& s, V& v) {
   v.Struct(s.scripted, Plain("scripted", "parameters of the scripted avoidance policy"));
   v.Struct(s.orca, Plain("orca", "parameters of the ORCA policy and of the epistemic gate's ORCA "
                                  "fallback"));
-  v.Struct(s.lookahead, Plain("lookahead", "parameters of the epistemic gate's lookahead fallback"));
+  v.Struct(s.lookahead,
+           Plain("lookahead", "parameters of the epistemic gate's lookahead fallback"));
   v.StructList(
       s.formations,
       Plain("formations", "formations: robots sharing a graph and a goal").NonEmpty().Required());

@@ -178,8 +178,12 @@ LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldS
     const double phi = self.heading_rad + 2.0 * std::numbers::pi * k / c.headings;
     for (int j = 0; j < c.speeds; ++j) {
       const double speed = v_max * j / (c.speeds - 1);
+      // Standing, the robot only turns: every heading and leg gives the same positions, so the
+      // same contact and cost, and the first of them (k = 0, no switch) would win the tie.
+      const int legs = j == 0 ? 0 : c.detour_switches;
+      if (j == 0 && k > 0) continue;
       // Held for the whole horizon, or a detour resuming the consensus heading part-way.
-      for (int leg = 0; leg <= c.detour_switches; ++leg) {
+      for (int leg = 0; leg <= legs; ++leg) {
         const int switch_tick = leg == 0 ? ticks + 1 : 1 + leg * ticks / (c.detour_switches + 1);
         offer({phi, speed, switch_tick, consensus_phi});
       }

@@ -97,7 +97,8 @@ void ExpectLoadsBitForBit(const fs::path& file, const Checkpoint& c, const fs::p
 
 // The shipped policy (models/README.md: the current format, 81 inputs, 20 actions x 51 atoms,
 // trained without a shield; the shield at horizon 1 s and margin 0 m and the epistemic gate
-// (ORCA) recorded by calibrate-gate) loads bit for bit, so it acts as it was measured.
+// (the lookahead fallback) recorded by calibrate-gate) loads bit for bit, so it acts as it was
+// measured.
 TEST(CheckpointFormats, TheShippedPolicyLoadsBitForBit) {
   const fs::path dir = FreshDir("ckpt_shipped");
   ASSERT_EQ(FileFormat(kShipped), static_cast<int>(kCheckpointFormat));
@@ -111,7 +112,7 @@ TEST(CheckpointFormats, TheShippedPolicyLoadsBitForBit) {
   EXPECT_FALSE(p.header.threat_gate.enabled);
   ASSERT_TRUE(p.header.epistemic_gate.has_value());
   EXPECT_TRUE(p.header.epistemic_gate->enabled);
-  EXPECT_EQ(p.header.epistemic_gate->fallback, core::config::EpistemicFallback::kOrca);
+  EXPECT_EQ(p.header.epistemic_gate->fallback, core::config::EpistemicFallback::kLookahead);
   EXPECT_GT(p.header.epistemic_gate->zeta_threshold, 0.0);
   ASSERT_EQ(p.models.size(), 1u);
   EXPECT_EQ(p.models[0].version, 1201u);

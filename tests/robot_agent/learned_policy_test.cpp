@@ -7,8 +7,10 @@
 
 #include <cmath>
 
+#include "core/control/consensus.hpp"
 #include "core/formation/action_set.hpp"
 #include "core/formation/learning_setup.hpp"
+#include "core/formation/lookahead_planner.hpp"
 #include "core/formation/observation.hpp"
 #include "core/formation/safety_shield.hpp"
 #include "core/learning/n_step.hpp"
@@ -421,9 +423,9 @@ TEST(LearnedPolicyTest, CounterfactualsOnlyForContactsWithinTheCutoff) {
 }
 
 // The epistemic gate: a frozen policy whose zeta is above the threshold hands the tick over to
-// its fallback (ORCA: action -1 and ORCA's correction; conservative: the shield's most
-// conservative action) and says so; below it the policy's own action stands; a training policy
-// ignores the gate.
+// its fallback (ORCA: action -1 and ORCA's correction; lookahead: action -1 and the planner's
+// command; conservative: the shield's most conservative action) and says so; below it the
+// policy's own action stands; a training policy ignores the gate.
 TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
   core::config::RunConfig c = TwoRobots();
   const cf::WorldSnapshot snap = Snap(0, 1, -0.01, false, false);
@@ -445,6 +447,7 @@ TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
   EXPECT_EQ(open_handovers, 0u);
 
   c.learning.epistemic_gate.zeta_threshold = 0.0;  // below any zeta: closed
+  c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kOrca;
   const auto [orca, orca_handovers] = act(c, true);
   EXPECT_EQ(orca.epistemic_gate, 1);
   EXPECT_EQ(orca.action_index, -1);
@@ -455,15 +458,31 @@ TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
   EXPECT_EQ(orca.speed_mps, reference.speed_mps);
   EXPECT_EQ(orca.heading_change_rad, reference.heading_change_rad);
 
-  c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kConservative;
-  const auto [conservative, conservative_handovers] = act(c, true);
-  EXPECT_EQ(conservative.epistemic_gate, 1);
-  EXPECT_EQ(conservative_handovers, 1u);
   const cf::ScenarioLayout layout = cf::BuildLayout(c.scenario);
   const cf::ActionSet actions(c.scenario.actions);
   const cf::BodyForecast forecast = cf::ForecastBodies(c.scenario, layout, snap, 0, actions);
   RobotAgent probe(c.scenario, 0, MakePolicy(core::config::PolicyKind::kConsensus, c), 1);
   const cf::Command u = probe.Act(snap, {});  // the consensus command itself
+
+  c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kLookahead;
+  const auto [lookahead, lookahead_handovers] = act(c, true);
+  EXPECT_EQ(lookahead.epistemic_gate, 1);
+  EXPECT_EQ(lookahead.action_index, -1);
+  EXPECT_EQ(lookahead_handovers, 1u);
+  // The Eq. 13 velocity the agent acted on: no neighbour states were given, goal attraction only.
+  const Eigen::Vector2d v_des = core::control::FormationVelocity(
+      c.scenario.consensus, snap.bodies[0].p_m, layout.robots[0].goal_m, {});
+  const core::control::UnicycleCommand planned =
+      cf::PlanLookahead(c.scenario, snap, 0, layout.robots[0].goal_m, v_des,
+                        {u.speed_mps, u.heading_change_rad}, forecast)
+          .command;
+  EXPECT_NEAR(lookahead.speed_mps, planned.v_mps, 1e-12);
+  EXPECT_NEAR(lookahead.heading_change_rad, planned.dpsi_rad, 1e-12);
+
+  c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kConservative;
+  const auto [conservative, conservative_handovers] = act(c, true);
+  EXPECT_EQ(conservative.epistemic_gate, 1);
+  EXPECT_EQ(conservative_handovers, 1u);
   EXPECT_EQ(conservative.action_index,
             cf::ConservativeAction(c.learning.safety_shield, snap, 0, c.scenario.unicycle,
                                    {u.speed_mps, u.heading_change_rad}, actions, &forecast));

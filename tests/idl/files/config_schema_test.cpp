@@ -90,6 +90,8 @@ TEST(ConfigSchemaTest, EveryStructMemberIsDeclared) {
   ExpectEveryMemberDeclared<cfg::RewardConfig>("RewardConfig");
   ExpectEveryMemberDeclared<cfg::ActionSetConfig>("ActionSetConfig");
   ExpectEveryMemberDeclared<cfg::ScriptedPolicyConfig>("ScriptedPolicyConfig");
+  ExpectEveryMemberDeclared<cfg::OrcaPolicyConfig>("OrcaPolicyConfig");
+  ExpectEveryMemberDeclared<cfg::LookaheadPlannerConfig>("LookaheadPlannerConfig");
   ExpectEveryMemberDeclared<core::control::UnicycleLimits>("UnicycleLimits");
   ExpectEveryMemberDeclared<core::control::ConsensusGains>("ConsensusGains");
   ExpectEveryMemberDeclared<cfg::ScenarioConfig>("ScenarioConfig");
@@ -283,11 +285,11 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
       "x.yaml")));
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
-  // The root, scenario and its 7 sub-mappings (arena, unicycle, consensus, reward, actions,
-  // scripted, orca), a formation, a robot, obstacles, a mix entry, a box, the generator with a
+  // The root, scenario and its 8 sub-mappings (arena, unicycle, consensus, reward, actions,
+  // scripted, orca, lookahead), a formation, a robot, obstacles, a mix entry, a box, the generator with a
   // pattern and a shape entry, run, learning and its threat_gate, safety_shield, shield_anneal
   // and epistemic_gate, runtime, security, deployment, hosts and a host.
-  EXPECT_EQ(mappings, 28);
+  EXPECT_EQ(mappings, 29);
 }
 
 TEST(ConfigSchemaTest, AMisspeltKeyGetsTheNearestKnownOne) {
