@@ -31,8 +31,8 @@ struct Rollout {
   control::UnicycleCommand first;
 };
 
-// Distance of a disc centre at p to the nearest arena wall or static box, minus nothing: the
-// caller compares it with the robot's radius plus margin. +infinity without walls and boxes.
+// Distance [m] of a disc centre at p to the nearest arena wall face or static box; the caller
+// compares it with the robot's radius plus margin. +infinity without walls and boxes.
 double StaticDistance(const config::ScenarioConfig& scenario, const Eigen::Vector2d& p) {
   double d = kInf;
   if (scenario.arena.walls) {

@@ -24,22 +24,22 @@
 /// Contact time T of a manoeuvre [s]: the first time it comes within margin_m of clearance of
 ///  - another body, each moving at its forecast velocity (BodyForecast::v_mps: obstacles at their
 ///    velocity, teammates at their consensus command and, since they may be dodging too, also at
-///    their current velocity), within each tick exactly (the robot moves
-///    on a straight segment, core/control/time_to_collision.hpp); teammates only up to
-///    teammate_horizon_s, and in the first tick at every command they may send (tick_v_mps);
+///    their current velocity), within each tick exactly (the robot moves on a straight segment,
+///    core/control/time_to_collision.hpp); teammates only up to teammate_horizon_s, and in the
+///    first tick at every command they may send (tick_v_mps);
 ///  - an arena wall or a static box, at the end of each tick;
 /// +infinity if none within the H ticks. An obstacle at rest (zero forecast velocity: parked at
 /// the end of its path, or not yet started) is avoided at zero margin and left out of c_min
 /// below, so that a goal beside a parked obstacle stays reachable.
 /// Cost of a manoeuvre [m]: ||p_H - p_ref|| (0 if it arrives) + clearance_weight_m
-/// max(0, 1 - c_min / comfort_m),
-/// where p_ref = p_0 + H dt v_c (v_c the Eq. 13 velocity limited to v_max: where consensus would
-/// have taken the robot) and c_min the least clearance to a body at the ends of its ticks.
+/// max(0, 1 - c_min / comfort_m), where p_ref = p_0 + H dt v_c (v_c the Eq. 13 velocity limited
+/// to v_max: where consensus would have taken the robot) and c_min the least clearance to a body
+/// at the ends of its ticks.
 /// Choice: if the consensus manoeuvre has no contact, the consensus command itself (nothing is in
-/// the way: no correction, as ORCA returns v_pref); else among the manoeuvres without contact the
-/// cheapest; if every one has a contact, the one
-/// whose contact comes last (ties: the cheaper, then the earlier candidate). The command is the
-/// chosen manoeuvre's first tick. Deterministic, no state between decisions.
+/// the way: no correction, as ORCA returns v_pref); else the cheapest manoeuvre without contact;
+/// if every one has a contact, the one whose contact comes last (ties: the cheaper, then the
+/// earlier candidate). The command is the chosen manoeuvre's first tick. Deterministic, no state
+/// between decisions.
 
 #include <Eigen/Core>
 
