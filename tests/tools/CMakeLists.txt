@@ -10,3 +10,8 @@ add_test(NAME tools.plot_formation_comparison
   WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tools.plot_formation_comparison PROPERTIES LABELS tools TIMEOUT 60
   ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
+add_test(NAME tools.plot_unseen_success
+  COMMAND /usr/bin/python3 -m unittest plot_unseen_success_test
+  WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(tools.plot_unseen_success PROPERTIES LABELS tools TIMEOUT 60
+  ENVIRONMENT "PYTHONPATH=${PROJECT_SOURCE_DIR}/tools;PYTHONDONTWRITEBYTECODE=1")
