@@ -202,12 +202,11 @@ void LearnedPolicy::HandOver(const PolicyInput& input, const cf::BodyForecast& f
       d->action_index = -1;  // ORCA's command is not one of the action set's
       return;
     case core::config::EpistemicFallback::kLookahead: {
-      const cc::UnicycleCommand u =
+      const cf::LookaheadPlan plan =
           cf::PlanLookahead(input.scenario, input.snapshot, input.robot_id,
                             input.layout.robots[static_cast<std::size_t>(input.robot_id)].goal_m,
-                            input.consensus_velocity_mps, input.consensus, forecast)
-              .command;
-      d->correction = {u.v_mps - input.consensus.v_mps, u.dpsi_rad - input.consensus.dpsi_rad};
+                            input.consensus_velocity_mps, input.consensus, forecast);
+      d->correction = cc::CorrectionFor(input.consensus, plan.command);
       d->action_index = -1;  // the planner's command is not one of the action set's
       return;
     }

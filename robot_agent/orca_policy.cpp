@@ -124,7 +124,7 @@ PolicyDecision OrcaPolicy::Decide(const PolicyInput& input, core::math::Rng& /*r
   if (braked != driven) u.v_mps = braked.norm();
 
   PolicyDecision d;
-  d.correction = {u.v_mps - input.consensus.v_mps, u.dpsi_rad - input.consensus.dpsi_rad};
+  d.correction = cc::CorrectionFor(input.consensus, u);
   return d;
 }
 

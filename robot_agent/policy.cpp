@@ -50,7 +50,7 @@ PolicyDecision ScriptedPolicy::Decide(const PolicyInput& input, core::math::Rng&
     }
   }
   PolicyDecision d;
-  d.correction = {best.v_mps - input.consensus.v_mps, best.dpsi_rad - input.consensus.dpsi_rad};
+  d.correction = cc::CorrectionFor(input.consensus, best);
   return d;
 }
 

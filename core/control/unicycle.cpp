@@ -40,6 +40,10 @@ UnicycleCommand CombineCommands(const UnicycleLimits& limits, const UnicycleComm
                {consensus.v_mps + correction.v_mps, consensus.dpsi_rad + correction.dpsi_rad});
 }
 
+UnicycleCommand CorrectionFor(const UnicycleCommand& consensus, const UnicycleCommand& command) {
+  return {command.v_mps - consensus.v_mps, command.dpsi_rad - consensus.dpsi_rad};
+}
+
 void StepUnicycle(const UnicycleLimits& limits, const UnicycleCommand& u, double dt_s,
                   UnicycleState* state) {
   const UnicycleCommand c = Clamp(limits, u);

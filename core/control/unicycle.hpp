@@ -46,6 +46,10 @@ UnicycleCommand CartesianToUnicycle(const UnicycleLimits& limits, double psi_rad
 UnicycleCommand CombineCommands(const UnicycleLimits& limits, const UnicycleCommand& consensus,
                                 const UnicycleCommand& correction);
 
+/// The correction a = command - consensus [m/s, rad] that a policy answers when it wants the robot
+/// to drive `command` (within the limits): CombineCommands(limits, consensus, a) gives it back.
+UnicycleCommand CorrectionFor(const UnicycleCommand& consensus, const UnicycleCommand& command);
+
 /// Eq. 15: one step of length dt_s > 0 with the command clamped to the limits first.
 void StepUnicycle(const UnicycleLimits& limits, const UnicycleCommand& u, double dt_s,
                   UnicycleState* state);

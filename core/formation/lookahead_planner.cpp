@@ -164,7 +164,7 @@ LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldS
     const Rollout r = RollOut(scenario, self, goal_m, threats, ticks, m, p_ref);
     const bool better = r.contact_s > best.contact_s ||
                         (r.contact_s == best.contact_s && r.cost_m < best.cost_m);
-    if (better) best = {r.first, control::WrapAngle(m.phi), r.contact_s, r.cost_m};
+    if (better) best = {r.first, r.contact_s, r.cost_m};
   };
   const double consensus_phi = v_c.squaredNorm() > 0.0 ? std::atan2(v_c.y(), v_c.x())
                                                        : self.heading_rad + consensus.dpsi_rad;
@@ -180,8 +180,8 @@ LookaheadPlan PlanLookahead(const config::ScenarioConfig& scenario, const WorldS
       const double speed = v_max * j / (c.speeds - 1);
       // Standing, the robot only turns: every heading and leg gives the same positions, so the
       // same contact and cost, and the first of them (k = 0, no switch) would win the tie.
-      const int legs = j == 0 ? 0 : c.detour_switches;
       if (j == 0 && k > 0) continue;
+      const int legs = j == 0 ? 0 : c.detour_switches;
       // Held for the whole horizon, or a detour resuming the consensus heading part-way.
       for (int leg = 0; leg <= legs; ++leg) {
         const int switch_tick = leg == 0 ? ticks + 1 : 1 + leg * ticks / (c.detour_switches + 1);

@@ -53,7 +53,6 @@ namespace swarm::core::formation {
 /// What the planner chose, for diagnostics and tests.
 struct LookaheadPlan {
   control::UnicycleCommand command;  ///< the first tick of the chosen manoeuvre
-  double target_heading_rad{0.0};    ///< phi of the chosen manoeuvre
   double contact_s{0.0};             ///< T of the chosen manoeuvre [s] (+infinity: none)
   double cost_m{0.0};                ///< its cost [m]
 };

@@ -428,7 +428,10 @@ TEST(LearnedPolicyTest, CounterfactualsOnlyForContactsWithinTheCutoff) {
 // policy's own action stands; a training policy ignores the gate.
 TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
   core::config::RunConfig c = TwoRobots();
-  const cf::WorldSnapshot snap = Snap(0, 1, -0.01, false, false);
+  // The obstacle in robot 0's lane, 0.9 m ahead and closing: the consensus command would meet it,
+  // so each fallback has something to do.
+  cf::WorldSnapshot snap = Snap(0, 1, -0.01, false, false);
+  snap.bodies[2].p_m = {0.0, -0.3};
   auto act = [&](const core::config::RunConfig& config, bool frozen) {
     RobotAgent agent(config.scenario, 0, MakePolicy(config.run.policy, config, frozen), 1);
     agent.Learned()->Install(Model(config));
@@ -478,6 +481,11 @@ TEST(LearnedPolicyTest, EpistemicGateHandsOverAboveTheThreshold) {
           .command;
   EXPECT_NEAR(lookahead.speed_mps, planned.v_mps, 1e-12);
   EXPECT_NEAR(lookahead.heading_change_rad, planned.dpsi_rad, 1e-12);
+  // It is the planner's own answer: neither the consensus command nor ORCA's.
+  EXPECT_FALSE(lookahead.speed_mps == u.speed_mps &&
+               lookahead.heading_change_rad == u.heading_change_rad);
+  EXPECT_FALSE(lookahead.speed_mps == reference.speed_mps &&
+               lookahead.heading_change_rad == reference.heading_change_rad);
 
   c.learning.epistemic_gate.fallback = core::config::EpistemicFallback::kConservative;
   const auto [conservative, conservative_handovers] = act(c, true);

@@ -78,6 +78,18 @@ TEST(UnicycleTest, CombineAddsTheCorrectionAndClampsEq14) {
   EXPECT_EQ(u.v_mps, 0.0);
 }
 
+TEST(UnicycleTest, CorrectionForIsTheInverseOfCombineEq14) {
+  const UnicycleLimits limits{0.5, 0.2 * kPi};
+  const UnicycleCommand consensus{0.3, 0.1};
+  const UnicycleCommand wanted{0.125, -0.4};
+  const UnicycleCommand a = CorrectionFor(consensus, wanted);
+  EXPECT_NEAR(a.v_mps, -0.175, 1e-15);
+  EXPECT_NEAR(a.dpsi_rad, -0.5, 1e-15);
+  const UnicycleCommand back = CombineCommands(limits, consensus, a);
+  EXPECT_NEAR(back.v_mps, wanted.v_mps, 1e-15);
+  EXPECT_NEAR(back.dpsi_rad, wanted.dpsi_rad, 1e-15);
+}
+
 TEST(UnicycleTest, WrapAngleRange) {
   EXPECT_NEAR(WrapAngle(3.0 * kPi), kPi, 1e-12);
   EXPECT_NEAR(WrapAngle(-kPi), kPi, 1e-12);

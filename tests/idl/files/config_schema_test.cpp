@@ -286,9 +286,10 @@ TEST(ConfigSchemaTest, EveryMappingRefusesAnUnknownKey) {
   int mappings = 0;
   ExpectUnknownKeysRefused(root, root, "", &mappings);
   // The root, scenario and its 8 sub-mappings (arena, unicycle, consensus, reward, actions,
-  // scripted, orca, lookahead), a formation, a robot, obstacles, a mix entry, a box, the generator with a
-  // pattern and a shape entry, run, learning and its threat_gate, safety_shield, shield_anneal
-  // and epistemic_gate, runtime, security, deployment, hosts and a host.
+  // scripted, orca, lookahead), a formation, a robot, obstacles, a mix entry, a box, the
+  // generator with a pattern and a shape entry, run, learning and its threat_gate,
+  // safety_shield, shield_anneal and epistemic_gate, runtime, security, deployment, hosts and a
+  // host.
   EXPECT_EQ(mappings, 29);
 }
 
